@@ -1,0 +1,13 @@
+function(cgal_sweep_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL_sweep::CGAL_sweep)
+  target_compile_definitions(${name} PRIVATE CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}")
+endfunction()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_detection.cpp)
+  cgal_sweep_add_benchmark(bench_detection bench_detection.cpp)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_harmonic_cage.cpp)
+  cgal_sweep_add_benchmark(bench_harmonic_cage bench_harmonic_cage.cpp)
+  target_link_libraries(bench_harmonic_cage PRIVATE CGAL::Eigen3_support)
+endif()

@@ -1,0 +1,22 @@
+# One Boost.Test executable per feature; each suite is registered with ctest.
+function(cgal_sweep_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL_sweep::CGAL_sweep CGAL::Eigen3_support
+                        Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE
+    CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}" BOOST_TEST_DYN_LINK)
+  add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
+endfunction()
+
+# B-rep, classification, chains and sweep detection (issue 2).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_detection.cpp)
+  cgal_sweep_add_test(test_detection test_detection.cpp)
+endif()
+# Readers and bad input (issue 2).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_io.cpp)
+  cgal_sweep_add_test(test_io test_io.cpp)
+endif()
+# Harmonic-coordinate cage morphing (issue 5).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_harmonic_cage.cpp)
+  cgal_sweep_add_test(test_harmonic_cage test_harmonic_cage.cpp)
+endif()
