@@ -1,0 +1,161 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_FACETED_BREP_H
+#define CGAL_SWEEP_FACETED_BREP_H
+
+/// \file Faceted_brep.h
+/// The faceted boundary representation every stage of CGAL_sweep works on: a triangulated
+/// surface mesh whose triangles are grouped into surfaces, with the curves (polylines of mesh
+/// edges between surfaces), vertices, oriented loops and volumes derived from it.
+///
+/// Definitions (White & Tautges 2000, §2): a *curve* is a maximal chain of mesh edges along which
+/// the same set of surfaces meet; a *vertex* is a node where three or more surfaces meet, where the
+/// set of surfaces changes, or a node the input names as a vertex (a gmsh point); a closed curve
+/// gets exactly one vertex. Seam edges of periodic surfaces (both sides on the same surface) are
+/// interior edges, so a cylinder side is an annulus with two loops.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// Index types. Node and triangle indices are 32 bit: models of up to 4 G triangles.
+typedef std::uint32_t Node_index;
+typedef std::size_t Index;
+const Index invalid_index = (std::numeric_limits<Index>::max)();
+
+/// The faceted B-rep. Geometry is evaluated in double precision (`CGAL::Epick`).
+/// Entities are stored in vectors; `id` members are the user-visible ids (gmsh entity tags for
+/// gmsh input, surface ids of the patch map and 1-based numbering for face graphs).
+class Faceted_brep
+{
+public:
+  typedef CGAL::Epick Kernel;
+  typedef Kernel::Point_3 Point_3;
+  typedef Kernel::Vector_3 Vector_3;
+
+  /// One traversal of a curve inside a loop. `reversed` is true when the loop runs against the
+  /// curve's node order. The loop's vertex at the start of this use is `start_vertex`.
+  struct Curve_use
+  {
+    Index curve;
+    bool reversed;
+    Index start_vertex;
+    /// Interior angle (degrees) of the surface at `start_vertex`, between the previous use and
+    /// this one, measured as the sum of the surface's triangle angles in the corner's fan.
+    double start_angle;
+  };
+
+  /// A boundary loop of a surface, oriented with the surface on its left (seen from the side the
+  /// surface's triangles face).
+  struct Loop
+  {
+    std::vector<Curve_use> uses;
+  };
+
+  struct Surface
+  {
+    int id;
+    std::vector<Index> triangles;
+    std::vector<Loop> loops;
+  };
+
+  struct Curve
+  {
+    int id;
+    std::vector<Node_index> nodes;  ///< polyline; for a closed curve front() == back()
+    Index source_vertex, target_vertex;
+    std::vector<Index> surfaces;    ///< surfaces meeting along the curve, sorted by index
+    /// For each edge of the polyline (nodes[k], nodes[k+1]): the triangles meeting there, one per
+    /// entry of `surfaces` in the same order (invalid_index if that surface has no triangle there).
+    std::vector<std::vector<Index>> edge_triangles;
+    bool closed() const { return nodes.size() > 2 && nodes.front() == nodes.back(); }
+  };
+
+  struct Vertex
+  {
+    int id;
+    Node_index node;
+  };
+
+  /// A surface bounding a volume; orientation +1 when the surface's triangles face out of the
+  /// volume, -1 when they face in.
+  struct Volume_surface
+  {
+    Index surface;
+    int orientation;
+  };
+
+  struct Volume
+  {
+    int id;
+    std::vector<Volume_surface> surfaces;
+  };
+
+  std::vector<Point_3> points;
+  std::vector<std::array<Node_index, 3>> triangles;
+  std::vector<Index> triangle_surface;
+  std::vector<Surface> surfaces;
+  std::vector<Curve> curves;
+  std::vector<Vertex> vertices;
+  std::vector<Volume> volumes;
+  /// Name of the input (a file name), used in messages.
+  std::string source_name;
+
+  std::size_t number_of_triangles() const { return triangles.size(); }
+
+  /// Index of the surface / curve / vertex / volume with the given id, or invalid_index.
+  Index surface_index(int id) const { return find_id(surfaces, id); }
+  Index curve_index(int id) const { return find_id(curves, id); }
+  Index vertex_index(int id) const { return find_id(vertices, id); }
+  Index volume_index(int id) const { return find_id(volumes, id); }
+
+  /// The other surface of volume `v` along curve `c` seen from surface `s` (invalid_index if none).
+  /// `in_volume` must be the membership mask of the volume's surfaces.
+  Index other_surface(Index c, Index s, const std::vector<char>& in_volume) const
+  {
+    for(Index t : curves[c].surfaces)
+      if(t != s && in_volume[t]) return t;
+    return invalid_index;
+  }
+
+  /// Membership mask of the surfaces of volume `v`.
+  std::vector<char> volume_mask(Index v) const
+  {
+    std::vector<char> m(surfaces.size(), 0);
+    for(const Volume_surface& vs : volumes[v].surfaces) m[vs.surface] = 1;
+    return m;
+  }
+
+  /// Unit normal of a triangle (zero vector for a degenerate one).
+  Vector_3 triangle_normal(Index t) const
+  {
+    const Point_3& a = points[triangles[t][0]];
+    const Point_3& b = points[triangles[t][1]];
+    const Point_3& c = points[triangles[t][2]];
+    Vector_3 n = CGAL::cross_product(b - a, c - a);
+    double l = std::sqrt(n.squared_length());
+    return l > 0 ? n / l : n;
+  }
+
+private:
+  template <class Range>
+  static Index find_id(const Range& r, int id)
+  {
+    for(Index i = 0; i < r.size(); ++i)
+      if(r[i].id == id) return i;
+    return invalid_index;
+  }
+};
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,107 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_IO_WRITE_JSON_H
+#define CGAL_SWEEP_IO_WRITE_JSON_H
+
+/// \file IO/write_json.h
+/// Writes detection results as the JSON documented in the README:
+/// `{"volumes":[...],"surfaces":[...],"curves":[...]}`.
+
+#include <CGAL_sweep/detect_sweep.h>
+
+#include <cstdio>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+namespace internal {
+
+inline std::string json_string(const std::string& s)
+{
+  std::string r = "\"";
+  for(char c : s) {
+    if(c == '"' || c == '\\') { r += '\\'; r += c; }
+    else if(c == '\n') r += "\\n";
+    else if(static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      r += buf;
+    } else r += c;
+  }
+  return r + "\"";
+}
+
+inline std::string json_ids(const std::vector<int>& v)
+{
+  std::string r = "[";
+  for(std::size_t i = 0; i < v.size(); ++i) r += (i ? "," : "") + std::to_string(v[i]);
+  return r + "]";
+}
+
+inline std::string json_angle(double a)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", a);
+  return buf;
+}
+
+} // namespace internal
+
+/// JSON of one volume's sweep: `{"id":..,"scheme":..,"variety":..,"sources":[..],"targets":[..],
+/// "linking":[..],"reason":".."}`.
+inline std::string to_json(const Sweep_scheme& s)
+{
+  using namespace internal;
+  return "{\"id\":" + std::to_string(s.volume) + ",\"scheme\":\"" + to_string(s.scheme) + "\",\"variety\":\"" +
+         to_string(s.variety) + "\",\"sources\":" + json_ids(s.sources) + ",\"targets\":" + json_ids(s.targets) +
+         ",\"linking\":" + json_ids(s.linking) + ",\"reason\":" + json_string(s.reason) + "}";
+}
+
+/// Writes the whole detection result of `brep`. Surfaces and curves are listed by increasing id;
+/// `vertex_types` lists each vertex occurrence of the surface's loops in loop order; a curve's
+/// `types` lists, per volume, the type and the min and max interior dihedral angle in degrees.
+inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detection_result& r)
+{
+  using namespace internal;
+  os << "{\"volumes\":[";
+  for(std::size_t i = 0; i < r.volumes.size(); ++i) os << (i ? ",\n  " : "\n  ") << to_json(r.volumes[i].sweep);
+  os << "],\n \"surfaces\":[";
+  std::vector<Index> order(brep.surfaces.size());
+  for(Index s = 0; s < order.size(); ++s) order[s] = s;
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return brep.surfaces[a].id < brep.surfaces[b].id; });
+  bool first = true;
+  for(Index s : order) {
+    const Surface_classification& sc = r.surfaces[s];
+    os << (first ? "\n  " : ",\n  ") << "{\"id\":" << brep.surfaces[s].id << ",\"scheme\":\"" << to_string(sc.scheme)
+       << "\",\"vertex_types\":[";
+    first = false;
+    bool fv = true;
+    for(const auto& loop : sc.vertex_types.loops)
+      for(const auto& v : loop) {
+        os << (fv ? "" : ",") << "[" << brep.vertices[v.vertex].id << ",\"" << to_string(v.type) << "\"]";
+        fv = false;
+      }
+    os << "]}";
+  }
+  os << "],\n \"curves\":[";
+  std::map<int, std::string> curves;
+  for(const Volume_detection& vd : r.volumes)
+    for(const Curve_classification& c : vd.curves) {
+      std::string& e = curves[brep.curves[c.curve].id];
+      e += (e.empty() ? "" : ",") + std::string("[") + std::to_string(brep.volumes[vd.volume].id) + ",\"" +
+           to_string(c.type) + "\"," + json_angle(c.min_angle) + "," + json_angle(c.max_angle) + "]";
+    }
+  first = true;
+  for(const auto& c : curves) {
+    os << (first ? "\n  " : ",\n  ") << "{\"id\":" << c.first << ",\"types\":[" << c.second << "]}";
+    first = false;
+  }
+  os << "]}\n";
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

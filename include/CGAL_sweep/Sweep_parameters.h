@@ -1,0 +1,47 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_SWEEP_PARAMETERS_H
+#define CGAL_SWEEP_SWEEP_PARAMETERS_H
+
+/// \file Sweep_parameters.h
+/// Named parameters of CGAL_sweep. In CGAL 5.5 a package's own parameters must start a chain:
+/// `CGAL::Sweep::parameters::angle_tolerance(30).vertex_point_map(vpm)`.
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Sweep {
+namespace internal_np {
+enum angle_tolerance_t { angle_tolerance };
+} // namespace internal_np
+
+namespace parameters {
+
+/// Half-width, in degrees, of the fuzzy range around 90, 180, 270 and 360 degrees inside which an
+/// angle gets the type End, Side, Corner or Reversal (White & Tautges 2000, §2 and Theorem 2:
+/// "approximately 45 degrees on either side"). Default: 45. With a smaller value, angles outside
+/// every range leave their vertex or curve unclassified, and the surface is paved.
+inline CGAL::Named_function_parameters<double, internal_np::angle_tolerance_t>
+angle_tolerance(double degrees)
+{
+  return CGAL::Named_function_parameters<double, internal_np::angle_tolerance_t>(degrees);
+}
+
+using CGAL::parameters::default_values;
+
+} // namespace parameters
+
+/// Default of parameters::angle_tolerance().
+const double default_angle_tolerance = 45.0;
+
+template <class NP>
+double get_angle_tolerance(const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  return choose_parameter(get_parameter(np, internal_np::angle_tolerance), default_angle_tolerance);
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

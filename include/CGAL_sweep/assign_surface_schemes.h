@@ -1,0 +1,177 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_ASSIGN_SURFACE_SCHEMES_H
+#define CGAL_SWEEP_ASSIGN_SURFACE_SCHEMES_H
+
+/// \file assign_surface_schemes.h
+/// Surface meshing schemes map / submap / periodic / pave from the vertex types, and the i/j
+/// parameter direction of every curve on mapped and submapped surfaces (White & Tautges 2000,
+/// §2 "Submapped mesh", "Link" and Figure 3; §4 step 1).
+
+#include <CGAL_sweep/classify_vertex_types.h>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+enum class Surface_scheme { MAP, SUBMAP, PERIODIC, PAVE };
+
+inline const char* to_string(Surface_scheme s)
+{
+  switch(s) {
+    case Surface_scheme::MAP: return "map";
+    case Surface_scheme::SUBMAP: return "submap";
+    case Surface_scheme::PERIODIC: return "periodic";
+    default: return "pave";
+  }
+}
+
+/// Parameter directions of curves on a surface: 0 = +i, 1 = +j, 2 = -i, 3 = -j.
+/// A direction's parameter is `d % 2` (i or j) and its sign `d / 2`.
+inline const char* direction_name(int d)
+{
+  static const char* names[] = {"+i", "+j", "-i", "-j"};
+  return (d >= 0 && d < 4) ? names[d] : "none";
+}
+
+/// Scheme of one surface, with its vertex types and the direction of each curve use.
+struct Surface_classification
+{
+  Surface_scheme scheme = Surface_scheme::PAVE;
+  Surface_vertex_types vertex_types;
+  /// Per loop, per curve use: the parameter direction (0..3) on map / submap surfaces; on periodic
+  /// surfaces 0 for the uses of loop 0 and 2 for those of loop 1 (both loops bound layers of the
+  /// periodic parameter); -1 on paved surfaces.
+  std::vector<std::vector<int>> directions;
+  /// Index of the outer loop (the one whose type sum is 4) on submapped surfaces.
+  Index outer_loop = invalid_index;
+
+  bool mappable() const { return scheme != Surface_scheme::PAVE; }
+};
+
+namespace internal {
+
+// Orientation of the hole loops of a submapped surface relative to the outer loop: the turning
+// rule fixes directions inside each loop only up to a rotation; pick the rotation that best
+// matches the geometric direction of the hole's curves in the surface's mean plane.
+inline void orient_hole_directions(const Faceted_brep& brep, Index s, Surface_classification& sc)
+{
+  const Faceted_brep::Surface& surf = brep.surfaces[s];
+  Faceted_brep::Vector_3 n(0, 0, 0);
+  for(Index t : surf.triangles) {
+    const auto& tr = brep.triangles[t];
+    n = n + CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
+  }
+  double nl = std::sqrt(n.squared_length());
+  if(!(nl > 0)) return;
+  n = n / nl;
+  Faceted_brep::Vector_3 a = std::abs(n.x()) < 0.9 ? Faceted_brep::Vector_3(1, 0, 0) : Faceted_brep::Vector_3(0, 1, 0);
+  Faceted_brep::Vector_3 u = CGAL::cross_product(n, a);
+  u = u / std::sqrt(u.squared_length());
+  Faceted_brep::Vector_3 w = CGAL::cross_product(n, u);
+  auto chord_angle = [&](const Faceted_brep::Curve_use& cu, double& weight) {
+    const Faceted_brep::Curve& c = brep.curves[cu.curve];
+    Faceted_brep::Point_3 p = brep.points[c.nodes.front()], q = brep.points[c.nodes.back()];
+    if(c.closed()) q = brep.points[c.nodes[1]];
+    Faceted_brep::Vector_3 d = cu.reversed ? p - q : q - p;
+    weight = std::sqrt(d.squared_length());
+    return std::atan2(d * w, d * u);
+  };
+  // reference angle of +i from the outer loop (circular mean)
+  double cx = 0, cy = 0;
+  const auto& outer = surf.loops[sc.outer_loop];
+  for(std::size_t k = 0; k < outer.uses.size(); ++k) {
+    double wt;
+    double b = chord_angle(outer.uses[k], wt) - sc.directions[sc.outer_loop][k] * CGAL_PI / 2;
+    cx += wt * std::cos(b);
+    cy += wt * std::sin(b);
+  }
+  double alpha = std::atan2(cy, cx);
+  for(Index l = 0; l < surf.loops.size(); ++l) {
+    if(l == sc.outer_loop) continue;
+    int best = 0;
+    double best_cost = 1e300;
+    for(int k = 0; k < 4; ++k) {
+      double cost = 0;
+      for(std::size_t j = 0; j < surf.loops[l].uses.size(); ++j) {
+        double wt;
+        double b = chord_angle(surf.loops[l].uses[j], wt);
+        cost += wt * (1 - std::cos(b - alpha - (sc.directions[l][j] + k) * CGAL_PI / 2));
+      }
+      if(cost < best_cost - 1e-12) { best_cost = cost; best = k; }
+    }
+    for(int& d : sc.directions[l]) d = (d + best) % 4;
+  }
+}
+
+} // namespace internal
+
+/// Assigns a scheme to every surface (White & Tautges 2000, §4 step 1):
+/// - **map**: one loop, four End vertices, all others Side;
+/// - **submap**: one loop whose type sum is 4, or one loop summing to 4 and every other loop
+///   summing to -4 (holes turn the other way);
+/// - **periodic**: two loops that each sum to 0 (a cylinder side, an annulus);
+/// - **pave** otherwise, and whenever a vertex angle lies outside every fuzzy range.
+/// On map and submap surfaces each curve use gets a parameter direction by walking its loop and
+/// turning by the type value at each vertex (Figure 3).
+inline std::vector<Surface_classification>
+assign_surface_schemes(const Faceted_brep& brep, const std::vector<Surface_vertex_types>& vt)
+{
+  std::vector<Surface_classification> result(brep.surfaces.size());
+  for(Index s = 0; s < brep.surfaces.size(); ++s) {
+    Surface_classification& sc = result[s];
+    sc.vertex_types = vt[s];
+    const auto& loops = brep.surfaces[s].loops;
+    sc.directions.resize(loops.size());
+    for(Index l = 0; l < loops.size(); ++l) sc.directions[l].assign(loops[l].uses.size(), -1);
+    bool all_within = true;
+    for(const auto& l : vt[s].loops)
+      for(const auto& v : l) all_within = all_within && v.within_tolerance;
+    const auto& sums = vt[s].loop_sums;
+    sc.scheme = Surface_scheme::PAVE;
+    if(!all_within || loops.empty()) continue;
+    if(loops.size() == 2 && sums[0] == 0 && sums[1] == 0) {
+      sc.scheme = Surface_scheme::PERIODIC;
+      sc.directions[0].assign(loops[0].uses.size(), 0);
+      sc.directions[1].assign(loops[1].uses.size(), 2);
+      continue;
+    }
+    Index outer = invalid_index;
+    bool ok = true;
+    for(Index l = 0; l < loops.size(); ++l) {
+      if(sums[l] == 4 && outer == invalid_index) outer = l;
+      else if(sums[l] != -4) ok = false;
+    }
+    if(!ok || outer == invalid_index) continue;
+    sc.outer_loop = outer;
+    int ends = 0, others = 0;
+    for(const auto& v : vt[s].loops[outer]) {
+      if(v.type == Angle_type::END) ++ends;
+      else if(v.type != Angle_type::SIDE) ++others;
+    }
+    sc.scheme = (loops.size() == 1 && ends == 4 && others == 0) ? Surface_scheme::MAP : Surface_scheme::SUBMAP;
+    for(Index l = 0; l < loops.size(); ++l) {
+      int d = 0;
+      for(std::size_t k = 0; k < loops[l].uses.size(); ++k) {
+        if(k > 0) d = ((d + type_value(vt[s].loops[l][k].type)) % 4 + 4) % 4;
+        sc.directions[l][k] = d;
+      }
+    }
+    if(loops.size() > 1) internal::orient_hole_directions(brep, s, sc);
+  }
+  return result;
+}
+
+/// Vertex types and schemes of all surfaces in one call. Named parameters: `angle_tolerance`.
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<Surface_classification>
+classify_surfaces(const Faceted_brep& brep, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return assign_surface_schemes(brep, classify_vertex_types(brep, np));
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,453 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_DETECT_SWEEP_H
+#define CGAL_SWEEP_DETECT_SWEEP_H
+
+/// \file detect_sweep.h
+/// Automatic sweep detection for single volumes (White & Tautges 2000, §3 Theorems 1-3 and §4):
+/// classify surfaces, find chains, classify curves, then the source/target/linking traversal of
+/// Table I, checked against Lemma 3, Theorem 1(b)/(c) and Theorem 2, with the sweep variety of
+/// Theorem 3.
+
+#include <CGAL_sweep/assign_surface_schemes.h>
+#include <CGAL_sweep/classify_curve_types.h>
+#include <CGAL_sweep/find_chains.h>
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+enum class Volume_scheme { SWEEP, SUBMAP, NOT_SWEEPABLE };
+enum class Sweep_variety { NONE, ONE_TO_ONE, MANY_TO_ONE, MANY_TO_MANY };
+
+inline const char* to_string(Volume_scheme s)
+{
+  return s == Volume_scheme::SWEEP ? "sweep" : s == Volume_scheme::SUBMAP ? "submap" : "not_sweepable";
+}
+inline const char* to_string(Sweep_variety v)
+{
+  switch(v) {
+    case Sweep_variety::ONE_TO_ONE: return "one_to_one";
+    case Sweep_variety::MANY_TO_ONE: return "many_to_one";
+    case Sweep_variety::MANY_TO_MANY: return "many_to_many";
+    default: return "none";
+  }
+}
+
+/// The sweep found for one volume: scheme, variety and the surface ids of sources, targets and
+/// linking surfaces (sorted). A submappable volume still carries a sweep when one exists (then
+/// `variety != NONE`). For a rejected volume, `reason` names the theorem and the entities.
+/// When one side has several surfaces and the other one, the several are the sources.
+struct Sweep_scheme
+{
+  int volume = 0;
+  Volume_scheme scheme = Volume_scheme::NOT_SWEEPABLE;
+  Sweep_variety variety = Sweep_variety::NONE;
+  std::vector<int> sources, targets, linking;
+  std::string reason;
+
+  bool has_sweep() const { return variety != Sweep_variety::NONE; }
+  bool operator==(const Sweep_scheme& o) const
+  {
+    return volume == o.volume && scheme == o.scheme && variety == o.variety && sources == o.sources &&
+           targets == o.targets && linking == o.linking && reason == o.reason;
+  }
+  bool operator!=(const Sweep_scheme& o) const { return !(*this == o); }
+};
+
+inline std::ostream& operator<<(std::ostream& os, const Sweep_scheme& s)
+{
+  auto list = [&](const std::vector<int>& v) {
+    os << "[";
+    for(std::size_t i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
+    os << "]";
+  };
+  os << "volume " << s.volume << ": " << to_string(s.scheme) << " " << to_string(s.variety) << " S=";
+  list(s.sources);
+  os << " T=";
+  list(s.targets);
+  os << " L=";
+  list(s.linking);
+  if(!s.reason.empty()) os << " (" << s.reason << ")";
+  return os;
+}
+
+/// Everything detection computed for one volume.
+struct Volume_detection
+{
+  Index volume = invalid_index;
+  Sweep_scheme sweep;
+  std::vector<Curve_classification> curves;  ///< sorted by curve index
+  Chain_set chains;
+};
+
+/// Detection on a whole model: surface classifications (shared by all volumes) and one entry
+/// per volume, in the order of `Faceted_brep::volumes`.
+struct Detection_result
+{
+  std::vector<Surface_classification> surfaces;
+  std::vector<Volume_detection> volumes;
+};
+
+namespace internal {
+
+enum Role { NONE = 0, SOURCE = 1, TARGET = 2, LINKING = 3 };
+inline int opposite(int q) { return q == SOURCE ? TARGET : SOURCE; }
+
+inline std::string type_name(Angle_type t) { return to_string(t); }
+
+// One run of the Table I traversal from a start surface.
+class Sweep_traversal
+{
+public:
+  Sweep_traversal(const Faceted_brep& b, Index v, const std::vector<Surface_classification>& s,
+                  const std::vector<Curve_classification>& c, const Chain_set& ch, double tol)
+    : brep(b), vol(v), sc(s), cc(c), chains(ch), tolerance(tol), in_volume(b.volume_mask(v)),
+      role(b.surfaces.size(), NONE), layer(b.surfaces.size(), -1)
+  {}
+
+  // Returns true and fills S/T/L on success; on failure `reason` says why.
+  bool run(Index start)
+  {
+    tasks.push_back(Task{PROP, start, invalid_index, SOURCE, Angle_type::END});
+    while(!tasks.empty() && reason.empty()) {
+      Task t = tasks.back();
+      tasks.pop_back();
+      if(t.kind == PROP) prop(t.surface, t.list);
+      else link(t.surface, t.curve, t.list, t.entry);
+    }
+    if(!reason.empty()) return false;
+    return check();
+  }
+
+  std::vector<int> role;
+  std::vector<int> layer;
+  std::string reason;
+  Sweep_variety variety = Sweep_variety::NONE;
+
+private:
+  enum Kind { PROP, LINK };
+  struct Task
+  {
+    Kind kind;
+    Index surface, curve;
+    int list;
+    Angle_type entry;
+  };
+  const Faceted_brep& brep;
+  Index vol;
+  const std::vector<Surface_classification>& sc;
+  const std::vector<Curve_classification>& cc;
+  const Chain_set& chains;
+  double tolerance;
+  std::vector<char> in_volume;
+  std::vector<Task> tasks;
+
+  std::string sid(Index s) const { return std::to_string(brep.surfaces[s].id); }
+  std::string cid(Index c) const { return std::to_string(brep.curves[c].id); }
+  const Curve_classification& ctype(Index c) const { return *find_curve(cc, c); }
+  static const char* list_name(int q) { return q == SOURCE ? "source" : q == TARGET ? "target" : "linking"; }
+
+  int direction(Index s, Index c) const
+  {
+    const auto& loops = brep.surfaces[s].loops;
+    for(Index l = 0; l < loops.size(); ++l)
+      for(std::size_t k = 0; k < loops[l].uses.size(); ++k)
+        if(loops[l].uses[k].curve == c) return sc[s].directions[l][k];
+    return -1;
+  }
+
+  bool reversed(Index s, Index c) const
+  {
+    for(const auto& loop : brep.surfaces[s].loops)
+      for(const auto& u : loop.uses)
+        if(u.curve == c) return u.reversed;
+    return false;
+  }
+
+  // Table I, prop_to_next_src_tgt
+  void prop(Index r, int q)
+  {
+    if(role[r] != NONE) return;
+    role[r] = q;
+    for(const auto& loop : brep.surfaces[r].loops)
+      for(const auto& u : loop.uses) {
+        Index s = brep.other_surface(u.curve, r, in_volume);
+        if(s == invalid_index || role[s] != NONE) continue;
+        Angle_type t = ctype(u.curve).type;
+        if(t == Angle_type::END || t == Angle_type::CORNER) tasks.push_back(Task{LINK, s, u.curve, q, t});
+        else if(t == Angle_type::SIDE) tasks.push_back(Task{PROP, s, invalid_index, q, t});
+        else tasks.push_back(Task{PROP, s, invalid_index, opposite(q), t});
+      }
+  }
+
+  // Table I, link_to_next_src_tgt; `entry` is the type of the curve by which the traversal left
+  // the source/target surfaces, carried across stacked linking surfaces (Side curves).
+  void link(Index r, Index e, int q, Angle_type entry)
+  {
+    if(role[r] != NONE) return;
+    if(!sc[r].mappable()) {
+      reason = "Theorem 1(a): surface " + sid(r) + " (" + to_string(sc[r].scheme) +
+               ") is reached from a " + list_name(q) + " surface across curve " + cid(e) + " (type " +
+               type_name(ctype(e).type) + "), so it must be a linking surface, but it is not mappable";
+      return;
+    }
+    int p = direction(r, e) % 2;
+    if(chains.chain(r, p) < 0) {
+      reason = "Theorem 1(a): linking surface " + sid(r) + " (entered across curve " + cid(e) +
+               ") is not part of a chain: traversing it along the sweep ends on a surface that is not mappable";
+      return;
+    }
+    role[r] = LINKING;
+    layer[r] = p;
+    for(Index l = 0; l < brep.surfaces[r].loops.size(); ++l) {
+      const auto& loop = brep.surfaces[r].loops[l];
+      for(std::size_t k = 0; k < loop.uses.size(); ++k) {
+        if(sc[r].directions[l][k] % 2 != p) continue;
+        Index f = loop.uses[k].curve;
+        Index s = brep.other_surface(f, r, in_volume);
+        if(s == invalid_index || role[s] != NONE) continue;
+        Angle_type t = ctype(f).type;
+        if(t == Angle_type::SIDE || t == Angle_type::REVERSAL) tasks.push_back(Task{LINK, s, f, q, entry});
+        else {
+          // next_type: End-Corner or Corner-End keep the list, End-End and Corner-Corner switch it
+          int next = (t == entry) ? opposite(q) : q;
+          tasks.push_back(Task{PROP, s, invalid_index, next, t});
+        }
+      }
+    }
+  }
+
+  // layer side (0 or 1) of curve c on linking surface s
+  int side_of(Index s, Index c) const { return direction(s, c) / 2; }
+
+  // union-find with parity for the global orientation of the linking surfaces (Theorem 1(b)/(c))
+  std::vector<Index> uf_parent;
+  std::vector<int> uf_parity;
+  std::pair<Index, int> find(Index x)
+  {
+    int par = 0;
+    Index r = x;
+    while(uf_parent[r] != r) { par ^= uf_parity[r]; r = uf_parent[r]; }
+    return {r, par};
+  }
+  // constrain bit(a) xor bit(b) == p; false on conflict
+  bool unite(Index a, Index b, int p)
+  {
+    auto fa = find(a), fb = find(b);
+    if(fa.first == fb.first) return (fa.second ^ fb.second) == p;
+    uf_parent[fa.first] = fb.first;
+    uf_parity[fa.first] = fa.second ^ fb.second ^ p;
+    return true;
+  }
+
+  bool fail(const std::string& r)
+  {
+    reason = r;
+    return false;
+  }
+
+  bool check()
+  {
+    const Faceted_brep::Volume& V = brep.volumes[vol];
+    int ns = 0, nt = 0, nl = 0;
+    for(const auto& vs : V.surfaces) {
+      int r = role[vs.surface];
+      if(r == NONE)
+        return fail("Table I: surface " + sid(vs.surface) + " is not reached by the traversal");
+      ns += r == SOURCE;
+      nt += r == TARGET;
+      nl += r == LINKING;
+    }
+    if(nt == 0 || nl == 0)
+      return fail("Theorem 1(a): no linking surfaces lead from the source surfaces to a target");
+    // ground node = index surfaces.size()
+    const Index ground = brep.surfaces.size();
+    uf_parent.resize(ground + 1);
+    std::iota(uf_parent.begin(), uf_parent.end(), 0);
+    uf_parity.assign(ground + 1, 0);
+    bool corner_st_l = false, reversal_st = false, reversal_ll = false;
+    for(const Curve_classification& c : cc) {
+      Index a = c.surfaces[0], b = c.surfaces[1];
+      int ra = role[a], rb = role[b];
+      const std::string cname = cid(c.curve);
+      if(!c.within_tolerance)
+        return fail("curve " + cname + ": interior dihedral angle " + std::to_string(int(std::lround(c.angle))) +
+                    " deg lies outside every fuzzy range (angle tolerance " + std::to_string(tolerance) + ")");
+      // Theorem 2 angle limits
+      if(c.min_angle <= 0.0 || c.max_angle >= 360.0 || (c.type == Angle_type::END && c.max_angle >= 180.0))
+        return fail("Theorem 2: curve " + cname + " (type " + type_name(c.type) + ") has dihedral angles from " +
+                    std::to_string(c.min_angle) + " to " + std::to_string(c.max_angle) + " deg");
+      if(ra != LINKING && rb != LINKING) {
+        if(ra == rb && c.type != Angle_type::SIDE)
+          return fail("Lemma 3(b) / Theorem 1(b): " + std::string(list_name(ra)) + " surfaces " + sid(a) + " and " +
+                      sid(b) + " meet at curve " + cname + " of type " + type_name(c.type) + " (must be side)");
+        if(ra != rb && c.type != Angle_type::REVERSAL)
+          return fail("Lemma 3(b) / Theorem 1(c): surface " + sid(ra == SOURCE ? a : b) + " is a source and " +
+                      sid(ra == SOURCE ? b : a) + " a target, but they meet at curve " + cname + " of type " +
+                      type_name(c.type) + " (must be reversal)");
+        if(ra != rb) reversal_st = true;
+        continue;
+      }
+      if(ra == LINKING && rb == LINKING) {
+        bool la = direction(a, c.curve) % 2 == layer[a], lb = direction(b, c.curve) % 2 == layer[b];
+        if(la != lb)
+          return fail("Theorem 1(b): curve " + cname + " bounds a layer on linking surface " + sid(la ? a : b) +
+                      " but runs along the sweep on linking surface " + sid(la ? b : a));
+        if(la) {
+          // stacked linking surfaces: a Side curve passes the sweep on, a Reversal folds it back
+          int p = side_of(a, c.curve) ^ side_of(b, c.curve) ^ (c.type == Angle_type::REVERSAL ? 0 : 1);
+          if(c.type == Angle_type::REVERSAL) reversal_ll = true;
+          if(!unite(a, b, p))
+            return fail("Theorem 1(b)/(c): the sweep direction on linking surfaces " + sid(a) + " and " + sid(b) +
+                        " is inconsistent at curve " + cname);
+        } else {
+          // a curve along the sweep: both surfaces must sweep along it the same way. On a surface
+          // with layer parameter p and source side `bit`, a traversed curve of direction d is walked
+          // by the surface's loop with the sweep iff (d / 2) ^ bit ^ p == 0; the loops of a and b
+          // walk the curve in the same or in opposite directions (their `reversed` flags).
+          int da = direction(a, c.curve), db = direction(b, c.curve);
+          int flip = reversed(a, c.curve) != reversed(b, c.curve) ? 1 : 0;
+          if(!unite(a, b, (da / 2) ^ (db / 2) ^ layer[a] ^ layer[b] ^ flip))
+            return fail("Theorem 1(b)/(c): linking surfaces " + sid(a) + " and " + sid(b) +
+                        " cannot be given one consistent sweep direction along curve " + cname);
+        }
+        continue;
+      }
+      // a source or target surface against a linking surface
+      Index l = ra == LINKING ? a : b, o = ra == LINKING ? b : a;
+      if(c.type != Angle_type::END && c.type != Angle_type::CORNER)
+        return fail("Lemma 3(a): curve " + cname + " between " + list_name(role[o]) + " surface " + sid(o) +
+                    " and linking surface " + sid(l) + " has type " + type_name(c.type) + " (must be end or corner)");
+      if(direction(l, c.curve) % 2 != layer[l])
+        return fail("Theorem 1(b): curve " + cname + " between " + list_name(role[o]) + " surface " + sid(o) +
+                    " and linking surface " + sid(l) + " runs along the sweep direction of the linking surface");
+      if(c.type == Angle_type::CORNER) corner_st_l = true;
+      // the source side of l: its side at c for a source across an End curve; flipped for a target
+      // and for a Corner curve (Lemma 7)
+      int src = side_of(l, c.curve) ^ (role[o] == TARGET ? 1 : 0) ^ (c.type == Angle_type::CORNER ? 1 : 0);
+      if(!unite(l, ground, src))
+        return fail("Theorem 1(b)/(c): traversing from the " + std::string(list_name(role[o])) + " surfaces over curve " +
+                    cname + " (type " + type_name(c.type) + ") enters linking surface " + sid(l) +
+                    " in the direction opposite to the other source/target curves");
+    }
+    // Theorem 3
+    if(reversal_st || (ns > 1 && nt > 1)) variety = Sweep_variety::MANY_TO_MANY;
+    else if(corner_st_l || reversal_ll || ns > 1 || nt > 1) variety = Sweep_variety::MANY_TO_ONE;
+    else variety = Sweep_variety::ONE_TO_ONE;
+    return true;
+  }
+};
+
+inline bool is_planar(const Faceted_brep& brep, Index s)
+{
+  Faceted_brep::Vector_3 n(0, 0, 0);
+  for(Index t : brep.surfaces[s].triangles) {
+    const auto& tr = brep.triangles[t];
+    n = n + CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
+  }
+  double l = std::sqrt(n.squared_length());
+  if(!(l > 0)) return false;
+  n = n / l;
+  const double cos_limit = std::cos(1.0 * CGAL_PI / 180.0);
+  for(Index t : brep.surfaces[s].triangles)
+    if(brep.triangle_normal(t) * n < cos_limit) return false;
+  return true;
+}
+
+} // namespace internal
+
+/// Detects the sweep of volume `v` (White & Tautges 2000, §4): chains (step 2), curve types
+/// (step 3) and the Table I traversal (step 4), started from the lowest-id paved surface. When
+/// every surface is mappable the volume is `SUBMAP` and every surface is tried as a start; the
+/// sweep kept is the one with the fewest curved sources and targets, then the fewest sources and
+/// targets, then the lowest-id start.
+/// Named parameters: `angle_tolerance` (degrees, default 45).
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vector<Surface_classification>& sc,
+                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Volume_detection d;
+  d.volume = v;
+  const Faceted_brep::Volume& V = brep.volumes[v];
+  d.sweep.volume = V.id;
+  d.chains = find_chains(brep, v, sc);
+  d.curves = classify_curve_types(brep, v, np);
+  const double tol = get_angle_tolerance(np);
+
+  std::vector<Index> order;
+  for(const auto& vs : V.surfaces) order.push_back(vs.surface);
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return brep.surfaces[a].id < brep.surfaces[b].id; });
+  std::vector<Index> paved;
+  for(Index s : order)
+    if(!sc[s].mappable()) paved.push_back(s);
+  const bool all_mappable = paved.empty();
+  d.sweep.scheme = all_mappable ? Volume_scheme::SUBMAP : Volume_scheme::NOT_SWEEPABLE;
+  if(d.chains.chains.empty()) {
+    d.sweep.reason = "Theorem 1(a): the volume has no chain of mappable surfaces";
+    return d;
+  }
+  const std::vector<Index>& starts = all_mappable ? order : paved;
+  bool found = false;
+  std::tuple<int, std::size_t, std::size_t> best_key;
+  std::string first_reason;
+  for(std::size_t i = 0; i < starts.size(); ++i) {
+    internal::Sweep_traversal tr(brep, v, sc, d.curves, d.chains, tol);
+    if(!tr.run(starts[i])) {
+      if(first_reason.empty()) first_reason = tr.reason;
+      if(!all_mappable) break;  // a paved surface must be a source or target: no other start helps
+      continue;
+    }
+    Sweep_scheme s;
+    s.volume = V.id;
+    int curved = 0;
+    for(Index x : order) {
+      int r = tr.role[x];
+      int id = brep.surfaces[x].id;
+      if(r == internal::LINKING) s.linking.push_back(id);
+      else {
+        (r == internal::SOURCE ? s.sources : s.targets).push_back(id);
+        curved += internal::is_planar(brep, x) ? 0 : 1;
+      }
+    }
+    // the many side are the sources; for equal counts the side with the lowest id
+    if(s.targets.size() > s.sources.size() ||
+       (s.targets.size() == s.sources.size() && s.targets.front() < s.sources.front()))
+      std::swap(s.sources, s.targets);
+    s.variety = tr.variety;
+    s.scheme = all_mappable ? Volume_scheme::SUBMAP : Volume_scheme::SWEEP;
+    auto key = std::make_tuple(curved, s.sources.size() + s.targets.size(), i);
+    if(!found || key < best_key) {
+      best_key = key;
+      d.sweep = s;
+      found = true;
+    }
+    if(!all_mappable) break;
+  }
+  if(!found) {
+    d.sweep.scheme = all_mappable ? Volume_scheme::SUBMAP : Volume_scheme::NOT_SWEEPABLE;
+    d.sweep.reason = all_mappable ? "every surface is mappable, but no sweep exists: " + first_reason : first_reason;
+  }
+  return d;
+}
+
+/// Detection on every volume of `brep`: surface classification once, then detect_sweep() per volume.
+/// Named parameters: `angle_tolerance` (degrees, default 45).
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+Detection_result detect_sweeps(const Faceted_brep& brep, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Detection_result r;
+  r.surfaces = classify_surfaces(brep, np);
+  for(Index v = 0; v < brep.volumes.size(); ++v) r.volumes.push_back(detect_sweep(brep, v, r.surfaces, np));
+  return r;
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,137 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_FIND_CHAINS_H
+#define CGAL_SWEEP_FIND_CHAINS_H
+
+/// \file find_chains.h
+/// Chains of mappable surfaces around a volume (White & Tautges 2000, §2 "Chain", §4 step 2):
+/// a breadth-first traversal across mapped, submapped and periodic surfaces, from one side to the
+/// opposite side(s), branching through submapped surfaces.
+
+#include <CGAL_sweep/assign_surface_schemes.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/breadth_first_search.hpp>
+
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// A side of a surface: the surface traversed across the curves of one parameter. `layer` is
+/// the parameter (0 = i, 1 = j) of the curves NOT traversed; in a sweep these are the curves that
+/// bound a layer (shared with sources, targets or stacked linking surfaces), while the traversed
+/// curves run along the sweep direction.
+struct Surface_side
+{
+  Index surface;
+  int layer;
+  bool operator<(const Surface_side& o) const
+  {
+    return surface < o.surface || (surface == o.surface && layer < o.layer);
+  }
+  bool operator==(const Surface_side& o) const { return surface == o.surface && layer == o.layer; }
+};
+
+/// The chains of one volume.
+struct Chain_set
+{
+  /// Valid chains: every traversal path came back to a side already traversed.
+  std::vector<std::vector<Surface_side>> chains;
+  /// Side -> chain index, -1 for a side whose traversal ended on a surface that is not mappable
+  /// (or on a curve the traversal cannot cross).
+  std::map<Surface_side, int> chain_of;
+
+  int chain(Index s, int layer) const
+  {
+    auto it = chain_of.find(Surface_side{s, layer});
+    return it == chain_of.end() ? -1 : it->second;
+  }
+};
+
+namespace internal {
+
+struct Chain_bfs_visitor : boost::default_bfs_visitor
+{
+  std::vector<std::size_t>* component;
+  explicit Chain_bfs_visitor(std::vector<std::size_t>* c) : component(c) {}
+  template <class V, class G>
+  void discover_vertex(V v, const G&) const { component->push_back(v); }
+};
+
+} // namespace internal
+
+/// Finds the chains of volume `v`: builds the graph whose nodes are the sides of the volume's
+/// mappable surfaces and whose edges join two sides through a curve that both traverse, then
+/// runs `boost::breadth_first_search` from every undiscovered side. A connected set of sides is a
+/// chain when none of its traversed curves leads to a non-mappable surface.
+inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vector<Surface_classification>& sc)
+{
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
+  const std::vector<char> in_volume = brep.volume_mask(v);
+  std::vector<Surface_side> sides;
+  std::map<Surface_side, std::size_t> node_of;
+  for(const auto& vs : brep.volumes[v].surfaces) {
+    Index s = vs.surface;
+    if(!sc[s].mappable()) continue;
+    for(int layer = 0; layer < (sc[s].scheme == Surface_scheme::PERIODIC ? 1 : 2); ++layer) {
+      node_of[Surface_side{s, layer}] = sides.size();
+      sides.push_back(Surface_side{s, layer});
+    }
+  }
+  // direction of curve c on surface s (first use)
+  auto direction = [&](Index s, Index c) {
+    const auto& loops = brep.surfaces[s].loops;
+    for(Index l = 0; l < loops.size(); ++l)
+      for(std::size_t k = 0; k < loops[l].uses.size(); ++k)
+        if(loops[l].uses[k].curve == c) return sc[s].directions[l][k];
+    return -1;
+  };
+  Graph g(sides.size());
+  std::vector<char> dead(sides.size(), 0);
+  for(std::size_t i = 0; i < sides.size(); ++i) {
+    const Surface_side& sd = sides[i];
+    const auto& loops = brep.surfaces[sd.surface].loops;
+    for(Index l = 0; l < loops.size(); ++l)
+      for(std::size_t k = 0; k < loops[l].uses.size(); ++k) {
+        int d = sc[sd.surface].directions[l][k];
+        if(d % 2 == sd.layer) continue;  // a layer curve: not traversed
+        Index c = loops[l].uses[k].curve;
+        Index t = brep.other_surface(c, sd.surface, in_volume);
+        if(t == invalid_index || !sc[t].mappable()) { dead[i] = 1; continue; }
+        int dt = direction(t, c);
+        if(dt < 0 || sc[t].scheme == Surface_scheme::PERIODIC) { dead[i] = 1; continue; }
+        // the curve is traversed on t too: t's layer parameter is the other one
+        auto it = node_of.find(Surface_side{t, 1 - dt % 2});
+        if(it == node_of.end()) { dead[i] = 1; continue; }
+        if(it->second > i) boost::add_edge(i, it->second, g);
+        else if(it->second == i) continue;
+      }
+  }
+  Chain_set result;
+  std::vector<boost::default_color_type> color(sides.size(), boost::white_color);
+  auto cmap = boost::make_iterator_property_map(color.begin(), boost::get(boost::vertex_index, g));
+  for(std::size_t i = 0; i < sides.size(); ++i) {
+    if(color[i] != boost::white_color) continue;
+    std::vector<std::size_t> comp;
+    boost::breadth_first_visit(g, i, boost::visitor(internal::Chain_bfs_visitor(&comp)).color_map(cmap));
+    bool valid = true;
+    for(std::size_t n : comp) valid = valid && !dead[n];
+    int id = -1;
+    if(valid) {
+      id = int(result.chains.size());
+      std::vector<Surface_side> chain;
+      for(std::size_t n : comp) chain.push_back(sides[n]);
+      std::sort(chain.begin(), chain.end());
+      result.chains.push_back(std::move(chain));
+    }
+    for(std::size_t n : comp) result.chain_of[sides[n]] = id;
+  }
+  return result;
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
