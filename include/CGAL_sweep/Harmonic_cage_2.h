@@ -44,8 +44,6 @@
 #include <CGAL/spatial_sort.h>
 
 #include <array>
-#include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -358,7 +356,6 @@ private:
     if(!(opt.shape_bound > 0) || opt.shape_bound > 0.25)
       throw Input_error("Harmonic_cage_2: shape_bound must be in (0, 0.25], got " + std::to_string(opt.shape_bound));
 
-    auto T0=std::chrono::steady_clock::now();
     // 1. Constrained Delaunay triangulation of all loops.
     std::vector<std::vector<Vertex_handle> > vh(loops.size());
     Vertex_handle hint;
@@ -372,7 +369,6 @@ private:
       for(std::size_t i = 0; i < loops[l].size(); ++i)
         m_cdt.insert_constraint(vh[l][i], vh[l][(i + 1) % loops[l].size()]);
 
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase0 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
     // 2. Seeds in the holes: the centroid of the triangle on the hole side of its first edge.
     std::vector<Point_2> seeds;
     for(std::size_t l = 1; l < loops.size(); ++l) {
@@ -387,11 +383,9 @@ private:
       seeds.push_back(CGAL::centroid(inside->vertex(0)->point(), inside->vertex(1)->point(), inside->vertex(2)->point()));
     }
 
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase1 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
     // 3. Delaunay refinement; seeds mark the components that are not meshed.
     CGAL::refine_Delaunay_mesh_2(m_cdt, seeds.begin(), seeds.end(), Criteria(opt.shape_bound, m_h), false);
 
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase2 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
     // 4. Number the vertices, find on which cage edge each Steiner point of a constraint lies.
     for(auto v = m_cdt.finite_vertices_begin(); v != m_cdt.finite_vertices_end(); ++v) {
       v->info().id = m_points.size();
@@ -405,7 +399,6 @@ private:
         mark_steiner_points(vh[l][i], vh[l][(i + 1) % loops[l].size()], this->cage_vertex_index(l, i),
                             this->cage_vertex_index(l, (i + 1) % loops[l].size()));
 
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase3 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
     // 5. Degrees of freedom: interior unknowns >= 0, boundary (Dirichlet) -1-b.
     m_dof.assign(m_points.size(), 0);
     std::vector<bool> used(m_points.size(), false);
@@ -428,7 +421,6 @@ private:
       }
     }
 
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase4 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
     // 6. Cotangent Laplacian: A (interior x interior, SPD) and B (interior x boundary) with
     //    A u_I = B g for Dirichlet data g; G maps cage values to g (linear along cage edges).
     std::vector<Eigen::Triplet<double> > ta, tb, tg;
@@ -467,14 +459,12 @@ private:
     m_G.setFromTriplets(tg.begin(), tg.end());
     m_BG = m_B * m_G;
     m_BG.makeCompressed();
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase5 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
     if(m_num_interior > 0) {
       m_A = Solver_matrix(A);
       double D = 0;
       if(!m_solver.factor(m_A, D))
         throw std::runtime_error("Harmonic_cage_2: factorisation of the cotangent Laplacian failed");
     }
-    {auto T1=std::chrono::steady_clock::now(); std::fprintf(stderr,"phase6 %.4f\n", std::chrono::duration<double>(T1-T0).count()); T0=T1;}
   }
 
   // Walks the chain of constrained edges from cage vertex a to cage vertex b.

@@ -39,6 +39,8 @@ struct Triangle_soup
   /// Optional: per node, a name for messages (gmsh node tags); empty means "index + 1".
   std::vector<long> node_tag;
   std::string source_name;
+  /// How triangles are called in messages ("triangle" for gmsh elements, "face" for face graphs).
+  std::string element_word = "triangle";
 };
 
 namespace internal {
@@ -93,7 +95,7 @@ private:
 
   std::string tri_name(Index t) const
   {
-    return "triangle " + std::to_string(in.triangle_tag.empty() ? long(t + 1) : in.triangle_tag[t]);
+    return in.element_word + " " + std::to_string(in.triangle_tag.empty() ? long(t + 1) : in.triangle_tag[t]);
   }
   std::string node_name(Node_index n) const
   {
@@ -375,18 +377,24 @@ private:
     const Index nh = 3 * in.triangles.size();
     std::vector<double> head_angle(nh, 0.);
     std::vector<Index> next_boundary(nh, invalid_index);
+    std::unordered_map<Index, Faceted_brep::Vector_3> head_normal;  // at B-rep vertices only
     // Fan walk around the head of each boundary half-edge inside its surface: finds the next
     // boundary half-edge and the surface's interior angle at that corner.
     for(Index h = 0; h < nh; ++h) {
       if(!he_feature[h]) continue;
       Node_index b = head(h);
       double angle = 0;
+      const bool at_vertex = is_brep_vertex(b);
+      Faceted_brep::Vector_3 normal(0, 0, 0);
       Index cur = h;
       std::size_t guard = star_offset[b + 1] - star_offset[b] + 1;
       for(;;) {
         const auto& tr = in.triangles[cur / 3];
         int kb = (cur % 3 + 1) % 3;
         angle += corner_angle(in.points[b], in.points[tr[(kb + 1) % 3]], in.points[tr[(kb + 2) % 3]]);
+        if(at_vertex)
+          normal = normal + CGAL::cross_product(in.points[tr[(kb + 1) % 3]] - in.points[b],
+                                                in.points[tr[(kb + 2) % 3]] - in.points[b]);
         Index out_he = next(cur);
         if(he_feature[out_he]) { next_boundary[h] = out_he; break; }
         if(twin[out_he] < 0 || --guard == 0)
@@ -395,6 +403,7 @@ private:
         cur = Index(twin[out_he]);
       }
       head_angle[h] = angle * 180.0 / CGAL_PI;
+      if(at_vertex) head_normal[h] = normal;
     }
     std::vector<char> done(nh, 0);
     for(Index s = 0; s < out.surfaces.size(); ++s) {
@@ -419,6 +428,7 @@ private:
           if(start == cycle.size())
             fail("surface " + std::to_string(out.surfaces[s].id) + ": a boundary loop has no vertex");
           std::rotate(cycle.begin(), cycle.begin() + start, cycle.end());
+          correct_vertex_angles(cycle, head_angle, head_normal);
           Faceted_brep::Loop loop;
           for(std::size_t i = 0; i < cycle.size(); ++i) {
             Index he = cycle[i];
@@ -433,6 +443,57 @@ private:
           }
           out.surfaces[s].loops.push_back(std::move(loop));
         }
+    }
+  }
+
+  Index curve_of(Index h) const { return features[he_feature[h] - 1].curve; }
+
+  // Tangent at p0 of the polyline p0, p1, p2 (quadratic through the three points); the chord
+  // p0 p1 when there is no p2.
+  static Faceted_brep::Vector_3 polyline_tangent(const Point_3& p0, const Point_3& p1, const Point_3* p2)
+  {
+    Faceted_brep::Vector_3 d1 = p1 - p0;
+    if(!p2) return d1;
+    double h1 = std::sqrt(d1.squared_length()), h2 = std::sqrt((*p2 - p1).squared_length());
+    if(!(h1 > 0) || !(h2 > 0)) return d1;
+    return d1 * ((h1 + h2) / (h1 * h2)) - (*p2 - p0) * (h1 / (h2 * (h1 + h2)));
+  }
+  static double signed_angle(const Faceted_brep::Vector_3& from, const Faceted_brep::Vector_3& to,
+                             const Faceted_brep::Vector_3& n)
+  {
+    return std::atan2(n * CGAL::cross_product(from, to), from * to);
+  }
+
+  // The fan sum measures the angle between the first chords of the two curves at a vertex; on a
+  // curved curve the chord leaves the vertex at half the segment's turning angle from the
+  // tangent (a circle meshed with 5 segments would give a hole loop vertex of 252 degrees
+  // instead of 180). Replace the chords by second-order tangents of the polylines.
+  void correct_vertex_angles(const std::vector<Index>& cycle, std::vector<double>& head_angle,
+                             const std::unordered_map<Index, Faceted_brep::Vector_3>& head_normal)
+  {
+    const std::size_t n = cycle.size();
+    for(std::size_t i = 0; i < n; ++i) {
+      Index out_he = cycle[i], in_he = cycle[(i + n - 1) % n];
+      Node_index v = tail(out_he);
+      if(!is_brep_vertex(v)) continue;
+      auto it = head_normal.find(in_he);
+      if(it == head_normal.end()) continue;
+      double nl = std::sqrt(it->second.squared_length());
+      if(!(nl > 0)) continue;
+      const Faceted_brep::Vector_3 nrm = it->second / nl;
+      // outgoing: v -> head(out_he) -> head(cycle[i+1]) if on the same curve
+      Index out2 = cycle[(i + 1) % n];
+      const Point_3 *p2o = nullptr, *p2i = nullptr;
+      if(n > 1 && curve_of(out2) == curve_of(out_he) && !is_brep_vertex(head(out_he))) p2o = &in.points[head(out2)];
+      Index in2 = cycle[(i + n - 2) % n];
+      if(n > 1 && curve_of(in2) == curve_of(in_he) && !is_brep_vertex(tail(in_he))) p2i = &in.points[tail(in2)];
+      const Point_3& pv = in.points[v];
+      Faceted_brep::Vector_3 c_out = in.points[head(out_he)] - pv, c_in = in.points[tail(in_he)] - pv;
+      Faceted_brep::Vector_3 t_out = polyline_tangent(pv, in.points[head(out_he)], p2o);
+      Faceted_brep::Vector_3 t_in = polyline_tangent(pv, in.points[tail(in_he)], p2i);
+      double d_out = signed_angle(c_out, t_out, nrm), d_in = signed_angle(c_in, t_in, nrm);
+      double corrected = head_angle[in_he] + (d_in - d_out) * 180.0 / CGAL_PI;
+      if(corrected > 0 && corrected < 360.0 + 1e-9) head_angle[in_he] = corrected;
     }
   }
 

@@ -1,0 +1,89 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_BUILD_FACETED_BREP_H
+#define CGAL_SWEEP_BUILD_FACETED_BREP_H
+
+/// \file build_faceted_brep.h
+/// Builds the faceted B-rep from any CGAL face graph (`Surface_mesh`, `Polyhedron_3`, ...) whose
+/// faces carry a surface id through a property map, for example the patch ids written by
+/// `CGAL::Polygon_mesh_processing::sharp_edges_segmentation()`.
+
+#include <CGAL_sweep/Sweep_parameters.h>
+#include <CGAL_sweep/internal/build_brep_from_soup.h>
+
+#include <CGAL/boost/graph/graph_concepts.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Kernel_traits.h>
+
+#include <boost/concept_check.hpp>
+
+namespace CGAL {
+namespace Sweep {
+
+/// Builds the faceted B-rep of a face graph.
+///
+/// \tparam FaceListGraph a model of `FaceListGraph` (faces with three or more vertices; polygons
+///         are split into triangle fans, so non-convex polygons must be triangulated first)
+/// \tparam SurfaceIdMap a readable property map from `face_descriptor` to an integer surface id
+/// \param np optional named parameters:
+///   - `vertex_point_map`: the points of the vertices (default: the graph's `vertex_point` map)
+///   - `vertex_index_map`: indices of the vertices (default: the graph's, initialized on demand)
+///   - `face_index_map`: indices of the faces, used to name faces in error messages
+///   - `geom_traits`: the traits whose `compute_x_3_object()` etc. read the coordinates
+///     (default: the kernel of the point type)
+///
+/// Surfaces keep the ids of `surface_ids`; curves and vertices are numbered from 1 in a
+/// deterministic order; every connected set of surfaces (through shared curves) is one volume,
+/// numbered from 1.
+/// \throws Input_error for non-finite points, degenerate faces, non-manifold edges, open volumes.
+template <class FaceListGraph, class SurfaceIdMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Faceted_brep build_faceted_brep(const FaceListGraph& g, SurfaceIdMap surface_ids,
+                                const NamedParameters& np = CGAL::parameters::default_values())
+{
+  BOOST_CONCEPT_ASSERT((CGAL::concepts::FaceListGraph<FaceListGraph>));
+  BOOST_CONCEPT_ASSERT((boost::ReadablePropertyMapConcept<
+                        SurfaceIdMap, typename boost::graph_traits<FaceListGraph>::face_descriptor>));
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename GetVertexPointMap<FaceListGraph, NamedParameters>::const_type VPM;
+  typedef typename GetGeomTraits<FaceListGraph, NamedParameters>::type Traits;
+  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, g));
+  Traits traits = choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  auto vim = CGAL::get_initialized_vertex_index_map(g, np);
+  auto fim = CGAL::get_initialized_face_index_map(g, np);
+
+  Triangle_soup soup;
+  soup.source_name = "face graph";
+  soup.element_word = "face";
+  soup.points.resize(num_vertices(g));
+  auto cx = traits.compute_x_3_object();
+  auto cy = traits.compute_y_3_object();
+  auto cz = traits.compute_z_3_object();
+  for(auto v : vertices(g)) {
+    const auto& p = get(vpm, v);
+    std::size_t i = std::size_t(get(vim, v));
+    if(i >= soup.points.size()) throw Input_error("vertex index map is not in [0, num_vertices)", soup.source_name);
+    soup.points[i] = Faceted_brep::Point_3(CGAL::to_double(cx(p)), CGAL::to_double(cy(p)), CGAL::to_double(cz(p)));
+  }
+  for(auto f : faces(g)) {
+    std::vector<Node_index> poly;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, g), g)) poly.push_back(Node_index(get(vim, target(h, g))));
+    long tag = long(get(fim, f));
+    if(poly.size() < 3)
+      throw Input_error("face " + std::to_string(tag) + " has fewer than three vertices", soup.source_name);
+    int sid = int(get(surface_ids, f));
+    for(std::size_t k = 1; k + 1 < poly.size(); ++k) {
+      soup.triangles.push_back({poly[0], poly[k], poly[k + 1]});
+      soup.triangle_surface_id.push_back(sid);
+      soup.triangle_tag.push_back(tag);
+    }
+  }
+  return build_faceted_brep(soup);
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
