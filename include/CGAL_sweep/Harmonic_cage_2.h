@@ -342,7 +342,7 @@ private:
     std::size_t c0 = 0, c1 = 0;
     double t = 0;
     const double d = this->nearest_boundary(p, c0, c1, t);
-    if(!(d <= this->outside_tolerance()) || this->outside_tolerance() <= 0 && d > 0) return false;
+    if(!(d <= this->outside_tolerance())) return false; // also rejects every d > 0 when strict (0)
     loc.vertex = {{m_cage_vertex[c0], m_cage_vertex[c1], m_cage_vertex[c1]}};
     loc.weight = {{1 - t, t, 0}};
     return true;
