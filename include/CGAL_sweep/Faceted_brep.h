@@ -76,6 +76,10 @@ public:
     /// For each edge of the polyline (nodes[k], nodes[k+1]): the triangles meeting there, one per
     /// entry of `surfaces` in the same order (invalid_index if that surface has no triangle there).
     std::vector<std::vector<Index>> edge_triangles;
+    /// For each node of the polyline: the unit normal of each entry of `surfaces` there (the
+    /// angle-weighted mean of the surface's triangle normals around the node, in the surface's
+    /// own orientation). Estimates the tangent planes at the curve better than one triangle.
+    std::vector<std::vector<Vector_3>> node_normals;
     bool closed() const { return nodes.size() > 2 && nodes.front() == nodes.back(); }
   };
 

@@ -27,6 +27,8 @@ inline const char* to_string(Surface_scheme s)
   }
 }
 
+inline std::ostream& operator<<(std::ostream& os, Surface_scheme s) { return os << to_string(s); }
+
 /// Parameter directions of curves on a surface: 0 = +i, 1 = +j, 2 = -i, 3 = -j.
 /// A direction's parameter is `d % 2` (i or j) and its sign `d / 2`.
 inline const char* direction_name(int d)

@@ -29,10 +29,16 @@ namespace internal {
 
 // Interior dihedral angle (degrees) at the mesh edge (a, b) between triangle t1 of a surface with
 // orientation o1 and t2 with orientation o2 relative to the volume.
-inline double interior_dihedral(const Faceted_brep& brep, Index t1, int o1, Index t2, int o2, Node_index a)
+// The normals are the surfaces' node normals averaged over the edge's two nodes (falling back to
+// the triangle normals); the convexity test uses the triangles themselves.
+inline double interior_dihedral(const Faceted_brep& brep, Index t1, int o1, Index t2, int o2, Node_index a,
+                                Faceted_brep::Vector_3 n1, Faceted_brep::Vector_3 n2)
 {
-  Faceted_brep::Vector_3 n1 = brep.triangle_normal(t1) * double(o1);
-  Faceted_brep::Vector_3 n2 = brep.triangle_normal(t2) * double(o2);
+  if(!(n1.squared_length() > 0.5)) n1 = brep.triangle_normal(t1);
+  if(!(n2.squared_length() > 0.5)) n2 = brep.triangle_normal(t2);
+  n1 = n1 * double(o1);
+  n2 = n2 * double(o2);
+  Faceted_brep::Vector_3 tn1 = brep.triangle_normal(t1) * double(o1);
   double c = (std::max)(-1.0, (std::min)(1.0, n1 * n2));
   double alpha = std::acos(c) * 180.0 / CGAL_PI;  // angle between outward normals
   // the vertex of t2 off the edge lies behind t1's outward normal at a convex edge
@@ -41,7 +47,7 @@ inline double interior_dihedral(const Faceted_brep& brep, Index t1, int o1, Inde
   Node_index off = tr[0];
   for(int k = 0; k < 3; ++k)
     if(tr[k] != t1r[0] && tr[k] != t1r[1] && tr[k] != t1r[2]) off = tr[k];
-  double side = n1 * (brep.points[off] - brep.points[a]);
+  double side = tn1 * (brep.points[off] - brep.points[a]);
   return side <= 0 ? 180.0 - alpha : 180.0 + alpha;
 }
 
@@ -88,7 +94,12 @@ classify_curve_types(const Faceted_brep& brep, Index v,
     double sum = 0, wsum = 0, mn = 1e300, mx = -1e300;
     for(std::size_t k = 0; k + 1 < c.nodes.size(); ++k) {
       Index t1 = c.edge_triangles[k][j1], t2 = c.edge_triangles[k][j2];
-      double a = internal::interior_dihedral(brep, t1, o1, t2, o2, c.nodes[k]);
+      auto mean = [&](std::size_t j) {
+        Faceted_brep::Vector_3 n = c.node_normals[k][j] + c.node_normals[k + 1][j];
+        double l = std::sqrt(n.squared_length());
+        return l > 0 ? n / l : n;
+      };
+      double a = internal::interior_dihedral(brep, t1, o1, t2, o2, c.nodes[k], mean(j1), mean(j2));
       double w = std::sqrt((brep.points[c.nodes[k + 1]] - brep.points[c.nodes[k]]).squared_length());
       sum += w * a;
       wsum += w;

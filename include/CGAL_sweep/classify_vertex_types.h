@@ -11,6 +11,7 @@
 #include <CGAL_sweep/Sweep_parameters.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ inline const char* to_string(Angle_type t)
     default: return "reversal";
   }
 }
+
+inline std::ostream& operator<<(std::ostream& os, Angle_type t) { return os << to_string(t); }
 
 /// The type of an angle and how far it is from the type's ideal angle.
 struct Angle_classification

@@ -39,6 +39,9 @@ inline const char* to_string(Sweep_variety v)
   }
 }
 
+inline std::ostream& operator<<(std::ostream& os, Volume_scheme s) { return os << to_string(s); }
+inline std::ostream& operator<<(std::ostream& os, Sweep_variety v) { return os << to_string(v); }
+
 /// The sweep found for one volume: scheme, variety and the surface ids of sources, targets and
 /// linking surfaces (sorted). A submappable volume still carries a sweep when one exists (then
 /// `variety != NONE`). For a rejected volume, `reason` names the theorem and the entities.

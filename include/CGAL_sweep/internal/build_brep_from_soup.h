@@ -321,6 +321,28 @@ private:
       auto& et = out.curves[f.curve].edge_triangles[f.position];
       for(Index h : f.half_edges) et.push_back(h / 3);
     }
+    // angle-weighted normals of each surface at each curve node
+    for(Faceted_brep::Curve& c : out.curves) {
+      c.node_normals.assign(c.nodes.size(), std::vector<Faceted_brep::Vector_3>(c.surfaces.size(), Faceted_brep::Vector_3(0, 0, 0)));
+      for(std::size_t k = 0; k < c.nodes.size(); ++k) {
+        Node_index v = c.nodes[k];
+        for(Index i = star_offset[v]; i < star_offset[v + 1]; ++i) {
+          Index t = star[i];
+          auto it = std::find(c.surfaces.begin(), c.surfaces.end(), tri_surface[t]);
+          if(it == c.surfaces.end()) continue;
+          const auto& tr = in.triangles[t];
+          int kv = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
+          const Point_3 &p = in.points[v], &a = in.points[tr[(kv + 1) % 3]], &b = in.points[tr[(kv + 2) % 3]];
+          Faceted_brep::Vector_3 n = CGAL::cross_product(a - p, b - p);
+          double l = std::sqrt(n.squared_length());
+          if(l > 0) c.node_normals[k][std::size_t(it - c.surfaces.begin())] = c.node_normals[k][std::size_t(it - c.surfaces.begin())] + n * (corner_angle(p, a, b) / l);
+        }
+        for(auto& n : c.node_normals[k]) {
+          double l = std::sqrt(n.squared_length());
+          if(l > 0) n = n / l;
+        }
+      }
+    }
     assign_ids();
   }
 
