@@ -15,6 +15,9 @@ endif()
 # Readers and bad input (issue 2).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_io.cpp)
   cgal_sweep_add_test(test_io test_io.cpp)
+  if(CGAL_SWEEP_HAVE_GMSH)
+    target_link_libraries(test_io PRIVATE CGAL_sweep::gmsh)
+  endif()
 endif()
 # Harmonic-coordinate cage morphing (issue 5).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_harmonic_cage.cpp)
@@ -26,4 +29,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_verification.cpp)
   if(TARGET CGAL::GLPK_support)
     target_link_libraries(test_verification PRIVATE CGAL::GLPK_support)
   endif()
+endif()
+
+# libFuzzer target for the MSH reader (not in CI): cmake -DCGAL_SWEEP_BUILD_FUZZER=ON -DCMAKE_CXX_COMPILER=clang++
+if(CGAL_SWEEP_BUILD_FUZZER)
+  add_executable(fuzz_read_gmsh fuzz_read_gmsh.cpp)
+  target_link_libraries(fuzz_read_gmsh PRIVATE CGAL_sweep::CGAL_sweep)
+  target_compile_options(fuzz_read_gmsh PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_read_gmsh PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()

@@ -254,7 +254,8 @@ private:
     soup.node_tag.reserve(nnodes);
     soup.node_vertex_id.reserve(nnodes);
     min_tag = tmin;
-    if(tmax >= tmin && std::size_t(tmax - tmin) < 4 * nnodes + 16) dense.assign(std::size_t(tmax - tmin + 1), -1);
+    if(tmin >= 0 && tmax >= tmin && std::size_t(tmax) - std::size_t(tmin) < 4 * nnodes + 16)
+      dense.assign(std::size_t(tmax) - std::size_t(tmin) + 1, -1);
     std::vector<long> tags;
     for(std::size_t b = 0; b < nblocks; ++b) {
       int dim = tag("entity dimension");

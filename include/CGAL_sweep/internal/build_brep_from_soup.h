@@ -214,6 +214,9 @@ private:
       fe.b = (std::max)(a, b);
       std::sort(group.begin(), group.end(),
                 [&](Index x, Index y) { return tri_surface[x / 3] < tri_surface[y / 3]; });
+      if(tri_surface[group.front() / 3] == tri_surface[group.back() / 3] && group.size() > 2)
+        fail("non-manifold " + edge_name(a, b) + ": " + std::to_string(group.size()) +
+             " triangles of surface " + std::to_string(out.surfaces[tri_surface[h / 3]].id) + " share it");
       for(std::size_t i = 0; i < group.size(); ++i) {
         Index s = tri_surface[group[i] / 3];
         if(i > 0 && tri_surface[group[i - 1] / 3] == s)
@@ -224,9 +227,6 @@ private:
         fe.surfaces.push_back(s);
         fe.half_edges.push_back(group[i]);
       }
-      if(group.size() > 2 && fe.surfaces.size() == 1)
-        fail("non-manifold " + edge_name(a, b) + ": " + std::to_string(group.size()) +
-             " triangles of surface " + std::to_string(out.surfaces[fe.surfaces[0]].id) + " share it");
       for(Index g : group) he_feature[g] = std::uint32_t(features.size() + 1);
       features.push_back(std::move(fe));
     }
