@@ -38,3 +38,9 @@ if(CGAL_SWEEP_BUILD_FUZZER)
   target_compile_options(fuzz_read_gmsh PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_read_gmsh PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
+
+# find_package(CGAL_sweep) from a downstream project, against the installed package.
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DMODEL=${CGAL_SWEEP_DATA_DIR}/geo/box_blind_hole.msh
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)

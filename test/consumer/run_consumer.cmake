@@ -1,0 +1,21 @@
+# ctest driver: install the package into a scratch prefix, configure and build the consumer
+# project with find_package(CGAL_sweep), run it on a shipped model.
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix RESULT_VARIABLE r)
+if(r)
+  message(FATAL_ERROR "install failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_PREFIX_PATH=${WORK}/prefix RESULT_VARIABLE r)
+if(r)
+  message(FATAL_ERROR "configuring the consumer failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE r)
+if(r)
+  message(FATAL_ERROR "building the consumer failed")
+endif()
+execute_process(COMMAND ${WORK}/build/consumer ${MODEL} RESULT_VARIABLE r OUTPUT_VARIABLE out)
+message("${out}")
+if(r)
+  message(FATAL_ERROR "the consumer returned ${r}")
+endif()
