@@ -1,0 +1,757 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_VERIFY_SWEEP_H
+#define CGAL_SWEEP_VERIFY_SWEEP_H
+
+/// \file verify_sweep.h
+/// Sweep Verification (Shepherd, Mitchell, Knupp & White, "Methods for multisweep automation",
+/// §2 "Sweep forging"): the user names the sources and targets of a volume; the library sets the
+/// curve types, the linking surface schemes and the linking surfaces' vertex types so that the
+/// sweep layers are well formed, without touching the geometry (two curves meeting at 180 degrees
+/// may be classified as meeting at 90). The greedy pigeonhole loop of §2.2.1 runs first; when it
+/// fails, the integer program of §6 (internal/verification_ip.h, needs GLPK). The result is then
+/// checked by the Table I traversal of White & Tautges with the forged types, so that a verified
+/// volume satisfies the same Lemma 3 / Theorem 1 conditions as one found by detect_sweep().
+///
+/// Firmness (§2.1): types named by the user are HARD and never changed; types set here are SOFT;
+/// vertex types on sources and targets are irrelevant to sweeping and stay DEFAULT (unset).
+
+#include <CGAL_sweep/Error.h>
+#include <CGAL_sweep/IO/write_json.h>
+#include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/verification_ip.h>
+#include <CGAL_sweep/internal/verification_problem.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// Who set a type or scheme (seed 001 §2.1, "Firmness"): HARD = the user (never changed by any
+/// tool), SOFT = a tool, DEFAULT = unset.
+enum class Firmness { HARD, SOFT, DEFAULT };
+
+inline const char* to_string(Firmness f)
+{
+  return f == Firmness::HARD ? "hard" : f == Firmness::SOFT ? "soft" : "default";
+}
+inline std::ostream& operator<<(std::ostream& os, Firmness f) { return os << to_string(f); }
+
+/// The role of a surface in a sweep.
+enum class Sweep_role { SOURCE, TARGET, LINKING };
+inline const char* to_string(Sweep_role r)
+{
+  return r == Sweep_role::SOURCE ? "source" : r == Sweep_role::TARGET ? "target" : "linking";
+}
+
+/// What the user fixes before verification. All ids are the user-visible ids of the B-rep.
+/// Every entry is a HARD setting.
+struct Verification_settings
+{
+  /// (surface id, vertex id) -> type of that vertex in that surface (every occurrence when the
+  /// vertex appears twice in the surface's loops). Only linking surfaces use them.
+  std::map<std::pair<int, int>, Angle_type> vertex_types;
+  /// curve id -> type of that curve in the volume.
+  std::map<int, Angle_type> curve_types;
+  /// linking surface id -> MAP, SUBMAP or PERIODIC (PAVE is refused: a linking surface is structured).
+  std::map<int, Surface_scheme> surface_schemes;
+  /// Step 2: a curve between a non-linking and a linking surface whose dihedral angle is within
+  /// this many degrees of 180 is a tangency and counts as End (seed 001, Figure 16). Default 20.
+  double tangent_tolerance = 20.0;
+  /// Run the pigeonhole loop (step 5). false: go straight to the integer program.
+  bool use_pigeonhole = true;
+  /// Fall back to the integer program (§6) when the pigeonhole loop fails. Needs GLPK.
+  bool use_integer_program = true;
+  /// Firmness given to the sources and targets (HARD when the user named them; the automatic
+  /// candidates of detect_sweep_with_verification() are SOFT).
+  Firmness source_target_firmness = Firmness::HARD;
+};
+
+/// One vertex occurrence on a linking surface, as verification left it.
+struct Verified_vertex_type
+{
+  int surface = 0, vertex = 0;   ///< ids
+  std::size_t loop = 0, use = 0; ///< the vertex at the start of loops[loop].uses[use]
+  double angle = 0;              ///< interior angle, degrees
+  Angle_type angle_type = Angle_type::SIDE;  ///< from the angle alone (classify_angle)
+  Angle_type type = Angle_type::SIDE;        ///< as verified
+  Firmness firmness = Firmness::SOFT;
+  double fuzziness_change = 0;   ///< fuzziness(type) - fuzziness(angle_type), >= 0
+  bool adjusted() const { return type != angle_type; }
+};
+
+/// One curve of the volume, as verification left it (seed 001 §2.2.1 step 2).
+struct Verified_curve_type
+{
+  int curve = 0;
+  int surfaces[2] = {0, 0};
+  double angle = 180;            ///< mean interior dihedral angle, degrees
+  Angle_type angle_type = Angle_type::SIDE;  ///< from the dihedral angle alone
+  Angle_type type = Angle_type::SIDE;        ///< as verified
+  Firmness firmness = Firmness::SOFT;
+  /// true when the type matters for the sweep (a source or target surface on one side, or a
+  /// reversal between linking surfaces); between linking surfaces "the actual number of hexes
+  /// attached is arbitrary" (§2.2.1 step 2) and the type is Side.
+  bool relevant = true;
+  bool adjusted() const { return relevant && type != angle_type; }
+};
+
+/// One surface of the volume: its role and scheme.
+struct Verified_surface
+{
+  int surface = 0;
+  Sweep_role role = Sweep_role::LINKING;
+  Surface_scheme scheme = Surface_scheme::PAVE;
+  Firmness firmness = Firmness::SOFT;
+  /// Per loop: the turning sum required (4 outer, -4 hole, 0 flat; linking surfaces only).
+  std::vector<int> loop_goals;
+};
+
+/// Step 4: the goal sum of one vertex, in the paper's units (number of quadrilaterals over the
+/// linking surfaces: 2, 4 or 6, always even), and the sum the verified types reach.
+struct Vertex_goal
+{
+  int vertex = 0;
+  int goal = 0, sum = 0, initial_sum = 0;
+  std::vector<int> linking_surfaces;  ///< ids, one per occurrence
+  std::string rule;                   ///< which case of step 4 gave the goal
+};
+
+/// Everything Sweep Verification decided for one volume.
+struct Verification_result
+{
+  bool ok = false;
+  /// The sweep (same fields as detection); on failure `reason` names what fails.
+  Sweep_scheme sweep;
+  std::vector<Verified_surface> surfaces;            ///< by surface id
+  std::vector<Verified_vertex_type> vertex_types;    ///< linking surfaces only, by surface then loop order
+  std::vector<Verified_curve_type> curve_types;      ///< by curve id
+  std::vector<Vertex_goal> vertex_goals;             ///< by vertex id
+  std::size_t adjusted_vertex_types = 0, adjusted_curve_types = 0;
+  /// Sum over vertices and relevant curves of the fuzziness added (angle distance to the new
+  /// type's ideal angle minus the distance to the angle-based type, over the angle tolerance).
+  double fuzziness_change = 0;
+  bool used_integer_program = false;
+  bool integer_program_available = internal::verification_ip_available;
+  /// Where a failed verification conflicts (ids): the smallest set of loop and vertex equations
+  /// found that cannot hold together (integer program + deletion filter), or the pigeonhole
+  /// failure when GLPK is not available.
+  std::vector<int> conflict_surfaces, conflict_vertices, conflict_curves;
+  /// The forged classification (every surface of the B-rep; sources and targets PAVE) and the
+  /// forged curve types of the volume, as the Table I check saw them.
+  std::vector<Surface_classification> surface_classes;
+  std::vector<Curve_classification> curve_classes;
+
+  /// Adjustment measure used to rank candidates (seed 001 §6, first paragraph).
+  double adjustment() const { return fuzziness_change; }
+  const Verified_vertex_type* vertex_type(int surface, int vertex) const
+  {
+    for(const auto& v : vertex_types)
+      if(v.surface == surface && v.vertex == vertex) return &v;
+    return nullptr;
+  }
+  const Verified_curve_type* curve_type(int curve) const
+  {
+    for(const auto& c : curve_types)
+      if(c.curve == curve) return &c;
+    return nullptr;
+  }
+};
+
+namespace internal {
+
+inline double ideal_angle(Angle_type t) { return 180.0 - 90.0 * type_value(t); }
+
+inline std::string join_ids(const std::vector<int>& v)
+{
+  std::string r;
+  for(std::size_t i = 0; i < v.size(); ++i) r += (i ? "," : "") + std::to_string(v[i]);
+  return r;
+}
+
+// The verification of one volume with a precomputed surface classification (angle-based types).
+template <class NamedParameters>
+Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const std::vector<int>& source_ids,
+                                      const std::vector<int>& target_ids, const Verification_settings& settings,
+                                      const std::vector<Surface_classification>& angle_sc,
+                                      const std::vector<Curve_classification>& angle_cc, const NamedParameters& np)
+{
+  const double tol = get_angle_tolerance(np);
+  const Faceted_brep::Volume& V = brep.volumes[v];
+  const std::vector<char> in_volume = brep.volume_mask(v);
+  Verification_result R;
+  R.sweep.volume = V.id;
+  R.sweep.scheme = Volume_scheme::NOT_SWEEPABLE;
+  auto vid = [&](Index x) { return brep.vertices[x].id; };
+  auto sid = [&](Index s) { return brep.surfaces[s].id; };
+  auto cid = [&](Index c) { return brep.curves[c].id; };
+  const std::string vol_name = "volume " + std::to_string(V.id);
+
+  // ---- step 1: sources and targets (seed 001 §2.2.1 step 1) ----
+  if(source_ids.empty()) throw Input_error("sweep verification of " + vol_name + ": no source surface given");
+  if(target_ids.empty()) throw Input_error("sweep verification of " + vol_name + ": no target surface given");
+  std::vector<int> role(brep.surfaces.size(), -1);  // Role of internal (detect_sweep.h)
+  for(int pass = 0; pass < 2; ++pass)
+    for(int id : pass == 0 ? source_ids : target_ids) {
+      Index s = brep.surface_index(id);
+      const char* what = pass == 0 ? "source" : "target";
+      if(s == invalid_index || !in_volume[s])
+        throw Input_error("sweep verification of " + vol_name + ": surface " + std::to_string(id) + " named as a " +
+                          what + " is not a surface of " + vol_name);
+      int want = pass == 0 ? SOURCE : TARGET;
+      if(role[s] != -1 && role[s] != want)
+        throw Input_error("sweep verification of " + vol_name + ": surface " + std::to_string(id) +
+                          " is named both source and target");
+      role[s] = want;
+    }
+  for(const auto& vs : V.surfaces)
+    if(role[vs.surface] == -1) role[vs.surface] = LINKING;
+  auto role_name = [&](Index s) { return to_string(role[s] == SOURCE ? Sweep_role::SOURCE : role[s] == TARGET ? Sweep_role::TARGET : Sweep_role::LINKING); };
+  auto is_link = [&](Index s) { return role[s] == LINKING; };
+
+  // settings refer to entities of this volume
+  for(const auto& e : settings.vertex_types) {
+    Index s = brep.surface_index(e.first.first), x = brep.vertex_index(e.first.second);
+    if(s == invalid_index || !in_volume[s])
+      throw Input_error("sweep verification of " + vol_name + ": vertex type set on surface " +
+                        std::to_string(e.first.first) + ", which is not a surface of " + vol_name);
+    bool found = false;
+    for(const auto& loop : brep.surfaces[s].loops)
+      for(const auto& u : loop.uses) found = found || u.start_vertex == x;
+    if(x == invalid_index || !found)
+      throw Input_error("sweep verification of " + vol_name + ": vertex type set for vertex " +
+                        std::to_string(e.first.second) + " on surface " + std::to_string(e.first.first) +
+                        ", but the vertex is not on that surface's loops");
+  }
+  for(const auto& e : settings.surface_schemes) {
+    Index s = brep.surface_index(e.first);
+    if(s == invalid_index || !in_volume[s])
+      throw Input_error("sweep verification of " + vol_name + ": scheme set on surface " + std::to_string(e.first) +
+                        ", which is not a surface of " + vol_name);
+    if(is_link(s) && e.second == Surface_scheme::PAVE)
+      throw Input_error("sweep verification of " + vol_name + ": surface " + std::to_string(e.first) +
+                        " is a linking surface and cannot be paved (hard scheme pave)");
+    if(is_link(s) && e.second == Surface_scheme::PERIODIC && brep.surfaces[s].loops.size() != 2)
+      throw Input_error("sweep verification of " + vol_name + ": surface " + std::to_string(e.first) +
+                        " is set periodic but has " + std::to_string(brep.surfaces[s].loops.size()) +
+                        " loops (periodic needs 2)");
+  }
+
+  // ---- step 2: curve types from dihedral angles and the surface roles ----
+  std::map<int, Angle_type> hard_curves = settings.curve_types;
+  for(const auto& e : hard_curves) {
+    Index c = brep.curve_index(e.first);
+    if(c == invalid_index || !find_curve(angle_cc, c))
+      throw Input_error("sweep verification of " + vol_name + ": curve type set on curve " + std::to_string(e.first) +
+                        ", which is not a curve between two surfaces of " + vol_name);
+  }
+  std::vector<Curve_classification> forged_cc = angle_cc;
+  for(Curve_classification& cc : forged_cc) {
+    const Index a = cc.surfaces[0], b = cc.surfaces[1];
+    Verified_curve_type vc;
+    vc.curve = cid(cc.curve);
+    vc.surfaces[0] = sid(a);
+    vc.surfaces[1] = sid(b);
+    vc.angle = cc.angle;
+    vc.angle_type = cc.type;
+    Angle_type t;
+    bool ll = false;
+    std::string need;  // what a hard type must be
+    if(!is_link(a) && !is_link(b)) {
+      t = role[a] == role[b] ? Angle_type::SIDE : Angle_type::REVERSAL;
+      need = role[a] == role[b] ? "side (two " + std::string(role_name(a)) + "s)" : "reversal (a source and a target)";
+    } else if(is_link(a) != is_link(b)) {
+      const bool tangent = std::abs(cc.angle - 180.0) <= settings.tangent_tolerance;
+      t = (cc.angle < 180.0 || tangent) ? Angle_type::END : Angle_type::CORNER;
+      need = "end or corner (a " + std::string(role_name(is_link(a) ? b : a)) + " against a linking surface)";
+    } else {
+      ll = true;
+      t = cc.angle > 315.0 ? Angle_type::REVERSAL : Angle_type::SIDE;
+      vc.relevant = t == Angle_type::REVERSAL;
+    }
+    auto h = hard_curves.find(vc.curve);
+    if(h != hard_curves.end()) {
+      bool allowed = ll || (!is_link(a) && !is_link(b) ? h->second == t
+                                                        : (h->second == Angle_type::END || h->second == Angle_type::CORNER));
+      if(!allowed)
+        throw Input_error("sweep verification of " + vol_name + ": curve " + std::to_string(vc.curve) +
+                          " between surfaces " + std::to_string(vc.surfaces[0]) + " and " + std::to_string(vc.surfaces[1]) +
+                          " is set hard to " + to_string(h->second) + ", but with these sources and targets it must be " + need);
+      t = h->second;
+      vc.firmness = Firmness::HARD;
+      vc.relevant = !ll || t == Angle_type::REVERSAL;
+    }
+    vc.type = t;
+    // the Table I traversal sees a linking/linking curve only as Side (passes the sweep on) or
+    // Reversal (folds it back)
+    cc.type = (ll && t != Angle_type::REVERSAL) ? Angle_type::SIDE : t;
+    cc.within_tolerance = true;
+    cc.fuzziness = 0;
+    cc.min_angle = cc.max_angle = ideal_angle(cc.type);  // forged: Theorem 2 sees the ideal angle
+    if(vc.adjusted()) {
+      ++R.adjusted_curve_types;
+      double f = std::abs(ideal_angle(t) - vc.angle) / tol - std::abs(ideal_angle(vc.angle_type) - vc.angle) / tol;
+      R.fuzziness_change += (std::max)(0.0, f);
+    }
+    R.curve_types.push_back(vc);
+  }
+  std::sort(R.curve_types.begin(), R.curve_types.end(),
+            [](const Verified_curve_type& x, const Verified_curve_type& y) { return x.curve < y.curve; });
+  auto forged_type = [&](Index c) { return find_curve(forged_cc, c)->type; };
+
+  // ---- step 3: the problem of vertex types on linking surfaces ----
+  Verification_problem P;
+  P.tolerance = tol;
+  std::map<Index, std::size_t> vertex_slot;  // brep vertex -> P.vertices index
+  std::vector<Index> slot_vertex;
+  struct Occ { Index surface, loop, use; };
+  std::vector<Occ> occ;
+  std::vector<std::pair<Index, Index>> loop_of;  // P.loops index -> (surface, loop)
+  std::vector<Index> order;
+  for(const auto& vs : V.surfaces) order.push_back(vs.surface);
+  std::sort(order.begin(), order.end(), [&](Index x, Index y) { return sid(x) < sid(y); });
+  for(Index s : order) {
+    Verified_surface vsurf;
+    vsurf.surface = sid(s);
+    vsurf.role = role[s] == SOURCE ? Sweep_role::SOURCE : role[s] == TARGET ? Sweep_role::TARGET : Sweep_role::LINKING;
+    vsurf.firmness = is_link(s) ? Firmness::SOFT : settings.source_target_firmness;
+    auto hs = settings.surface_schemes.find(sid(s));
+    if(hs != settings.surface_schemes.end()) vsurf.firmness = Firmness::HARD;
+    if(!is_link(s)) {
+      vsurf.scheme = Surface_scheme::PAVE;  // sources and targets: unstructured
+      R.surfaces.push_back(vsurf);
+      continue;
+    }
+    const auto& loops = brep.surfaces[s].loops;
+    // loop goals (in type values, the negative of the paper's turning types): the outer loop 4,
+    // holes -4, the two flat loops of a periodic surface 0. Which loop is which comes from the
+    // real-valued turning sum sum (180 - angle) / 90 (about 4, -4 and 0 on flat and developable
+    // surfaces).
+    std::vector<double> turn(loops.size(), 0);
+    for(Index l = 0; l < loops.size(); ++l)
+      for(const auto& u : loops[l].uses) turn[l] += (180.0 - u.start_angle) / 90.0;
+    bool periodic = loops.size() == 2 && std::abs(turn[0]) < 2 && std::abs(turn[1]) < 2;
+    if(hs != settings.surface_schemes.end()) periodic = hs->second == Surface_scheme::PERIODIC;
+    Index outer = 0;
+    for(Index l = 1; l < loops.size(); ++l)
+      if(turn[l] > turn[outer]) outer = l;
+    const bool map_only = hs != settings.surface_schemes.end() && hs->second == Surface_scheme::MAP;
+    if(map_only && loops.size() != 1)
+      throw Input_error("sweep verification of " + vol_name + ": surface " + std::to_string(sid(s)) +
+                        " is set to map but has " + std::to_string(loops.size()) + " loops (map needs 1)");
+    for(Index l = 0; l < loops.size(); ++l) {
+      Vp_constraint c;
+      c.goal = periodic ? 0 : (l == outer ? 4 : -4);
+      vsurf.loop_goals.push_back(c.goal);
+      for(std::size_t k = 0; k < loops[l].uses.size(); ++k) {
+        const auto& vc = angle_sc[s].vertex_types.loops[l][k];
+        Vp_variable var;
+        var.angle = vc.angle;
+        var.initial = var.value = type_value(vc.type);
+        if(map_only) { var.lo = 0; var.hi = 1; }
+        auto hv = settings.vertex_types.find(std::make_pair(sid(s), vid(vc.vertex)));
+        if(hv != settings.vertex_types.end()) {
+          var.hard = true;
+          var.value = type_value(hv->second);
+          if(var.value < var.lo || var.value > var.hi)
+            throw Input_error("sweep verification of " + vol_name + ": vertex " + std::to_string(vid(vc.vertex)) +
+                              " on surface " + std::to_string(sid(s)) + " is set hard to " + to_string(hv->second) +
+                              ", but the surface is set hard to map (only end and side)");
+        }
+        var.loop = P.loops.size();
+        auto it = vertex_slot.find(vc.vertex);
+        if(it == vertex_slot.end()) {
+          it = vertex_slot.emplace(vc.vertex, P.vertices.size()).first;
+          P.vertices.emplace_back();
+          slot_vertex.push_back(vc.vertex);
+        }
+        var.vertex = it->second;
+        P.vertices[var.vertex].vars.push_back(P.vars.size());
+        c.vars.push_back(P.vars.size());
+        P.vars.push_back(var);
+        occ.push_back(Occ{s, l, k});
+      }
+      P.loops.push_back(c);
+      loop_of.emplace_back(s, l);
+    }
+    R.surfaces.push_back(vsurf);
+  }
+
+  // ---- step 4: goal sum per vertex (seed 001 §2.2.1 step 4) ----
+  // adjoining curves and surfaces of each vertex in the volume
+  std::map<Index, std::vector<Index>> vertex_curves;
+  for(const Curve_classification& cc : forged_cc) {
+    const Faceted_brep::Curve& c = brep.curves[cc.curve];
+    vertex_curves[c.source_vertex].push_back(cc.curve);
+    if(c.target_vertex != c.source_vertex) vertex_curves[c.target_vertex].push_back(cc.curve);
+  }
+  auto curve_verified = [&](Index c) { return R.curve_type(cid(c))->type; };
+  for(std::size_t x = 0; x < P.vertices.size(); ++x) {
+    const Index vx = slot_vertex[x];
+    Vp_constraint& c = P.vertices[x];
+    const int n = int(c.vars.size());
+    Vertex_goal g;
+    g.vertex = vid(vx);
+    for(std::size_t i : c.vars) g.linking_surfaces.push_back(sid(occ[i].surface));
+    bool has_st = false;
+    int ends = 0, corners = 0, rev_ll = 0, rev_st = 0;
+    for(Index ci : vertex_curves[vx]) {
+      const Curve_classification* cc = find_curve(forged_cc, ci);
+      bool la = is_link(cc->surfaces[0]), lb = is_link(cc->surfaces[1]);
+      if(!la || !lb) has_st = true;
+      Angle_type t = curve_verified(ci);
+      if(la != lb) {
+        if(t == Angle_type::END) ++ends;
+        if(t == Angle_type::CORNER) ++corners;
+      }
+      if(t == Angle_type::REVERSAL) (la && lb ? rev_ll : rev_st)++;
+    }
+    int goal;
+    if(rev_ll + rev_st == 0 || (rev_st == 0 && has_st)) {
+      if(!has_st) { goal = 4; g.rule = "all adjoining surfaces linking: 4"; }
+      else if(n == 1) { goal = 2; g.rule = "one linking surface: 2"; }
+      else if(ends > 0 && corners > 0) { goal = 4; g.rule = "end and corner curves to sources/targets: 4"; }
+      else { goal = 2; g.rule = corners ? "only corner curves to sources/targets: 2" : "only end curves to sources/targets: 2"; }
+      if(rev_ll) g.rule += " (reversal along the sweep)";
+    } else if(rev_ll == 1 && rev_st == 0 && !has_st) {
+      goal = 6;
+      g.rule = "a single reversal between linking surfaces, a degenerate source: 6";
+    } else {
+      // the cases the paper does not enumerate: keep the angle sum, made even
+      double a = 0;
+      for(std::size_t i : c.vars) a += P.vars[i].angle;
+      goal = 2 * int(std::lround(a / 180.0));
+      goal = (std::max)(goal, 2 * ((n + 1) / 2));
+      goal = (std::min)(goal, 4 * n - (4 * n) % 2);
+      g.rule = "other reversal case: the angle sum made even";
+    }
+    g.goal = goal;
+    c.goal = 2 * n - goal;  // sum of (2 - t) = goal
+    g.initial_sum = 0;
+    for(std::size_t i : c.vars) g.initial_sum += 2 - P.vars[i].initial;
+    R.vertex_goals.push_back(g);
+  }
+
+  // contradictory hard types: an equation that the hard values alone make impossible
+  {
+    std::vector<char> none(P.vars.size(), 0);
+    std::vector<std::pair<std::size_t, int>> tmp;
+    auto check = [&](const Vp_constraint& c, const std::string& where) {
+      bool any_hard = false;
+      for(std::size_t i : c.vars) any_hard = any_hard || P.vars[i].hard;
+      if(!any_hard || forced_values(P, c, none, tmp) >= 0) return;
+      std::string hv;
+      for(std::size_t i : c.vars)
+        if(P.vars[i].hard)
+          hv += std::string(hv.empty() ? "" : ", ") + "vertex " + std::to_string(vid(slot_vertex[P.vars[i].vertex])) +
+                " on surface " + std::to_string(sid(occ[i].surface)) + " = " +
+                to_string(static_cast<Angle_type>(P.vars[i].value));
+      throw Input_error("sweep verification of " + vol_name + ": contradictory hard vertex types: " + hv +
+                        " make " + where + " impossible");
+    };
+    for(std::size_t l = 0; l < P.loops.size(); ++l)
+      check(P.loops[l], "the type sum " + std::to_string(P.loops[l].goal) + " of loop " +
+                            std::to_string(loop_of[l].second) + " of surface " + std::to_string(sid(loop_of[l].first)));
+    for(std::size_t x = 0; x < P.vertices.size(); ++x)
+      check(P.vertices[x], "the goal sum " + std::to_string(R.vertex_goals[x].goal) + " at vertex " +
+                               std::to_string(vid(slot_vertex[x])) + " (" + R.vertex_goals[x].rule + ")");
+  }
+
+  // ---- step 5: pigeonhole loop, then the integer program ----
+  Verification_problem initial = P;
+  Vp_failure fail;
+  bool solved = false;
+  if(settings.use_pigeonhole) {
+    fail = solve_pigeonhole(P);
+    solved = !fail.failed();
+  } else
+    fail.what = "pigeonhole not run";
+  std::string ip_error;
+  if(!solved && settings.use_integer_program && verification_ip_available) {
+    Verification_problem Q = initial;
+    if(solve_verification_ip(Q, std::vector<char>(), std::vector<char>(), &ip_error)) {
+      P = Q;
+      solved = true;
+      R.used_integer_program = true;
+    }
+  }
+  auto describe = [&](const Vp_failure& f) {
+    std::string s;
+    std::set<int> surfs, verts;
+    for(std::size_t l : f.loops) {
+      surfs.insert(sid(loop_of[l].first));
+      s += std::string(s.empty() ? "" : "; ") + "surface " + std::to_string(sid(loop_of[l].first)) + " loop " +
+           std::to_string(loop_of[l].second) + " must sum to " + std::to_string(initial.loops[l].goal);
+    }
+    for(std::size_t x : f.vertices) {
+      verts.insert(vid(slot_vertex[x]));
+      for(std::size_t i : initial.vertices[x].vars) surfs.insert(sid(occ[i].surface));
+      s += std::string(s.empty() ? "" : "; ") + "vertex " + std::to_string(vid(slot_vertex[x])) + " needs " +
+           std::to_string(R.vertex_goals[x].goal) + " quadrilaterals over linking surfaces " +
+           join_ids(R.vertex_goals[x].linking_surfaces) + " (" + R.vertex_goals[x].rule + ")";
+    }
+    R.conflict_surfaces.assign(surfs.begin(), surfs.end());
+    R.conflict_vertices.assign(verts.begin(), verts.end());
+    std::set<int> curves;
+    for(Index ci = 0; ci < brep.curves.size(); ++ci) {
+      const auto& c = brep.curves[ci];
+      if(!find_curve(forged_cc, ci)) continue;
+      if(verts.count(vid(c.source_vertex)) || verts.count(vid(c.target_vertex))) curves.insert(cid(ci));
+    }
+    R.conflict_curves.assign(curves.begin(), curves.end());
+    return s;
+  };
+  if(!solved) {
+    std::string why;
+    if(settings.use_integer_program && verification_ip_available) {
+      Vp_failure conflict = find_verification_conflict(initial, fail);
+      why = "Sweep verification (seed 001 §2.2.1 step 5 and the §6 integer program): no vertex types meet every "
+            "loop and vertex sum; " + std::string(conflict.what == "irreducible" ? "these conflict" : "conflict includes") +
+            ": " + describe(conflict.failed() ? conflict : fail);
+    } else {
+      why = "Sweep verification (seed 001 §2.2.1 step 5): the pigeonhole loop failed at " + describe(fail);
+      if(!verification_ip_available) why += "; the integer program is not available (built without GLPK)";
+    }
+    R.sweep.reason = why + ". Set a vertex or curve type there by hand, or name other sources and targets";
+    return R;
+  }
+
+  // ---- the forged classification, checked by the Table I traversal ----
+  std::vector<Surface_vertex_types> vts(brep.surfaces.size());
+  for(Index s = 0; s < brep.surfaces.size(); ++s) vts[s] = angle_sc[s].vertex_types;
+  for(std::size_t i = 0; i < P.vars.size(); ++i) {
+    Vertex_classification& vc = vts[occ[i].surface].loops[occ[i].loop][occ[i].use];
+    Verified_vertex_type out;
+    out.surface = sid(occ[i].surface);
+    out.vertex = vid(vc.vertex);
+    out.loop = occ[i].loop;
+    out.use = occ[i].use;
+    out.angle = vc.angle;
+    out.angle_type = vc.type;
+    out.type = static_cast<Angle_type>(P.vars[i].value);
+    out.firmness = P.vars[i].hard ? Firmness::HARD : Firmness::SOFT;
+    out.fuzziness_change = (std::max)(0.0, P.cost(i, P.vars[i].value));
+    if(out.adjusted()) ++R.adjusted_vertex_types;
+    R.fuzziness_change += out.fuzziness_change;
+    R.vertex_types.push_back(out);
+    vc.type = out.type;
+    vc.within_tolerance = true;
+    vc.fuzziness = 0;
+  }
+  for(Index s = 0; s < brep.surfaces.size(); ++s) {
+    vts[s].loop_sums.clear();
+    for(const auto& l : vts[s].loops) {
+      int sum = 0;
+      for(const auto& vc : l) sum += type_value(vc.type);
+      vts[s].loop_sums.push_back(sum);
+    }
+  }
+  for(std::size_t x = 0; x < P.vertices.size(); ++x) R.vertex_goals[x].sum = 2 * int(P.vertices[x].vars.size()) - P.sum(P.vertices[x]);
+  std::vector<Surface_classification> sc = assign_surface_schemes(brep, vts);
+  for(Index s : order)
+    if(!is_link(s)) {
+      sc[s].scheme = Surface_scheme::PAVE;
+      for(auto& d : sc[s].directions) d.assign(d.size(), -1);
+    }
+  for(Verified_surface& vs : R.surfaces) {
+    Index s = brep.surface_index(vs.surface);
+    if(vs.role == Sweep_role::LINKING) vs.scheme = sc[s].scheme;
+  }
+  std::sort(R.vertex_goals.begin(), R.vertex_goals.end(),
+            [](const Vertex_goal& a, const Vertex_goal& b) { return a.vertex < b.vertex; });
+  R.surface_classes = sc;
+  R.curve_classes = forged_cc;
+  for(Index s : order)
+    if(is_link(s) && !sc[s].mappable()) {
+      R.conflict_surfaces.push_back(sid(s));
+      R.sweep.reason = "Sweep verification: linking surface " + std::to_string(sid(s)) + " has " +
+                       std::to_string(brep.surfaces[s].loops.size()) +
+                       " loops that no structured scheme covers (one outer loop and holes, or two flat loops)";
+      return R;
+    }
+  Chain_set chains = find_chains(brep, v, sc);
+  Index start = brep.surface_index(*std::min_element(source_ids.begin(), source_ids.end()));
+  Sweep_traversal tr(brep, v, sc, forged_cc, chains, tol);
+  bool ok = tr.run(start);
+  if(!ok) {
+    R.sweep.reason = "Table I traversal with the verified types (White & Tautges, Theorem 1 / Lemma 3): " + tr.reason;
+    return R;
+  }
+  for(Index s : order)
+    if(tr.role[s] != role[s]) {
+      R.conflict_surfaces.push_back(sid(s));
+      const char* got = tr.role[s] == SOURCE ? "source" : tr.role[s] == TARGET ? "target" : tr.role[s] == LINKING ? "linking" : "unreached";
+      R.sweep.reason = "Table I traversal with the verified types: surface " + std::to_string(sid(s)) + " is reached as a " +
+                       got + " surface from source " + std::to_string(sid(start)) + ", but it was named " + role_name(s);
+      return R;
+    }
+  R.ok = true;
+  R.sweep.scheme = Volume_scheme::SWEEP;
+  R.sweep.variety = tr.variety;
+  for(Index s : order)
+    (role[s] == SOURCE ? R.sweep.sources : role[s] == TARGET ? R.sweep.targets : R.sweep.linking).push_back(sid(s));
+  return R;
+}
+
+} // namespace internal
+
+/// Sweep Verification of volume `v` (index into `brep.volumes`) from the surface ids the user names
+/// as `sources` and `targets` (Shepherd et al., seed 001 §2.2.1 steps 1-5, with the §6 integer
+/// program as the backup of step 5):
+/// 1. the named surfaces become sources and targets, every other surface of the volume linking;
+/// 2. curve types: Side between two sources or two targets, Reversal between a source and a target,
+///    End (below 180 degrees, or tangent) or Corner (above) between a non-linking and a linking
+///    surface, Reversal (a degenerate source) between linking surfaces above 315 degrees;
+/// 3. vertex types of every linking surface from its angles, each loop brought to its turning sum
+///    (4 outer, -4 hole, 0 flat in type values) by the fuzzy_up rule;
+/// 4. a goal sum per vertex over its linking surfaces (2, 4 or 6 quadrilaterals);
+/// 5. the pigeonhole loop, then the integer program when it fails.
+/// The forged types are finally checked by the Table I traversal (White & Tautges).
+/// Throws Input_error for bad requests (a source that is not a surface of the volume, a surface
+/// named both source and target, contradictory hard types), naming the ids; nothing is modified.
+/// Named parameters: `angle_tolerance` (degrees, default 45).
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+Verification_result verify_sweep(const Faceted_brep& brep, Index v, const std::vector<int>& sources,
+                                 const std::vector<int>& targets,
+                                 const Verification_settings& settings = Verification_settings(),
+                                 const NamedParameters& np = CGAL::parameters::default_values())
+{
+  if(v >= brep.volumes.size())
+    throw Input_error("sweep verification: volume index " + std::to_string(v) + " out of range (" +
+                      std::to_string(brep.volumes.size()) + " volumes)");
+  std::vector<Surface_classification> sc = classify_surfaces(brep, np);
+  std::vector<Curve_classification> cc = classify_curve_types(brep, v, np);
+  return internal::verify_sweep_impl(brep, v, sources, targets, settings, sc, cc, np);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Command-line specs (for sweep_detect --source/--target/--vertex-type/--curve-type)
+
+/// Parses a type name: end, side, corner, reversal (case-insensitive).
+inline Angle_type parse_angle_type(const std::string& name)
+{
+  std::string s;
+  for(char ch : name) s += char(std::tolower(static_cast<unsigned char>(ch)));
+  if(s == "end") return Angle_type::END;
+  if(s == "side") return Angle_type::SIDE;
+  if(s == "corner") return Angle_type::CORNER;
+  if(s == "reversal") return Angle_type::REVERSAL;
+  throw Input_error("unknown type '" + name + "' (expected end, side, corner or reversal)");
+}
+
+namespace internal {
+inline int parse_id(const std::string& s, const std::string& spec, const char* what)
+{
+  std::size_t pos = 0;
+  long x = 0;
+  bool ok = !s.empty();
+  try {
+    x = std::stol(s, &pos);
+  } catch(...) {
+    ok = false;
+  }
+  if(!ok || pos != s.size() || x <= 0 || x > 2147483647L)
+    throw Input_error("'" + spec + "': " + what + " '" + s + "' is not a positive integer id");
+  return int(x);
+}
+} // namespace internal
+
+/// Parses a list of ids "1,2,5" (the --source / --target argument).
+inline std::vector<int> parse_id_list(const std::string& spec)
+{
+  std::vector<int> r;
+  std::size_t b = 0;
+  for(;;) {
+    std::size_t e = spec.find(',', b);
+    r.push_back(internal::parse_id(spec.substr(b, e == std::string::npos ? std::string::npos : e - b), spec, "id"));
+    if(e == std::string::npos) break;
+    b = e + 1;
+  }
+  return r;
+}
+
+/// Parses "SURF:VERT=type" (the --vertex-type argument) into a HARD vertex type of `settings`.
+/// Setting the same vertex twice to different types is an error; `settings` is unchanged on error.
+inline void parse_vertex_type_spec(const std::string& spec, Verification_settings& settings)
+{
+  std::size_t colon = spec.find(':'), eq = spec.find('=');
+  if(colon == std::string::npos || eq == std::string::npos || eq < colon)
+    throw Input_error("'" + spec + "': a vertex type is SURFACE:VERTEX=TYPE, e.g. 3:7=end");
+  int s = internal::parse_id(spec.substr(0, colon), spec, "surface");
+  int v = internal::parse_id(spec.substr(colon + 1, eq - colon - 1), spec, "vertex");
+  Angle_type t = parse_angle_type(spec.substr(eq + 1));
+  auto it = settings.vertex_types.find(std::make_pair(s, v));
+  if(it != settings.vertex_types.end() && it->second != t)
+    throw Input_error("contradictory hard vertex types: vertex " + std::to_string(v) + " on surface " + std::to_string(s) +
+                      " is set to both " + to_string(it->second) + " and " + to_string(t));
+  settings.vertex_types[std::make_pair(s, v)] = t;
+}
+
+/// Parses "CURVE=type" (the --curve-type argument) into a HARD curve type of `settings`.
+inline void parse_curve_type_spec(const std::string& spec, Verification_settings& settings)
+{
+  std::size_t eq = spec.find('=');
+  if(eq == std::string::npos) throw Input_error("'" + spec + "': a curve type is CURVE=TYPE, e.g. 12=corner");
+  int c = internal::parse_id(spec.substr(0, eq), spec, "curve");
+  Angle_type t = parse_angle_type(spec.substr(eq + 1));
+  auto it = settings.curve_types.find(c);
+  if(it != settings.curve_types.end() && it->second != t)
+    throw Input_error("contradictory hard curve types: curve " + std::to_string(c) + " is set to both " +
+                      to_string(it->second) + " and " + to_string(t));
+  settings.curve_types[c] = t;
+}
+
+/// The JSON volume entry of a verification: the fields of to_json(const Sweep_scheme&) (id,
+/// scheme, variety, sources, targets, linking, reason), then "verified", "used_integer_program",
+/// "adjusted_vertex_types", "adjusted_curve_types", "fuzziness_change", "vertex_types"
+/// ([surface, vertex, type, firmness, angle] per linking-surface occurrence), "curve_types"
+/// ([curve, type, firmness, angle]), "surfaces" ([surface, role, scheme, firmness]) and, on
+/// failure, "conflict" ({"surfaces":[..],"vertices":[..],"curves":[..]}).
+inline std::string to_json(const Verification_result& r, const Faceted_brep& brep)
+{
+  (void)brep;
+  using namespace internal;
+  std::string s = to_json(r.sweep);
+  s.pop_back();  // '}'
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", r.fuzziness_change);
+  s += ",\"verified\":" + std::string(r.ok ? "true" : "false") +
+       ",\"used_integer_program\":" + (r.used_integer_program ? "true" : "false") +
+       ",\"adjusted_vertex_types\":" + std::to_string(r.adjusted_vertex_types) +
+       ",\"adjusted_curve_types\":" + std::to_string(r.adjusted_curve_types) + ",\"fuzziness_change\":" + buf;
+  s += ",\"vertex_types\":[";
+  for(std::size_t i = 0; i < r.vertex_types.size(); ++i) {
+    const auto& v = r.vertex_types[i];
+    s += std::string(i ? "," : "") + "[" + std::to_string(v.surface) + "," + std::to_string(v.vertex) + ",\"" +
+         to_string(v.type) + "\",\"" + to_string(v.firmness) + "\"," + json_angle(v.angle) + "]";
+  }
+  s += "],\"curve_types\":[";
+  for(std::size_t i = 0; i < r.curve_types.size(); ++i) {
+    const auto& c = r.curve_types[i];
+    s += std::string(i ? "," : "") + "[" + std::to_string(c.curve) + ",\"" + to_string(c.type) + "\",\"" +
+         to_string(c.firmness) + "\"," + json_angle(c.angle) + "]";
+  }
+  s += "],\"surfaces\":[";
+  for(std::size_t i = 0; i < r.surfaces.size(); ++i) {
+    const auto& x = r.surfaces[i];
+    s += std::string(i ? "," : "") + "[" + std::to_string(x.surface) + ",\"" + to_string(x.role) + "\",\"" +
+         to_string(x.scheme) + "\",\"" + to_string(x.firmness) + "\"]";
+  }
+  s += "]";
+  if(!r.ok)
+    s += ",\"conflict\":{\"surfaces\":" + json_ids(r.conflict_surfaces) + ",\"vertices\":" +
+         json_ids(r.conflict_vertices) + ",\"curves\":" + json_ids(r.conflict_curves) + "}";
+  return s + "}";
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
