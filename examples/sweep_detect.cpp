@@ -2,7 +2,7 @@
 // Detects which volumes of a CAD model can be swept, and from which surfaces to which.
 #include <CGAL_sweep/IO/read_model.h>
 #include <CGAL_sweep/IO/write_json.h>
-#include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/detect_assembly.h>
 
 #include <cstdlib>
 #include <iomanip>
@@ -47,9 +47,11 @@ int main(int argc, char** argv)
   }
   try {
     SW::Faceted_brep brep = SW::read_model(file);
-    SW::Detection_result r = SW::detect_sweeps(brep, SW::parameters::angle_tolerance(tolerance));
+    SW::Assembly_detection a = SW::detect_assembly(brep, SW::parameters::angle_tolerance(tolerance));
+    const SW::Detection_result& r = a.detection;
+    for(const std::string& w : a.warnings) std::cerr << "sweep_detect: warning: " << w << "\n";
     if(json) {
-      SW::write_json(std::cout, brep, r);
+      SW::write_json(std::cout, brep, a);
       return 0;
     }
     std::cout << file << ": " << brep.volumes.size() << " volume(s), " << brep.surfaces.size() << " surfaces, "
@@ -63,6 +65,14 @@ int main(int argc, char** argv)
                 << SW::to_string(s.variety) << std::setw(16) << ids(s.sources) << std::setw(16) << ids(s.targets)
                 << ids(s.linking) << "\n";
       if(!s.reason.empty()) std::cout << "       reason: " << s.reason << "\n";
+    }
+    if(brep.volumes.size() > 1) {
+      std::cout << "\nsweep groups (meshing order; independent groups can be meshed concurrently)\n";
+      for(std::size_t g = 0; g < a.grouping.groups.size(); ++g)
+        std::cout << "  group " << g + 1 << ": " << ids(a.grouping.groups[g].order) << "\n";
+      if(!a.grouping.not_sweepable.empty())
+        std::cout << "  not sweepable: " << ids(a.grouping.not_sweepable) << "\n";
+      if(!a.grouping.flipped.empty()) std::cout << "  flipped to align: " << ids(a.grouping.flipped) << "\n";
     }
     if(details) {
       std::cout << "\nsurfaces (loop: curve/direction, then the vertex at its start: id type angle)\n";

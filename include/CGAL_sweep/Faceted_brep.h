@@ -15,6 +15,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -148,6 +149,37 @@ public:
     double l = std::sqrt(n.squared_length());
     return l > 0 ? n / l : n;
   }
+
+  /// The surfaces of one volume as a sorted list, for membership tests and compact per-volume
+  /// arrays (`local()`), without allocating an array over all surfaces of the model.
+  class Volume_view
+  {
+  public:
+    Volume_view(const Faceted_brep& b, Index v) : brep_(&b)
+    {
+      for(const Volume_surface& vs : b.volumes[v].surfaces) surfaces_.push_back(vs.surface);
+      std::sort(surfaces_.begin(), surfaces_.end());
+    }
+    std::size_t size() const { return surfaces_.size(); }
+    /// position of surface `s` in the sorted list, or invalid_index when `s` is not in the volume
+    Index local(Index s) const
+    {
+      auto it = std::lower_bound(surfaces_.begin(), surfaces_.end(), s);
+      return (it != surfaces_.end() && *it == s) ? Index(it - surfaces_.begin()) : invalid_index;
+    }
+    bool contains(Index s) const { return local(s) != invalid_index; }
+    /// the other surface of the volume along curve `c`, seen from `s` (invalid_index if none)
+    Index other_surface(Index c, Index s) const
+    {
+      for(Index t : brep_->curves[c].surfaces)
+        if(t != s && contains(t)) return t;
+      return invalid_index;
+    }
+
+  private:
+    const Faceted_brep* brep_;
+    std::vector<Index> surfaces_;
+  };
 
 private:
   template <class Range>

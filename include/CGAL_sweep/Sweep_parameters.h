@@ -8,10 +8,13 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <thread>
+
 namespace CGAL {
 namespace Sweep {
 namespace internal_np {
 enum angle_tolerance_t { angle_tolerance };
+enum number_of_threads_t { number_of_threads };
 } // namespace internal_np
 
 namespace parameters {
@@ -24,6 +27,32 @@ inline CGAL::Named_function_parameters<double, internal_np::angle_tolerance_t>
 angle_tolerance(double degrees)
 {
   return CGAL::Named_function_parameters<double, internal_np::angle_tolerance_t>(degrees);
+}
+
+/// Same, appended to other named parameters: `angle_tolerance(30, number_of_threads(1))`.
+template <class T, class Tag, class Base>
+CGAL::Named_function_parameters<double, internal_np::angle_tolerance_t, CGAL::Named_function_parameters<T, Tag, Base>>
+angle_tolerance(double degrees, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return CGAL::Named_function_parameters<double, internal_np::angle_tolerance_t,
+                                         CGAL::Named_function_parameters<T, Tag, Base>>(degrees, np);
+}
+
+/// Number of threads for the per-volume stages of assemblies (default: the number of hardware
+/// threads; 1 runs serially). Results do not depend on it.
+inline CGAL::Named_function_parameters<unsigned, internal_np::number_of_threads_t>
+number_of_threads(unsigned n)
+{
+  return CGAL::Named_function_parameters<unsigned, internal_np::number_of_threads_t>(n);
+}
+
+/// Same, appended to other named parameters: `number_of_threads(2, angle_tolerance(30))`.
+template <class T, class Tag, class Base>
+CGAL::Named_function_parameters<unsigned, internal_np::number_of_threads_t, CGAL::Named_function_parameters<T, Tag, Base>>
+number_of_threads(unsigned n, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return CGAL::Named_function_parameters<unsigned, internal_np::number_of_threads_t,
+                                         CGAL::Named_function_parameters<T, Tag, Base>>(n, np);
 }
 
 using CGAL::parameters::default_values;
@@ -39,6 +68,15 @@ double get_angle_tolerance(const NP& np)
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   return choose_parameter(get_parameter(np, internal_np::angle_tolerance), default_angle_tolerance);
+}
+
+template <class NP>
+unsigned get_number_of_threads(const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  unsigned hw = std::thread::hardware_concurrency();
+  return choose_parameter(get_parameter(np, internal_np::number_of_threads), hw == 0 ? 1u : hw);
 }
 
 } // namespace Sweep

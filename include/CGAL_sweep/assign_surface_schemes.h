@@ -109,7 +109,7 @@ inline void orient_hole_directions(const Faceted_brep& brep, Index s, Surface_cl
 
 } // namespace internal
 
-/// Assigns a scheme to every surface (White & Tautges 2000, §4 step 1):
+/// Assigns a scheme to surface `s` from its vertex types (White & Tautges 2000, §4 step 1):
 /// - **map**: one loop, four End vertices, all others Side;
 /// - **submap**: one loop whose type sum is 4, or one loop summing to 4 and every other loop
 ///   summing to -4 (holes turn the other way);
@@ -117,51 +117,55 @@ inline void orient_hole_directions(const Faceted_brep& brep, Index s, Surface_cl
 /// - **pave** otherwise, and whenever a vertex angle lies outside every fuzzy range.
 /// On map and submap surfaces each curve use gets a parameter direction by walking its loop and
 /// turning by the type value at each vertex (Figure 3).
+inline Surface_classification assign_surface_scheme(const Faceted_brep& brep, Index s, const Surface_vertex_types& vt)
+{
+  Surface_classification sc;
+  sc.vertex_types = vt;
+  const auto& loops = brep.surfaces[s].loops;
+  sc.directions.resize(loops.size());
+  for(Index l = 0; l < loops.size(); ++l) sc.directions[l].assign(loops[l].uses.size(), -1);
+  bool all_within = true;
+  for(const auto& l : vt.loops)
+    for(const auto& v : l) all_within = all_within && v.within_tolerance;
+  const auto& sums = vt.loop_sums;
+  sc.scheme = Surface_scheme::PAVE;
+  if(!all_within || loops.empty()) return sc;
+  if(loops.size() == 2 && sums[0] == 0 && sums[1] == 0) {
+    sc.scheme = Surface_scheme::PERIODIC;
+    sc.directions[0].assign(loops[0].uses.size(), 0);
+    sc.directions[1].assign(loops[1].uses.size(), 2);
+    return sc;
+  }
+  Index outer = invalid_index;
+  for(Index l = 0; l < loops.size(); ++l) {
+    if(sums[l] == 4 && outer == invalid_index) outer = l;
+    else if(sums[l] != -4) return sc;
+  }
+  if(outer == invalid_index) return sc;
+  sc.outer_loop = outer;
+  int ends = 0, others = 0;
+  for(const auto& v : vt.loops[outer]) {
+    if(v.type == Angle_type::END) ++ends;
+    else if(v.type != Angle_type::SIDE) ++others;
+  }
+  sc.scheme = (loops.size() == 1 && ends == 4 && others == 0) ? Surface_scheme::MAP : Surface_scheme::SUBMAP;
+  for(Index l = 0; l < loops.size(); ++l) {
+    int d = 0;
+    for(std::size_t k = 0; k < loops[l].uses.size(); ++k) {
+      if(k > 0) d = ((d + type_value(vt.loops[l][k].type)) % 4 + 4) % 4;
+      sc.directions[l][k] = d;
+    }
+  }
+  if(loops.size() > 1) internal::orient_hole_directions(brep, s, sc);
+  return sc;
+}
+
+/// assign_surface_scheme() for every surface.
 inline std::vector<Surface_classification>
 assign_surface_schemes(const Faceted_brep& brep, const std::vector<Surface_vertex_types>& vt)
 {
   std::vector<Surface_classification> result(brep.surfaces.size());
-  for(Index s = 0; s < brep.surfaces.size(); ++s) {
-    Surface_classification& sc = result[s];
-    sc.vertex_types = vt[s];
-    const auto& loops = brep.surfaces[s].loops;
-    sc.directions.resize(loops.size());
-    for(Index l = 0; l < loops.size(); ++l) sc.directions[l].assign(loops[l].uses.size(), -1);
-    bool all_within = true;
-    for(const auto& l : vt[s].loops)
-      for(const auto& v : l) all_within = all_within && v.within_tolerance;
-    const auto& sums = vt[s].loop_sums;
-    sc.scheme = Surface_scheme::PAVE;
-    if(!all_within || loops.empty()) continue;
-    if(loops.size() == 2 && sums[0] == 0 && sums[1] == 0) {
-      sc.scheme = Surface_scheme::PERIODIC;
-      sc.directions[0].assign(loops[0].uses.size(), 0);
-      sc.directions[1].assign(loops[1].uses.size(), 2);
-      continue;
-    }
-    Index outer = invalid_index;
-    bool ok = true;
-    for(Index l = 0; l < loops.size(); ++l) {
-      if(sums[l] == 4 && outer == invalid_index) outer = l;
-      else if(sums[l] != -4) ok = false;
-    }
-    if(!ok || outer == invalid_index) continue;
-    sc.outer_loop = outer;
-    int ends = 0, others = 0;
-    for(const auto& v : vt[s].loops[outer]) {
-      if(v.type == Angle_type::END) ++ends;
-      else if(v.type != Angle_type::SIDE) ++others;
-    }
-    sc.scheme = (loops.size() == 1 && ends == 4 && others == 0) ? Surface_scheme::MAP : Surface_scheme::SUBMAP;
-    for(Index l = 0; l < loops.size(); ++l) {
-      int d = 0;
-      for(std::size_t k = 0; k < loops[l].uses.size(); ++k) {
-        if(k > 0) d = ((d + type_value(vt[s].loops[l][k].type)) % 4 + 4) % 4;
-        sc.directions[l][k] = d;
-      }
-    }
-    if(loops.size() > 1) internal::orient_hole_directions(brep, s, sc);
-  }
+  for(Index s = 0; s < brep.surfaces.size(); ++s) result[s] = assign_surface_scheme(brep, s, vt[s]);
   return result;
 }
 

@@ -18,6 +18,10 @@
 
 #include <boost/concept_check.hpp>
 
+#include <array>
+#include <map>
+#include <vector>
+
 namespace CGAL {
 namespace Sweep {
 
@@ -79,6 +83,74 @@ Faceted_brep build_faceted_brep(const FaceListGraph& g, SurfaceIdMap surface_ids
       soup.triangle_surface_id.push_back(sid);
       soup.triangle_tag.push_back(tag);
     }
+  }
+  return build_faceted_brep(soup);
+}
+
+/// Builds the faceted B-rep of an assembly given as one closed face graph per volume: volume k
+/// (numbered from 1) is bounded by the faces of `meshes[k-1]`, with surface ids from
+/// `surface_ids[k-1]`. Equal surface ids in two meshes mean a surface shared by the two volumes:
+/// its triangles must be the same in both (the points are welded by exact coordinates).
+/// Named parameters as for the single-graph overload (applied to every mesh).
+/// \throws Input_error when a shared surface is not triangulated identically in both meshes, and
+///         for the errors of the single-graph overload.
+template <class FaceListGraph, class SurfaceIdMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Faceted_brep build_faceted_brep(const std::vector<FaceListGraph>& meshes, const std::vector<SurfaceIdMap>& surface_ids,
+                                const NamedParameters& np = CGAL::parameters::default_values())
+{
+  if(meshes.size() != surface_ids.size())
+    throw Input_error("build_faceted_brep: " + std::to_string(meshes.size()) + " meshes but " +
+                      std::to_string(surface_ids.size()) + " surface id maps");
+  Triangle_soup soup;
+  soup.source_name = "assembly of face graphs";
+  soup.element_word = "face";
+  std::map<std::array<double, 3>, Node_index> weld;
+  // surface id -> (mesh, sorted triangles) of its first mesh
+  std::map<int, std::pair<std::size_t, std::vector<std::array<Node_index, 3>>>> owner;
+  std::map<int, std::vector<std::array<Node_index, 3>>> second;
+  std::map<int, std::size_t> second_mesh;
+  long tag = 0;
+  for(std::size_t m = 0; m < meshes.size(); ++m) {
+    Faceted_brep part = build_faceted_brep(meshes[m], surface_ids[m], np);  // validates each volume
+    std::vector<Node_index> node(part.points.size());
+    for(std::size_t i = 0; i < part.points.size(); ++i) {
+      const auto& p = part.points[i];
+      auto it = weld.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, Node_index(soup.points.size()));
+      if(it.second) soup.points.push_back(p);
+      node[i] = it.first->second;
+    }
+    std::vector<int> ids;
+    for(const auto& sf : part.surfaces) ids.push_back(sf.id);
+    soup.volumes.emplace_back(int(m + 1), ids);
+    for(Index t = 0; t < part.triangles.size(); ++t) {
+      int sid = part.surfaces[part.triangle_surface[t]].id;
+      std::array<Node_index, 3> tr{node[part.triangles[t][0]], node[part.triangles[t][1]], node[part.triangles[t][2]]};
+      std::array<Node_index, 3> key = tr;
+      std::sort(key.begin(), key.end());
+      auto o = owner.find(sid);
+      if(o == owner.end() || o->second.first == m) {
+        owner[sid].first = m;
+        owner[sid].second.push_back(key);
+        soup.triangles.push_back(tr);
+        soup.triangle_surface_id.push_back(sid);
+        soup.triangle_tag.push_back(tag);
+      } else {
+        second[sid].push_back(key);
+        second_mesh[sid] = m;
+      }
+      ++tag;
+    }
+  }
+  for(auto& sc : second) {
+    auto& first = owner[sc.first].second;
+    std::sort(first.begin(), first.end());
+    std::sort(sc.second.begin(), sc.second.end());
+    if(first != sc.second)
+      throw Input_error("surface " + std::to_string(sc.first) + " is shared by meshes " +
+                        std::to_string(owner[sc.first].first) + " and " + std::to_string(second_mesh[sc.first]) +
+                        " but is not triangulated identically in both (the assembly is not conformal there)",
+                        soup.source_name);
   }
   return build_faceted_brep(soup);
 }

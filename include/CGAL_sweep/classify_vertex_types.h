@@ -83,9 +83,31 @@ struct Surface_vertex_types
   std::vector<int> loop_sums;
 };
 
+/// Classifies the vertices of surface `s` of `brep` (see classify_vertex_types()).
+inline Surface_vertex_types classify_surface_vertex_types(const Faceted_brep& brep, Index s,
+                                                          double tolerance = default_angle_tolerance)
+{
+  Surface_vertex_types r;
+  for(const Faceted_brep::Loop& loop : brep.surfaces[s].loops) {
+    std::vector<Vertex_classification> vl;
+    int sum = 0;
+    for(const Faceted_brep::Curve_use& u : loop.uses) {
+      Vertex_classification vc;
+      static_cast<Angle_classification&>(vc) = classify_angle(u.start_angle, tolerance);
+      vc.vertex = u.start_vertex;
+      sum += type_value(vc.type);
+      vl.push_back(vc);
+    }
+    r.loops.push_back(std::move(vl));
+    r.loop_sums.push_back(sum);
+  }
+  return r;
+}
+
 /// Classifies the vertices of every surface of `brep` from the interior angle of the surface at
-/// each vertex of its loops (the sum of the surface's triangle angles in the corner's fan, which
-/// is the angle in the tangent plane for flat surfaces and the geodesic angle on curved ones).
+/// each vertex of its loops (the sum of the surface's triangle angles in the corner's fan, with
+/// the chords of curved curves replaced by their tangents; the angle in the tangent plane for
+/// flat surfaces and the geodesic angle on curved ones).
 /// Named parameters: `angle_tolerance` (degrees, default 45).
 template <class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<Surface_vertex_types>
@@ -93,23 +115,7 @@ classify_vertex_types(const Faceted_brep& brep, const NamedParameters& np = CGAL
 {
   const double tol = get_angle_tolerance(np);
   std::vector<Surface_vertex_types> result(brep.surfaces.size());
-  for(Index s = 0; s < brep.surfaces.size(); ++s) {
-    const Faceted_brep::Surface& surf = brep.surfaces[s];
-    Surface_vertex_types& r = result[s];
-    for(const Faceted_brep::Loop& loop : surf.loops) {
-      std::vector<Vertex_classification> vl;
-      int sum = 0;
-      for(const Faceted_brep::Curve_use& u : loop.uses) {
-        Vertex_classification vc;
-        static_cast<Angle_classification&>(vc) = classify_angle(u.start_angle, tol);
-        vc.vertex = u.start_vertex;
-        sum += type_value(vc.type);
-        vl.push_back(vc);
-      }
-      r.loops.push_back(std::move(vl));
-      r.loop_sums.push_back(sum);
-    }
-  }
+  for(Index s = 0; s < brep.surfaces.size(); ++s) result[s] = classify_surface_vertex_types(brep, s, tol);
   return result;
 }
 

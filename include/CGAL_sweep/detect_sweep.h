@@ -13,6 +13,10 @@
 #include <CGAL_sweep/find_chains.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -87,6 +91,9 @@ struct Volume_detection
   Sweep_scheme sweep;
   std::vector<Curve_classification> curves;  ///< sorted by curve index
   Chain_set chains;
+  /// For a submappable volume: every distinct sweep found (by sources and targets), best first;
+  /// `sweep` is the first. Assemblies choose among them (group_sweeps()).
+  std::vector<Sweep_scheme> alternatives;
 };
 
 /// Detection on a whole model: surface classifications (shared by all volumes) and one entry
@@ -110,9 +117,11 @@ class Sweep_traversal
 public:
   Sweep_traversal(const Faceted_brep& b, Index v, const std::vector<Surface_classification>& s,
                   const std::vector<Curve_classification>& c, const Chain_set& ch, double tol)
-    : brep(b), vol(v), sc(s), cc(c), chains(ch), tolerance(tol), in_volume(b.volume_mask(v)),
-      role(b.surfaces.size(), NONE), layer(b.surfaces.size(), -1)
+    : brep(b), vol(v), sc(s), cc(c), chains(ch), tolerance(tol), view(b, v), role(view.size(), NONE),
+      layer(view.size(), -1)
   {}
+
+  int role_of(Index s) const { return role[view.local(s)]; }
 
   // Returns true and fills S/T/L on success; on failure `reason` says why.
   bool run(Index start)
@@ -128,8 +137,6 @@ public:
     return check();
   }
 
-  std::vector<int> role;
-  std::vector<int> layer;
   std::string reason;
   Sweep_variety variety = Sweep_variety::NONE;
 
@@ -148,8 +155,12 @@ private:
   const std::vector<Curve_classification>& cc;
   const Chain_set& chains;
   double tolerance;
-  std::vector<char> in_volume;
+  Faceted_brep::Volume_view view;
+  std::vector<int> role;   // per surface of the volume (view.local())
+  std::vector<int> layer;
   std::vector<Task> tasks;
+  int& R(Index s) { return role[view.local(s)]; }
+  int& Lay(Index s) { return layer[view.local(s)]; }
 
   std::string sid(Index s) const { return std::to_string(brep.surfaces[s].id); }
   std::string cid(Index c) const { return std::to_string(brep.curves[c].id); }
@@ -176,12 +187,12 @@ private:
   // Table I, prop_to_next_src_tgt
   void prop(Index r, int q)
   {
-    if(role[r] != NONE) return;
-    role[r] = q;
+    if(R(r) != NONE) return;
+    R(r) = q;
     for(const auto& loop : brep.surfaces[r].loops)
       for(const auto& u : loop.uses) {
-        Index s = brep.other_surface(u.curve, r, in_volume);
-        if(s == invalid_index || role[s] != NONE) continue;
+        Index s = view.other_surface(u.curve, r);
+        if(s == invalid_index || R(s) != NONE) continue;
         Angle_type t = ctype(u.curve).type;
         if(t == Angle_type::END || t == Angle_type::CORNER) tasks.push_back(Task{LINK, s, u.curve, q, t});
         else if(t == Angle_type::SIDE) tasks.push_back(Task{PROP, s, invalid_index, q, t});
@@ -193,7 +204,7 @@ private:
   // the source/target surfaces, carried across stacked linking surfaces (Side curves).
   void link(Index r, Index e, int q, Angle_type entry)
   {
-    if(role[r] != NONE) return;
+    if(R(r) != NONE) return;
     if(!sc[r].mappable()) {
       reason = "Theorem 1(a): surface " + sid(r) + " (" + to_string(sc[r].scheme) +
                ") is reached from a " + list_name(q) + " surface across curve " + cid(e) + " (type " +
@@ -206,15 +217,15 @@ private:
                ") is not part of a chain: traversing it along the sweep ends on a surface that is not mappable";
       return;
     }
-    role[r] = LINKING;
-    layer[r] = p;
+    R(r) = LINKING;
+    Lay(r) = p;
     for(Index l = 0; l < brep.surfaces[r].loops.size(); ++l) {
       const auto& loop = brep.surfaces[r].loops[l];
       for(std::size_t k = 0; k < loop.uses.size(); ++k) {
         if(sc[r].directions[l][k] % 2 != p) continue;
         Index f = loop.uses[k].curve;
-        Index s = brep.other_surface(f, r, in_volume);
-        if(s == invalid_index || role[s] != NONE) continue;
+        Index s = view.other_surface(f, r);
+        if(s == invalid_index || R(s) != NONE) continue;
         Angle_type t = ctype(f).type;
         if(t == Angle_type::SIDE || t == Angle_type::REVERSAL) tasks.push_back(Task{LINK, s, f, q, entry});
         else {
@@ -260,7 +271,7 @@ private:
     const Faceted_brep::Volume& V = brep.volumes[vol];
     int ns = 0, nt = 0, nl = 0;
     for(const auto& vs : V.surfaces) {
-      int r = role[vs.surface];
+      int r = R(vs.surface);
       if(r == NONE)
         return fail("Table I: surface " + sid(vs.surface) + " is not reached by the traversal");
       ns += r == SOURCE;
@@ -277,7 +288,7 @@ private:
     bool corner_st_l = false, reversal_st = false, reversal_ll = false;
     for(const Curve_classification& c : cc) {
       Index a = c.surfaces[0], b = c.surfaces[1];
-      int ra = role[a], rb = role[b];
+      int ra = R(a), rb = R(b);
       const std::string cname = cid(c.curve);
       if(!c.within_tolerance)
         return fail("curve " + cname + ": interior dihedral angle " + std::to_string(int(std::lround(c.angle))) +
@@ -298,7 +309,7 @@ private:
         continue;
       }
       if(ra == LINKING && rb == LINKING) {
-        bool la = direction(a, c.curve) % 2 == layer[a], lb = direction(b, c.curve) % 2 == layer[b];
+        bool la = direction(a, c.curve) % 2 == Lay(a), lb = direction(b, c.curve) % 2 == Lay(b);
         if(la != lb)
           return fail("Theorem 1(b): curve " + cname + " bounds a layer on linking surface " + sid(la ? a : b) +
                       " but runs along the sweep on linking surface " + sid(la ? b : a));
@@ -316,7 +327,7 @@ private:
           // walk the curve in the same or in opposite directions (their `reversed` flags).
           int da = direction(a, c.curve), db = direction(b, c.curve);
           int flip = reversed(a, c.curve) != reversed(b, c.curve) ? 1 : 0;
-          if(!unite(a, b, (da / 2) ^ (db / 2) ^ layer[a] ^ layer[b] ^ flip))
+          if(!unite(a, b, (da / 2) ^ (db / 2) ^ Lay(a) ^ Lay(b) ^ flip))
             return fail("Theorem 1(b)/(c): linking surfaces " + sid(a) + " and " + sid(b) +
                         " cannot be given one consistent sweep direction along curve " + cname);
         }
@@ -325,17 +336,17 @@ private:
       // a source or target surface against a linking surface
       Index l = ra == LINKING ? a : b, o = ra == LINKING ? b : a;
       if(c.type != Angle_type::END && c.type != Angle_type::CORNER)
-        return fail("Lemma 3(a): curve " + cname + " between " + list_name(role[o]) + " surface " + sid(o) +
+        return fail("Lemma 3(a): curve " + cname + " between " + list_name(R(o)) + " surface " + sid(o) +
                     " and linking surface " + sid(l) + " has type " + type_name(c.type) + " (must be end or corner)");
-      if(direction(l, c.curve) % 2 != layer[l])
-        return fail("Theorem 1(b): curve " + cname + " between " + list_name(role[o]) + " surface " + sid(o) +
+      if(direction(l, c.curve) % 2 != Lay(l))
+        return fail("Theorem 1(b): curve " + cname + " between " + list_name(R(o)) + " surface " + sid(o) +
                     " and linking surface " + sid(l) + " runs along the sweep direction of the linking surface");
       if(c.type == Angle_type::CORNER) corner_st_l = true;
       // the source side of l: its side at c for a source across an End curve; flipped for a target
       // and for a Corner curve (Lemma 7)
-      int src = side_of(l, c.curve) ^ (role[o] == TARGET ? 1 : 0) ^ (c.type == Angle_type::CORNER ? 1 : 0);
+      int src = side_of(l, c.curve) ^ (R(o) == TARGET ? 1 : 0) ^ (c.type == Angle_type::CORNER ? 1 : 0);
       if(!unite(l, ground, src))
-        return fail("Theorem 1(b)/(c): traversing from the " + std::string(list_name(role[o])) + " surfaces over curve " +
+        return fail("Theorem 1(b)/(c): traversing from the " + std::string(list_name(R(o))) + " surfaces over curve " +
                     cname + " (type " + type_name(c.type) + ") enters linking surface " + sid(l) +
                     " in the direction opposite to the other source/target curves");
     }
@@ -398,6 +409,7 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
   const std::vector<Index>& starts = all_mappable ? order : paved;
   bool found = false;
   std::tuple<int, std::size_t, std::size_t> best_key;
+  std::vector<std::pair<std::tuple<int, std::size_t, std::size_t>, Sweep_scheme>> candidates;
   std::string first_reason;
   for(std::size_t i = 0; i < starts.size(); ++i) {
     internal::Sweep_traversal tr(brep, v, sc, d.curves, d.chains, tol);
@@ -410,7 +422,7 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
     s.volume = V.id;
     int curved = 0;
     for(Index x : order) {
-      int r = tr.role[x];
+      int r = tr.role_of(x);
       int id = brep.surfaces[x].id;
       if(r == internal::LINKING) s.linking.push_back(id);
       else {
@@ -431,6 +443,14 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
       found = true;
     }
     if(!all_mappable) break;
+    bool seen = false;
+    for(const auto& a : candidates) seen = seen || (a.second.sources == s.sources && a.second.targets == s.targets);
+    if(!seen) candidates.emplace_back(key, s);
+  }
+  if(all_mappable && found) {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for(auto& c : candidates) d.alternatives.push_back(std::move(c.second));
   }
   if(!found) {
     d.sweep.scheme = all_mappable ? Volume_scheme::SUBMAP : Volume_scheme::NOT_SWEEPABLE;
@@ -439,14 +459,58 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
   return d;
 }
 
-/// Detection on every volume of `brep`: surface classification once, then detect_sweep() per volume.
-/// Named parameters: `angle_tolerance` (degrees, default 45).
+namespace internal {
+
+// Runs f(i) for i in [0, n) on `threads` threads (dynamic distribution); f writes only slot i.
+template <class F>
+void parallel_for(std::size_t n, unsigned threads, const F& f)
+{
+  if(threads <= 1 || n < 2) {
+    for(std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next(0);
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&]() {
+    for(;;) {
+      std::size_t i = next.fetch_add(1);
+      if(i >= n) return;
+      try {
+        f(i);
+      } catch(...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if(!error) error = std::current_exception();
+        next = n;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for(unsigned t = 1; t < (std::min)(std::size_t(threads), n); ++t) pool.emplace_back(work);
+  work();
+  for(auto& t : pool) t.join();
+  if(error) std::rethrow_exception(error);
+}
+
+} // namespace internal
+
+/// Detection on every volume of `brep`: surface classification once, then detect_sweep() per
+/// volume, on several threads for assemblies (the result is the same as the serial run's).
+/// Named parameters: `angle_tolerance` (degrees, default 45), `number_of_threads` (default: the
+/// hardware's).
 template <class NamedParameters = CGAL::parameters::Default_named_parameters>
 Detection_result detect_sweeps(const Faceted_brep& brep, const NamedParameters& np = CGAL::parameters::default_values())
 {
   Detection_result r;
-  r.surfaces = classify_surfaces(brep, np);
-  for(Index v = 0; v < brep.volumes.size(); ++v) r.volumes.push_back(detect_sweep(brep, v, r.surfaces, np));
+  const unsigned threads = get_number_of_threads(np);
+  const double tol = get_angle_tolerance(np);
+  r.surfaces.resize(brep.surfaces.size());
+  internal::parallel_for(brep.surfaces.size(), brep.volumes.size() > 1 ? threads : 1u, [&](std::size_t s) {
+    r.surfaces[s] = assign_surface_scheme(brep, s, classify_surface_vertex_types(brep, s, tol));
+  });
+  r.volumes.resize(brep.volumes.size());
+  internal::parallel_for(brep.volumes.size(), threads,
+                         [&](std::size_t v) { r.volumes[v] = detect_sweep(brep, v, r.surfaces, np); });
   return r;
 }
 

@@ -69,7 +69,7 @@ struct Chain_bfs_visitor : boost::default_bfs_visitor
 inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vector<Surface_classification>& sc)
 {
   typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
-  const std::vector<char> in_volume = brep.volume_mask(v);
+  const Faceted_brep::Volume_view view(brep, v);
   std::vector<Surface_side> sides;
   std::map<Surface_side, std::size_t> node_of;
   for(const auto& vs : brep.volumes[v].surfaces) {
@@ -98,7 +98,7 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
         int d = sc[sd.surface].directions[l][k];
         if(d % 2 == sd.layer) continue;  // a layer curve: not traversed
         Index c = loops[l].uses[k].curve;
-        Index t = brep.other_surface(c, sd.surface, in_volume);
+        Index t = view.other_surface(c, sd.surface);
         if(t == invalid_index || !sc[t].mappable()) { dead[i] = 1; continue; }
         int dt = direction(t, c);
         if(dt < 0 || sc[t].scheme == Surface_scheme::PERIODIC) { dead[i] = 1; continue; }

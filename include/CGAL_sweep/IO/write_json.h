@@ -6,7 +6,7 @@
 /// Writes detection results as the JSON documented in the README:
 /// `{"volumes":[...],"surfaces":[...],"curves":[...]}`.
 
-#include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/detect_assembly.h>
 
 #include <cstdio>
 #include <map>
@@ -59,10 +59,13 @@ inline std::string to_json(const Sweep_scheme& s)
          ",\"linking\":" + json_ids(s.linking) + ",\"reason\":" + json_string(s.reason) + "}";
 }
 
-/// Writes the whole detection result of `brep`. Surfaces and curves are listed by increasing id;
+/// Writes the whole detection result of `brep`; with `assembly`, also
+/// `"groups":[{"order":[3,2,1]},...]` (meshing order of each independent group) and
+/// `"warnings":["..."]`, and the volumes' sources and targets are the aligned ones. Surfaces and curves are listed by increasing id;
 /// `vertex_types` lists each vertex occurrence of the surface's loops in loop order; a curve's
 /// `types` lists, per volume, the type and the min and max interior dihedral angle in degrees.
-inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detection_result& r)
+inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detection_result& r,
+                       const Sweep_grouping* grouping = nullptr, const std::vector<std::string>* warnings = nullptr)
 {
   using namespace internal;
   os << "{\"volumes\":[";
@@ -98,7 +101,25 @@ inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detecti
     os << (first ? "\n  " : ",\n  ") << "{\"id\":" << c.first << ",\"types\":[" << c.second << "]}";
     first = false;
   }
-  os << "]}\n";
+  os << "]";
+  if(grouping) {
+    os << ",\n \"groups\":[";
+    for(std::size_t i = 0; i < grouping->groups.size(); ++i)
+      os << (i ? ",\n  " : "\n  ") << "{\"order\":" << json_ids(grouping->groups[i].order) << "}";
+    os << "]";
+  }
+  if(warnings) {
+    os << ",\n \"warnings\":[";
+    for(std::size_t i = 0; i < warnings->size(); ++i) os << (i ? ",\n  " : "\n  ") << json_string((*warnings)[i]);
+    os << "]";
+  }
+  os << "}\n";
+}
+
+/// Writes the result of detect_assembly(): volumes (aligned), surfaces, curves, groups, warnings.
+inline void write_json(std::ostream& os, const Faceted_brep& brep, const Assembly_detection& a)
+{
+  write_json(os, brep, a.detection, &a.grouping, &a.warnings);
 }
 
 } // namespace Sweep

@@ -654,6 +654,16 @@ private:
       for(Index c : touched) uses[c].clear();
       out.volumes.push_back(std::move(vol));
     }
+    // a surface shared by two volumes must face out of one and into the other
+    std::vector<std::pair<Index, int>> seen(ns, {invalid_index, 0});
+    for(Index v = 0; v < out.volumes.size(); ++v)
+      for(const auto& vs : out.volumes[v].surfaces) {
+        auto& sn = seen[vs.surface];
+        if(sn.first == invalid_index) sn = {v, vs.orientation};
+        else if(sn.second == vs.orientation)
+          fail("volumes " + std::to_string(out.volumes[sn.first].id) + " and " + std::to_string(out.volumes[v].id) +
+               " overlap: both lie on the same side of their shared surface " + std::to_string(out.surfaces[vs.surface].id));
+      }
   }
 };
 

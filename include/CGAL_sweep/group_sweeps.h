@@ -1,0 +1,313 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_GROUP_SWEEPS_H
+#define CGAL_SWEEP_GROUP_SWEEPS_H
+
+/// \file group_sweeps.h
+/// Automatic sweep grouping of assemblies (White & Tautges 2000, §5, Table II) with the source
+/// and target alignment of Shepherd et al. 2000, §3.2: a surface shared by two sweepable volumes
+/// that is a source or target of both must be the target of one and a source of the other; the
+/// one whose target it is is meshed first. Groups are ordered with `boost::topological_sort`.
+
+#include <CGAL_sweep/detect_sweep.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/strong_components.hpp>
+#include <boost/graph/topological_sort.hpp>
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// A dependency cycle among sweepable volumes (every volume of it must be meshed before the
+/// next one). `resolved` when it was broken at a one-to-one volume, which is then swept last onto
+/// the already meshed target surfaces listed in `surfaces_premeshed`.
+struct Sweep_cycle
+{
+  std::vector<int> volumes;   ///< volume ids in the cycle, sorted
+  std::vector<int> surfaces;  ///< the shared surfaces that make the dependencies, sorted
+  bool resolved = false;
+  int broken_at = 0;                    ///< volume swept onto an existing target mesh (0 if unresolved)
+  std::vector<int> surfaces_premeshed;  ///< its target surfaces that are meshed before it
+};
+
+/// One sweep group: volumes that depend on each other through shared source/target surfaces,
+/// in meshing order (from the uppermost sources down to the lowest targets).
+struct Sweep_group
+{
+  std::vector<int> order;
+};
+
+/// Result of group_sweeps().
+struct Sweep_grouping
+{
+  /// Independent groups (connected components), each can be meshed concurrently with the others;
+  /// listed by their first volume's id.
+  std::vector<Sweep_group> groups;
+  std::vector<Sweep_cycle> cycles;
+  /// Volumes without a sweep; they join no group.
+  std::vector<int> not_sweepable;
+  /// Volumes whose source and target lists were swapped to make their group consistent.
+  std::vector<int> flipped;
+  /// Shared surfaces that stay inconsistent (a source, or a target, of both volumes, neither of
+  /// which may be flipped): one message each, naming the surface and the volumes.
+  std::vector<std::string> conflicts;
+};
+
+namespace internal {
+
+struct Parity_union_find
+{
+  std::vector<std::size_t> parent;
+  std::vector<int> parity;
+  explicit Parity_union_find(std::size_t n) : parent(n), parity(n, 0) { std::iota(parent.begin(), parent.end(), 0); }
+  std::pair<std::size_t, int> find(std::size_t x) const
+  {
+    int p = 0;
+    while(parent[x] != x) { p ^= parity[x]; x = parent[x]; }
+    return {x, p};
+  }
+  // bit(a) ^ bit(b) == p; false on contradiction. The smaller root stays the root.
+  bool unite(std::size_t a, std::size_t b, int p)
+  {
+    auto fa = find(a), fb = find(b);
+    if(fa.first == fb.first) return (fa.second ^ fb.second) == p;
+    if(fa.first < fb.first) std::swap(fa, fb);
+    parent[fa.first] = fb.first;
+    parity[fa.first] = fa.second ^ fb.second ^ p;
+    return true;
+  }
+};
+
+} // namespace internal
+
+/// For every submappable volume with several possible sweeps, picks the one whose sources and
+/// targets are most often sources or targets of the neighbouring volumes too (a box in a stack
+/// sweeps along the stack). Ties keep the volume's own preference. Two passes, in volume order.
+inline void choose_sweep_alternatives(Detection_result& result)
+{
+  // surface id -> volumes that may have it as a source or target (current choice or alternative)
+  std::map<int, std::vector<std::size_t>> st_of;
+  for(std::size_t v = 0; v < result.volumes.size(); ++v) {
+    const Volume_detection& d = result.volumes[v];
+    std::vector<int> ids;
+    auto add = [&](const Sweep_scheme& s) {
+      ids.insert(ids.end(), s.sources.begin(), s.sources.end());
+      ids.insert(ids.end(), s.targets.begin(), s.targets.end());
+    };
+    if(d.sweep.has_sweep()) add(d.sweep);
+    for(const auto& a : d.alternatives) add(a);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    for(int id : ids) st_of[id].push_back(v);
+  }
+  for(int pass = 0; pass < 2; ++pass)
+    for(std::size_t v = 0; v < result.volumes.size(); ++v) {
+      Volume_detection& d = result.volumes[v];
+      if(d.alternatives.size() < 2) continue;
+      auto score = [&](const Sweep_scheme& s) {
+        int n = 0;
+        for(const auto* l : {&s.sources, &s.targets})
+          for(int id : *l) {
+            auto it = st_of.find(id);
+            if(it == st_of.end()) continue;
+            for(std::size_t w : it->second) {
+              if(w == v) continue;
+              const Volume_detection& o = result.volumes[w];
+              // a fixed neighbour counts with its choice, a free one with any of its alternatives
+              bool st = false;
+              auto in = [&](const Sweep_scheme& x) {
+                return std::count(x.sources.begin(), x.sources.end(), id) + std::count(x.targets.begin(), x.targets.end(), id) > 0;
+              };
+              if(o.alternatives.size() < 2 || pass > 0) st = in(o.sweep);
+              else
+                for(const auto& a : o.alternatives) st = st || in(a);
+              n += st;
+            }
+          }
+        return n;
+      };
+      std::size_t best = 0;
+      int best_score = -1;
+      for(std::size_t i = 0; i < d.alternatives.size(); ++i) {
+        int sc = score(d.alternatives[i]);
+        if(sc > best_score) { best_score = sc; best = i; }
+      }
+      d.sweep = d.alternatives[best];
+    }
+}
+
+/// Groups the sweepable volumes of `brep`, aligns their source and target lists and orders each
+/// group. `result` is updated in place: the sources and targets of flipped volumes are swapped.
+///
+/// Flipping rules: a one-to-one or many-to-many volume may be flipped; a many-to-one volume keeps
+/// its several sources as sources. Among the consistent alignments of a group, the one flipping
+/// the fewest volumes is kept (then the one keeping the lowest volume id unflipped).
+/// A dependency cycle is broken at its lowest-id one-to-one volume, which is then swept last
+/// onto existing target meshes (a one-to-one sweep can map onto a target of the same topology);
+/// a cycle without one-to-one volume is reported unresolved and broken at its lowest-id volume.
+inline Sweep_grouping group_sweeps(const Faceted_brep& brep, Detection_result& result)
+{
+  Sweep_grouping g;
+  const std::size_t nv = brep.volumes.size();
+  choose_sweep_alternatives(result);
+  std::vector<Sweep_scheme*> sw(nv, nullptr);
+  for(std::size_t v = 0; v < nv; ++v) {
+    Sweep_scheme& s = result.volumes[v].sweep;
+    if(s.has_sweep()) sw[v] = &s;
+    else g.not_sweepable.push_back(s.volume);
+  }
+  std::sort(g.not_sweepable.begin(), g.not_sweepable.end());
+  // surface id -> (volume, role) for the sources and targets of sweepable volumes
+  struct Use { std::size_t volume; int role; };  // role 0 source, 1 target
+  std::map<int, std::vector<Use>> uses;
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(!sw[v]) continue;
+    for(int id : sw[v]->sources) uses[id].push_back(Use{v, 0});
+    for(int id : sw[v]->targets) uses[id].push_back(Use{v, 1});
+  }
+  auto fixed = [&](std::size_t v) { return sw[v]->variety == Sweep_variety::MANY_TO_ONE; };
+  // 1. alignment: bit(v) = 1 means "flip v"; ground node nv stands for "not flipped"
+  internal::Parity_union_find uf(nv + 1);
+  for(std::size_t v = 0; v < nv; ++v)
+    if(sw[v] && fixed(v)) uf.unite(v, nv, 0);
+  std::vector<std::pair<int, std::pair<std::size_t, std::size_t>>> shared;  // surface, (a, b)
+  for(const auto& u : uses) {
+    if(u.second.size() != 2) continue;
+    const Use &a = u.second[0], &b = u.second[1];
+    if(a.volume == b.volume) continue;
+    shared.push_back({u.first, {a.volume, b.volume}});
+    // after flipping, the roles must differ: role_a ^ bit_a != role_b ^ bit_b
+    if(!uf.unite(a.volume, b.volume, (a.role ^ b.role) ^ 1))
+      g.conflicts.push_back("surface " + std::to_string(u.first) + " is a " + (a.role ? "target" : "source") +
+                            " of volume " + std::to_string(sw[a.volume]->volume) + " and a " +
+                            (b.role ? "target" : "source") + " of volume " + std::to_string(sw[b.volume]->volume) +
+                            ", and the group cannot be aligned so that it is the target of one and a source of the other");
+  }
+  // free components: choose the parity that flips fewest volumes
+  std::map<std::size_t, std::pair<int, int>> votes;  // root -> (volumes with parity 0 wanting..., count parity 1)
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(!sw[v]) continue;
+    auto r = uf.find(v);
+    auto& c = votes[r.first];
+    (r.second ? c.second : c.first)++;
+  }
+  const std::size_t ground = uf.find(nv).first;
+  std::vector<char> flip(nv, 0);
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(!sw[v]) continue;
+    auto r = uf.find(v);
+    int root_bit;
+    if(r.first == ground) root_bit = uf.find(nv).second;  // bit(ground) = 0
+    else {
+      const auto& c = votes[r.first];
+      // bit(v) = root_bit ^ parity; flips = #(parity == 1 - root_bit)
+      root_bit = c.second > c.first ? 1 : 0;
+      if(c.first == c.second) root_bit = 0;  // the root is the lowest index: keep it unflipped
+    }
+    flip[v] = char(root_bit ^ r.second);
+    if(r.first == ground) flip[v] = char(uf.find(nv).second ^ r.second);
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+    if(sw[v] && flip[v]) {
+      std::swap(sw[v]->sources, sw[v]->targets);
+      g.flipped.push_back(sw[v]->volume);
+    }
+  std::sort(g.flipped.begin(), g.flipped.end());
+
+  // 2. dependencies: target of a -> source of b
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS> Graph;
+  Graph dag(nv);
+  // volume v is dag vertex nv - 1 - v: boost::topological_sort starts its depth-first searches
+  // at vertex 0, and the reversed numbering puts lower volume ids first among independent volumes
+  auto vx = [nv](std::size_t v) { return nv - 1 - v; };
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> edge_surfaces;
+  std::vector<std::size_t> comp(nv);
+  std::iota(comp.begin(), comp.end(), 0);
+  auto find = [&](std::size_t x) {
+    while(comp[x] != x) x = comp[x] = comp[comp[x]];
+    return x;
+  };
+  auto has = [](const std::vector<int>& l, int id) { return std::find(l.begin(), l.end(), id) != l.end(); };
+  for(const auto& sh : shared) {
+    std::size_t a = sh.second.first, b = sh.second.second;
+    bool at = has(sw[a]->targets, sh.first), bs = has(sw[b]->sources, sh.first);
+    bool as = has(sw[a]->sources, sh.first), bt = has(sw[b]->targets, sh.first);
+    std::size_t from, to;
+    if(at && bs) { from = a; to = b; }
+    else if(bt && as) { from = b; to = a; }
+    else continue;  // reported as a conflict
+    auto& es = edge_surfaces[{from, to}];
+    if(es.empty()) boost::add_edge(vx(from), vx(to), dag);
+    es.push_back(sh.first);
+    std::size_t ra = find(a), rb = find(b);
+    if(ra != rb) comp[(std::max)(ra, rb)] = (std::min)(ra, rb);
+  }
+
+  // 3. cycles: strongly connected components with more than one volume
+  for(;;) {
+    std::vector<int> scc(nv);
+    int nscc = boost::strong_components(dag, boost::make_iterator_property_map(scc.begin(), get(boost::vertex_index, dag)));
+    std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(nscc));
+    for(std::size_t v = 0; v < nv; ++v) members[std::size_t(scc[vx(v)])].push_back(v);
+    bool any = false;
+    for(const auto& m : members) {
+      if(m.size() < 2) continue;
+      any = true;
+      Sweep_cycle cy;
+      for(std::size_t v : m) cy.volumes.push_back(sw[v]->volume);
+      std::sort(cy.volumes.begin(), cy.volumes.end());
+      for(const auto& e : edge_surfaces)
+        if(scc[vx(e.first.first)] == scc[vx(m[0])] && scc[vx(e.first.second)] == scc[vx(m[0])])
+          cy.surfaces.insert(cy.surfaces.end(), e.second.begin(), e.second.end());
+      std::sort(cy.surfaces.begin(), cy.surfaces.end());
+      // break at the lowest-id one-to-one volume, else at the lowest-id volume
+      std::size_t breaker = m[0];
+      bool found = false;
+      for(std::size_t v : m)
+        if(sw[v]->variety == Sweep_variety::ONE_TO_ONE &&
+           (!found || sw[v]->volume < sw[breaker]->volume)) { breaker = v; found = true; }
+      if(!found)
+        for(std::size_t v : m)
+          if(sw[v]->volume < sw[breaker]->volume) breaker = v;
+      cy.resolved = found;
+      cy.broken_at = sw[breaker]->volume;
+      // the breaker is swept after the volumes that depend on its targets: drop its out-edges in the cycle
+      std::vector<std::size_t> outs;
+      for(auto e : boost::make_iterator_range(out_edges(vx(breaker), dag)))
+        if(scc[target(e, dag)] == scc[vx(breaker)]) outs.push_back(vx(target(e, dag)));
+      for(std::size_t t : outs) {
+        boost::remove_edge(vx(breaker), vx(t), dag);
+        const auto& es = edge_surfaces[{breaker, t}];
+        cy.surfaces_premeshed.insert(cy.surfaces_premeshed.end(), es.begin(), es.end());
+        boost::add_edge(vx(t), vx(breaker), dag);  // the breaker comes after
+      }
+      std::sort(cy.surfaces_premeshed.begin(), cy.surfaces_premeshed.end());
+      g.cycles.push_back(std::move(cy));
+    }
+    if(!any) break;
+  }
+
+  // 4. order: boost::topological_sort (it writes the reverse order)
+  std::vector<std::size_t> rev;
+  boost::topological_sort(dag, std::back_inserter(rev));
+  std::map<std::size_t, std::vector<int>> by_comp;
+  for(auto it = rev.rbegin(); it != rev.rend(); ++it) {
+    std::size_t v = vx(*it);
+    if(sw[v]) by_comp[find(v)].push_back(sw[v]->volume);
+  }
+  for(auto& c : by_comp) g.groups.push_back(Sweep_group{std::move(c.second)});
+  std::sort(g.groups.begin(), g.groups.end(),
+            [](const Sweep_group& a, const Sweep_group& b) { return a.order.front() < b.order.front(); });
+  return g;
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
