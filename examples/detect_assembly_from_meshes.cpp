@@ -64,6 +64,8 @@ int main()
   meshes[0] = box(0, 2, 0, 1, 0, 0.5, slab, ids[0], 1.0, 7);
   meshes[1] = box(0, 1, 0, 1, 0.5, 1.5, left, ids[1]);
   meshes[2] = box(1, 2, 0, 1, 0.5, 1.5, right, ids[2]);
+  // the maps refer to the meshes' storage: take them again from the meshes in the vector
+  for(std::size_t i = 0; i < meshes.size(); ++i) ids[i] = meshes[i].property_map<Mesh::Face_index, int>("f:surface").first;
   try {
     SW::Faceted_brep brep = SW::build_faceted_brep(meshes, ids);
     SW::Assembly_detection a = SW::detect_assembly(brep);

@@ -19,6 +19,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_io.cpp)
     target_link_libraries(test_io PRIVATE CGAL_sweep::gmsh)
   endif()
 endif()
+# Assemblies: grouping and meshing order (issue 3).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_assembly.cpp)
+  cgal_sweep_add_test(test_assembly test_assembly.cpp)
+endif()
 # Harmonic-coordinate cage morphing (issue 5).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_harmonic_cage.cpp)
   cgal_sweep_add_test(test_harmonic_cage test_harmonic_cage.cpp)

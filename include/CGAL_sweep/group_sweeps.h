@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -86,54 +87,68 @@ struct Parity_union_find
 
 } // namespace internal
 
-/// For every submappable volume with several possible sweeps, picks the one whose sources and
-/// targets are most often sources or targets of the neighbouring volumes too (a box in a stack
-/// sweeps along the stack). Ties keep the volume's own preference. Two passes, in volume order.
+/// For every submappable volume with several possible sweeps, picks the one that agrees best with
+/// its neighbours across their shared surfaces: a shared surface that is a source or target of
+/// both (and can be the target of one and a source of the other) or linking in both scores; one
+/// that is linking in one and a source or target in the other, or a source of both that neither
+/// can flip, counts against. A box in a stack thus sweeps along the stack, and volumes extruded side
+/// by side keep a common direction. Ties keep the volume's own preference. The first pass scores a
+/// free neighbour by its best alternative, the second by its current choice.
 inline void choose_sweep_alternatives(Detection_result& result)
 {
-  // surface id -> volumes that may have it as a source or target (current choice or alternative)
-  std::map<int, std::vector<std::size_t>> st_of;
+  bool any = false;
+  for(const auto& d : result.volumes) any = any || d.alternatives.size() > 1;
+  if(!any) return;
+  // surface id -> volumes bounded by it (from the sweeps: sources, targets and linking)
+  std::vector<std::pair<int, std::size_t>> bounded;
   for(std::size_t v = 0; v < result.volumes.size(); ++v) {
-    const Volume_detection& d = result.volumes[v];
-    std::vector<int> ids;
-    auto add = [&](const Sweep_scheme& s) {
-      ids.insert(ids.end(), s.sources.begin(), s.sources.end());
-      ids.insert(ids.end(), s.targets.begin(), s.targets.end());
-    };
-    if(d.sweep.has_sweep()) add(d.sweep);
-    for(const auto& a : d.alternatives) add(a);
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    for(int id : ids) st_of[id].push_back(v);
+    const Sweep_scheme& s = result.volumes[v].sweep;
+    if(!s.has_sweep()) continue;
+    for(const auto* l : {&s.sources, &s.targets, &s.linking})
+      for(int id : *l) bounded.emplace_back(id, v);
   }
+  std::sort(bounded.begin(), bounded.end());
+  enum { NONE_R = 0, SRC = 1, TGT = 2, LINK = 3 };
+  auto role = [](const Sweep_scheme& s, int id) {
+    if(std::find(s.sources.begin(), s.sources.end(), id) != s.sources.end()) return int(SRC);
+    if(std::find(s.targets.begin(), s.targets.end(), id) != s.targets.end()) return int(TGT);
+    if(std::find(s.linking.begin(), s.linking.end(), id) != s.linking.end()) return int(LINK);
+    return int(NONE_R);
+  };
+  auto fixed = [](const Sweep_scheme& s) { return s.variety == Sweep_variety::MANY_TO_ONE; };
+  // agreement of `a` and `b` on shared surface `id`
+  auto agree = [&](const Sweep_scheme& a, const Sweep_scheme& b, int id) {
+    int ra = role(a, id), rb = role(b, id);
+    if(ra == NONE_R || rb == NONE_R) return 0;
+    if(ra == LINK && rb == LINK) return 1;
+    if(ra == LINK || rb == LINK) return -1;
+    if(ra == rb && fixed(a) && fixed(b)) return -2;  // both keep it as a source (or target)
+    return 2;
+  };
   for(int pass = 0; pass < 2; ++pass)
     for(std::size_t v = 0; v < result.volumes.size(); ++v) {
       Volume_detection& d = result.volumes[v];
       if(d.alternatives.size() < 2) continue;
       auto score = [&](const Sweep_scheme& s) {
         int n = 0;
-        for(const auto* l : {&s.sources, &s.targets})
+        for(const auto* l : {&s.sources, &s.targets, &s.linking})
           for(int id : *l) {
-            auto it = st_of.find(id);
-            if(it == st_of.end()) continue;
-            for(std::size_t w : it->second) {
-              if(w == v) continue;
-              const Volume_detection& o = result.volumes[w];
-              // a fixed neighbour counts with its choice, a free one with any of its alternatives
-              bool st = false;
-              auto in = [&](const Sweep_scheme& x) {
-                return std::count(x.sources.begin(), x.sources.end(), id) + std::count(x.targets.begin(), x.targets.end(), id) > 0;
-              };
-              if(o.alternatives.size() < 2 || pass > 0) st = in(o.sweep);
-              else
-                for(const auto& a : o.alternatives) st = st || in(a);
-              n += st;
+            auto it = std::lower_bound(bounded.begin(), bounded.end(), std::make_pair(id, std::size_t(0)));
+            for(; it != bounded.end() && it->first == id; ++it) {
+              if(it->second == v) continue;
+              const Volume_detection& o = result.volumes[it->second];
+              if(o.alternatives.size() < 2 || pass > 0) n += agree(s, o.sweep, id);
+              else {
+                int best = -3;
+                for(const auto& x : o.alternatives) best = (std::max)(best, agree(s, x, id));
+                n += best;
+              }
             }
           }
         return n;
       };
       std::size_t best = 0;
-      int best_score = -1;
+      int best_score = std::numeric_limits<int>::min();
       for(std::size_t i = 0; i < d.alternatives.size(); ++i) {
         int sc = score(d.alternatives[i]);
         if(sc > best_score) { best_score = sc; best = i; }
