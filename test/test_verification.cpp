@@ -198,3 +198,215 @@ BOOST_AUTO_TEST_CASE(corners_of_a_curved_linking_surface)
   BOOST_CHECK_EQUAL(r.curve_type(9)->angle_type, Angle_type::SIDE);
   BOOST_CHECK_EQUAL(r.adjusted_curve_types, 2u);
 }
+
+// ---------------------------------------------------------------------------------------------
+// A user-set hard vertex type is respected and reported as hard. tangent_edge, z sweep: the tool
+// itself makes P1 End and P3 Side on S1; the user fixes P1 on S1 to End and P8 on S7 to Side.
+BOOST_AUTO_TEST_CASE(hard_vertex_type_is_respected)
+{
+  SW::Verification_settings st;
+  SW::parse_vertex_type_spec("1:1=end", st);
+  SW::parse_vertex_type_spec("7:8=Side", st);
+  SW::parse_curve_type_spec("7=end", st);
+  SW::Verification_result r = verify("geo/verify/tangent_edge.msh", 1, {5, 3}, {4}, st);
+  BOOST_REQUIRE(r.ok);
+  BOOST_CHECK_EQUAL(vtypes(r, 1, 1)[0].type, Angle_type::END);
+  BOOST_CHECK_EQUAL(vtypes(r, 1, 1)[0].firmness, Firmness::HARD);
+  BOOST_CHECK_EQUAL(vtypes(r, 7, 8)[0].type, Angle_type::SIDE);
+  BOOST_CHECK_EQUAL(vtypes(r, 7, 8)[0].firmness, Firmness::HARD);
+  BOOST_CHECK_EQUAL(vtypes(r, 1, 3)[0].firmness, Firmness::SOFT);
+  BOOST_CHECK_EQUAL(r.curve_type(7)->firmness, Firmness::HARD);
+  BOOST_CHECK_EQUAL(r.curve_type(9)->firmness, Firmness::SOFT);
+  for(const auto& s : r.surfaces)
+    if(s.role != SW::Sweep_role::LINKING) BOOST_CHECK_EQUAL(s.firmness, Firmness::HARD);  // named by the user
+  std::string j = SW::to_json(r, model("geo/verify/tangent_edge.msh"));
+  BOOST_CHECK(contains(j, "[1,1,\"end\",\"hard\""));
+  BOOST_CHECK(contains(j, "[7,\"end\",\"hard\""));
+}
+
+// ---------------------------------------------------------------------------------------------
+// A case the pigeonhole loop cannot solve and the integer program can, built as the verification
+// problem itself (two linking loops of five vertices, seven vertex equations; found by a random
+// search over such problems and traced by hand):
+//   loop 0 (sum 4): x0 170, x1 130, x2 120, x3 180, x4 180 degrees (by angle S E E S S)
+//   loop 1 (sum 4): x5 140, x6 130, x7 130, x8 180, x9 130 degrees (by angle S E E S E)
+//   vertex goals (type values): x2 = 1; x4 + x6 = 1; x8 = 1; x0 + x3 = 2; x7 = 1; x5 + x9 = 2; x1 = 0.
+// Step 3 lifts x0 and x3 (loop 0) and x5 (loop 1, the cheapest, 10/45). The vertex loop then
+// fixes x8 = End (its vertex has one free type), so loop 1 must give one unit back: every free
+// candidate (x5, x6, x7, x9) breaks its vertex, and the cheapest is to undo x5, which leaves the
+// vertex {x5, x9} with no free type and a sum of 1 instead of 2: failure. The solution lowers x6
+// instead and repairs its vertex through x4 on the other loop - a two-step look-ahead that the
+// greedy loop does not have, and exactly what the integer program sees at once.
+namespace {
+SW::internal::Verification_problem pigeonhole_trap()
+{
+  using namespace SW::internal;
+  Verification_problem p;
+  const double angles[10] = {170, 130, 120, 180, 180, 140, 130, 130, 180, 130};
+  for(int i = 0; i < 10; ++i) {
+    Vp_variable v;
+    v.angle = angles[i];
+    v.initial = v.value = SW::type_value(SW::classify_angle(angles[i]).type);
+    v.loop = i / 5;
+    p.vars.push_back(v);
+  }
+  p.loops.resize(2);
+  for(std::size_t i = 0; i < 10; ++i) p.loops[i / 5].vars.push_back(i);
+  p.loops[0].goal = p.loops[1].goal = 4;
+  const std::vector<std::pair<std::vector<std::size_t>, int>> vx = {
+    {{2}, 1}, {{4, 6}, 1}, {{8}, 1}, {{0, 3}, 2}, {{7}, 1}, {{5, 9}, 2}, {{1}, 0}};
+  for(const auto& e : vx) {
+    Vp_constraint c;
+    c.vars = e.first;
+    c.goal = e.second;
+    for(std::size_t i : c.vars) p.vars[i].vertex = p.vertices.size();
+    p.vertices.push_back(c);
+  }
+  return p;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(pigeonhole_fails_integer_program_solves)
+{
+  using namespace SW::internal;
+  Verification_problem p = pigeonhole_trap();
+  BOOST_CHECK(!p.satisfied());
+  Verification_problem a = p;
+  Vp_failure f = solve_pigeonhole(a);
+  BOOST_CHECK(f.failed());
+  BOOST_CHECK(f.vertices == std::vector<std::size_t>({5}));  // the vertex {x5, x9}
+  BOOST_CHECK_EQUAL(a.vars[5].value, 0);                     // x5 was given back
+#ifdef CGAL_USE_GLPK
+  Verification_problem b = p;
+  BOOST_REQUIRE(solve_verification_ip(b, std::vector<char>(), std::vector<char>()));
+  BOOST_CHECK(b.satisfied());
+  const int expected[10] = {1, 0, 1, 1, 1, 1, 0, 1, 1, 1};
+  for(int i = 0; i < 10; ++i) BOOST_CHECK_EQUAL(b.vars[i].value, expected[i]);
+  // minimal total fuzziness added: x0 170->End 70/45, x1 130->Side 10/45, x3, x4 180->End 90/45
+  // each, x5 140->End 10/45, x6 130->Side 10/45, x8 180->End 90/45
+  BOOST_CHECK_CLOSE(b.total_cost(), (70 + 10 + 90 + 90 + 10 + 10 + 90) / 45.0, 1e-6);
+#endif
+  // the user's way out without the integer program (seed 001 §2.2.1 step 5: "it is usually easy
+  // for him to set the correct ... types by hand"): x6 set hard to Side
+  Verification_problem c = p;
+  c.vars[6].hard = true;
+  c.vars[6].value = 0;
+  BOOST_CHECK(!solve_pigeonhole(c).failed());
+  BOOST_CHECK(c.satisfied());
+  BOOST_CHECK_EQUAL(c.vars[6].value, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// An impossible request: the block with a sideways through hole (along x), swept from the top S3
+// to the bottom S4. The holed faces S1 (x = 0) and S7 (x = 4) become linking surfaces whose hole
+// loop (the circle, one vertex) would have to sum to -4: a single vertex reaches -2 at most.
+BOOST_AUTO_TEST_CASE(impossible_request_sideways_through_hole)
+{
+  const std::string f = "geo/verify/sideways_hole.msh";
+  SW::Verification_result r = verify(f, 3, {3}, {4});
+  BOOST_TEST_MESSAGE(r.sweep.reason);
+  BOOST_CHECK(!r.ok);
+  BOOST_CHECK_EQUAL(r.sweep.scheme, SW::Volume_scheme::NOT_SWEEPABLE);
+  BOOST_CHECK_EQUAL(r.sweep.variety, SW::Sweep_variety::NONE);
+  BOOST_CHECK(contains(r.sweep.reason, "loop 1 must sum to -4"));
+  BOOST_CHECK(contains(r.sweep.reason, "surface 1 ") || contains(r.sweep.reason, "surface 7 "));
+  BOOST_CHECK(!r.conflict_surfaces.empty());
+  for(int s : r.conflict_surfaces) BOOST_CHECK(s == 1 || s == 7);
+  BOOST_CHECK(contains(SW::to_json(r, model(f)), "\"verified\":false"));
+  BOOST_CHECK(contains(SW::to_json(r, model(f)), "\"conflict\":{\"surfaces\":["));
+  // the same block swept along the hole (x) is fine
+  SW::Verification_result x = verify(f, 3, {1}, {7});
+  BOOST_CHECK(x.ok);
+  BOOST_CHECK(x.sweep.linking == std::vector<int>({2, 3, 4, 5, 6}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad requests: clear errors naming the ids; nothing else changes.
+BOOST_AUTO_TEST_CASE(bad_requests)
+{
+  const std::string f = "geo/verify/tangent_edge.msh";
+  auto message = [&](const std::vector<int>& s, const std::vector<int>& t, const SW::Verification_settings& st) {
+    try {
+      verify(f, 1, s, t, st);
+    } catch(const SW::Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  SW::Verification_settings none;
+  BOOST_CHECK(contains(message({99}, {4}, none), "surface 99 named as a source is not a surface of volume 1"));
+  BOOST_CHECK(contains(message({5}, {77}, none), "surface 77 named as a target is not a surface of volume 1"));
+  BOOST_CHECK(contains(message({5, 3}, {3, 4}, none), "surface 3 is named both source and target"));
+  BOOST_CHECK(contains(message({}, {4}, none), "no source surface"));
+  // contradictory hard types: P3 on S1 is where the fillet meets the top; S1 is the only linking
+  // surface there (2 quadrilaterals: Side), so End is impossible
+  SW::Verification_settings st;
+  SW::parse_vertex_type_spec("1:3=end", st);
+  std::string m = message({5, 3}, {4}, st);
+  BOOST_TEST_MESSAGE(m);
+  BOOST_CHECK(contains(m, "contradictory hard vertex types: vertex 3 on surface 1 = end"));
+  // a hard curve type that the roles forbid: C9 joins the two sources S3 and S5
+  SW::Verification_settings sc;
+  SW::parse_curve_type_spec("9=end", sc);
+  BOOST_CHECK(contains(message({5, 3}, {4}, sc), "curve 9 between surfaces 3 and 5 is set hard to end"));
+  // settings on entities the volume does not have
+  SW::Verification_settings sv;
+  sv.vertex_types[std::make_pair(2, 3)] = Angle_type::END;  // vertex 3 is not on surface 2
+  BOOST_CHECK(contains(message({5, 3}, {4}, sv), "vertex 3 on surface 2, but the vertex is not on that surface"));
+  SW::Verification_settings sx;
+  sx.curve_types[1234] = Angle_type::END;
+  BOOST_CHECK(contains(message({5, 3}, {4}, sx), "curve 1234"));
+  // parsing: the same vertex set twice differently, malformed specs; settings stay as they were
+  SW::Verification_settings p;
+  SW::parse_vertex_type_spec("1:1=end", p);
+  BOOST_CHECK_THROW(SW::parse_vertex_type_spec("1:1=corner", p), SW::Input_error);
+  BOOST_CHECK_EQUAL(p.vertex_types.size(), 1u);
+  BOOST_CHECK_EQUAL(p.vertex_types.begin()->second, Angle_type::END);
+  BOOST_CHECK_THROW(SW::parse_vertex_type_spec("1-1=end", p), SW::Input_error);
+  BOOST_CHECK_THROW(SW::parse_vertex_type_spec("1:1=square", p), SW::Input_error);
+  BOOST_CHECK_THROW(SW::parse_curve_type_spec("x=end", p), SW::Input_error);
+  BOOST_CHECK_THROW(SW::parse_id_list("1,,2"), SW::Input_error);
+  BOOST_CHECK_THROW(SW::parse_id_list("1,-2"), SW::Input_error);
+  BOOST_CHECK(SW::parse_id_list("3,1,2") == std::vector<int>({3, 1, 2}));
+  BOOST_CHECK_EQUAL(p.vertex_types.size(), 1u);
+  BOOST_CHECK(p.curve_types.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Step 4: detection that falls back on verification (seed 001 §6, first paragraph).
+BOOST_AUTO_TEST_CASE(detection_with_verification_generated_models)
+{
+  {
+    const SW::Faceted_brep& b = model("geo/verify/rounded_block.msh");
+    std::vector<SW::Verified_volume_detection> r = SW::detect_sweeps_with_verification(b);
+    BOOST_REQUIRE_EQUAL(r.size(), 1u);
+    BOOST_CHECK(!r[0].automatic.has_sweep());
+    BOOST_CHECK(r[0].by_verification);
+    BOOST_TEST_MESSAGE(r[0].detection.sweep << " via " << r[0].candidate.origin);
+    // x, y and z all work with 16 tangent curves forced to End; the first direction tried wins
+    // (an axis of the largest planar face, the top or bottom: z)
+    BOOST_CHECK_EQUAL(r[0].detection.sweep.variety, SW::Sweep_variety::MANY_TO_MANY);
+    BOOST_CHECK(r[0].detection.sweep.linking == std::vector<int>({1, 2, 5, 8, 13, 16, 21, 24}));
+    BOOST_CHECK_EQUAL(r[0].verification.adjusted_curve_types, 16u);
+    BOOST_CHECK_EQUAL(r[0].verification.adjusted_vertex_types, 0u);
+    BOOST_CHECK(r[0].candidates_verified >= 3u);
+    for(const auto& s : r[0].verification.surfaces)
+      if(s.role != SW::Sweep_role::LINKING) BOOST_CHECK_EQUAL(s.firmness, Firmness::SOFT);  // chosen by the tool
+  }
+  {
+    const SW::Faceted_brep& b = model("geo/verify/curved_link.msh");
+    std::vector<SW::Verified_volume_detection> r = SW::detect_sweeps_with_verification(b);
+    BOOST_CHECK(r[0].by_verification);
+    BOOST_CHECK(r[0].detection.sweep.sources == std::vector<int>({3}));
+    BOOST_CHECK(r[0].detection.sweep.targets == std::vector<int>({5}));
+    BOOST_CHECK_EQUAL(r[0].verification.adjusted_vertex_types, 2u);
+  }
+  {
+    // detection already finds a sweep: verification is not asked
+    const SW::Faceted_brep& b = model("geo/verify/tangent_edge.msh");
+    std::vector<SW::Verified_volume_detection> r = SW::detect_sweeps_with_verification(b);
+    BOOST_CHECK(!r[0].by_verification);
+    BOOST_CHECK_EQUAL(r[0].candidates_tried, 0u);
+    BOOST_CHECK(r[0].detection.sweep == r[0].automatic);
+  }
+}

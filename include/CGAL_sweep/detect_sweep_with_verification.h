@@ -201,6 +201,7 @@ Verified_volume_detection detect_sweep_with_verification(const Faceted_brep& bre
   if(r.detection.sweep.has_sweep()) return r;
   Verification_settings vs = settings;
   vs.source_target_firmness = Firmness::SOFT;
+  vs.find_conflicts = false;
   std::vector<Sweep_candidate> cands = sweep_candidates(brep, v, r.detection.chains);
   bool found = false;
   std::tuple<double, std::size_t, int, std::size_t, std::size_t> best;

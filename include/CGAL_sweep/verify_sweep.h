@@ -72,6 +72,10 @@ struct Verification_settings
   /// Firmness given to the sources and targets (HARD when the user named them; the automatic
   /// candidates of detect_sweep_with_verification() are SOFT).
   Firmness source_target_firmness = Firmness::HARD;
+  /// On failure, search the smallest conflicting set of loop and vertex equations (deletion
+  /// filter: up to `max_conflict_solves` integer programs). Off for the automatic candidates.
+  bool find_conflicts = true;
+  std::size_t max_conflict_solves = 200;
 };
 
 /// One vertex occurrence on a linking surface, as verification left it.
@@ -511,9 +515,12 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
   if(!solved) {
     std::string why;
     if(settings.use_integer_program && verification_ip_available) {
-      Vp_failure conflict = find_verification_conflict(initial, fail);
+      Vp_failure conflict;
+      if(settings.find_conflicts) conflict = find_verification_conflict(initial, fail, settings.max_conflict_solves);
       why = "Sweep verification (seed 001 §2.2.1 step 5 and the §6 integer program): no vertex types meet every "
-            "loop and vertex sum; " + std::string(conflict.what == "irreducible" ? "these conflict" : "conflict includes") +
+            "loop and vertex sum; " +
+            std::string(conflict.what == "irreducible" ? "these conflict"
+                        : conflict.failed() ? "the conflict (not minimal) includes" : "the pigeonhole loop failed at") +
             ": " + describe(conflict.failed() ? conflict : fail);
     } else {
       why = "Sweep verification (seed 001 §2.2.1 step 5): the pigeonhole loop failed at " + describe(fail);
@@ -585,9 +592,9 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
     return R;
   }
   for(Index s : order)
-    if(tr.role[s] != role[s]) {
+    if(tr.role_of(s) != role[s]) {
       R.conflict_surfaces.push_back(sid(s));
-      const char* got = tr.role[s] == SOURCE ? "source" : tr.role[s] == TARGET ? "target" : tr.role[s] == LINKING ? "linking" : "unreached";
+      const char* got = tr.role_of(s) == SOURCE ? "source" : tr.role_of(s) == TARGET ? "target" : tr.role_of(s) == LINKING ? "linking" : "unreached";
       R.sweep.reason = "Table I traversal with the verified types: surface " + std::to_string(sid(s)) + " is reached as a " +
                        got + " surface from source " + std::to_string(sid(start)) + ", but it was named " + role_name(s);
       return R;

@@ -87,7 +87,8 @@ struct Vp_failure
 
 // Step 3 as a subroutine (seed 001 §2.2.1, step 3, "fuzzy_up"): brings the sum of loop `l` to its
 // goal by moving the free, unfixed variables one unit at a time, each time the one whose
-// fuzziness grows least. Returns false (values unchanged) when the goal cannot be reached.
+// fuzziness grows least among those whose vertex goal gains most (see `rank`; with no vertex
+// goals set yet, as in step 3 proper, this is the paper's rule). Returns false (values unchanged) when the goal cannot be reached.
 // Moved variables are marked in `moved` when it is not null.
 inline bool adjust_loop(Verification_problem& p, std::size_t l, const std::vector<char>& fixed,
                         std::vector<std::size_t>* moved = nullptr)
@@ -101,15 +102,25 @@ inline bool adjust_loop(Verification_problem& p, std::size_t l, const std::vecto
     const int dir = delta > 0 ? 1 : -1;
     std::size_t best = std::numeric_limits<std::size_t>::max();
     double best_cost = 0;
+    int best_rank = 0;
     for(std::size_t i : c.vars) {
       const Vp_variable& v = p.vars[i];
       if(fixed[i] || v.hard) continue;
       int t = v.value + dir;
       if(t < v.lo || t > v.hi) continue;
       double inc = p.cost(i, t) - p.cost(i, v.value);
-      if(best == std::numeric_limits<std::size_t>::max() || inc < best_cost - 1e-12) {
+      // our addition to the paper's fuzzy_up rule: a move that brings its vertex's goal sum
+      // closer comes first, one that leaves it alone next, one that breaks it last
+      int rank = 1;
+      if(v.vertex < p.vertices.size() && p.vertices[v.vertex].active) {
+        int miss = p.vertices[v.vertex].goal - p.sum(p.vertices[v.vertex]);
+        rank = miss * dir > 0 ? 0 : 2;
+      }
+      if(best == std::numeric_limits<std::size_t>::max() || rank < best_rank ||
+         (rank == best_rank && inc < best_cost - 1e-12)) {
         best = i;
         best_cost = inc;
+        best_rank = rank;
       }
     }
     if(best == std::numeric_limits<std::size_t>::max()) {
