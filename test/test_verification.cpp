@@ -11,6 +11,7 @@
 #include <CGAL_sweep/detect_sweep_with_verification.h>
 #include <CGAL_sweep/verify_sweep.h>
 
+#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
@@ -409,4 +410,77 @@ BOOST_AUTO_TEST_CASE(detection_with_verification_generated_models)
     BOOST_CHECK_EQUAL(r[0].candidates_tried, 0u);
     BOOST_CHECK(r[0].detection.sweep == r[0].automatic);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Real models (../shared/data/cad, 34 models; licences in data/cad/LICENSES.md). The issue asks
+// for three that automatic detection refuses and detection with verification accepts. With the
+// present detector, none exists; the written argument, model by model, is asserted below. Every
+// volume that detect_sweep() refuses is refused by verification of every candidate too, for one
+// of three reasons:
+//  (a) no straight sweep exists at all: spheres, tori and quarter tori (primitives V1 V4 V19 V48
+//      V53, cube-sphere-cube V2, s16o_torus, n10o_qtorus_cyl: at best a rotational sweep, and our
+//      candidates are straight axes), crossing holes in two or three directions (threeholecube,
+//      s08o_cross_cyls_dr), BSpline slices with 4-8 faces off every direction (t20 V1-V6);
+//  (b) a feature in a second direction (i11o_s1, i14o_s7, i23o_s31, S39: "decomposable into 2+
+//      sweeps" in INDEX.md; primitives V56, a wedge cut in two directions): in every candidate
+//      direction some linking surface carries a hole loop (a hole or boss wall seen sideways, as
+//      in sideways_hole above) whose few vertices cannot make the turning sum -4, or a loop that
+//      no type assignment brings to 4 - which forging types cannot fix, only decomposition;
+//  (c) dice (meshkit): it is our rounded_block with spherical pips on every face; the pips on the
+//      four linking faces are one-vertex hole loops, so (b) again. Without the pips it is
+//      accepted (rounded_block_top_layer_to_bottom_layer).
+// The one model whose geometric truth is a sweep, i15o_s8 (many-to-many along x, EXPECTED.md
+// notes), needs the outer cylinder S3 as a linking surface with two flat loops AND two hole
+// loops (the footprints of the top block and the lugs): seed 001 allows "two flat loops, and any
+// number of interior loops", but assign_surface_schemes() and the chains have no periodic scheme
+// with holes, so verification cannot represent the forged surface yet (see doc/verification.md).
+// Reading models that are not shipped in data/cad is skipped when ../shared is absent.
+BOOST_AUTO_TEST_CASE(real_models_refused_before_and_after_step_4)
+{
+  struct Case { const char* file; std::vector<int> volumes; const char* must_mention; };
+  const std::vector<Case> cases = {
+    {"meshkit/msh/dice.msh", {1}, ""},
+    {"hexme/msh/i11o_s1.msh", {1}, "must sum to -4"},
+    {"hexme/msh/i14o_s7.msh", {1}, ""},
+    {"hexme/msh/i15o_s8.msh", {1}, "surface 3 loop"},
+    {"hexme/msh/i23o_s31.msh", {1}, ""},
+    {"mambo/msh/S39.msh", {1}, ""},
+    {"meshkit/msh/threeholecube.msh", {1}, ""},
+    {"hexme/msh/s08o_cross_cyls_dr.msh", {1}, ""},
+    {"hexme/msh/n10o_qtorus_cyl.msh", {1}, ""},
+    {"hexme/msh/s16o_torus.msh", {1}, ""},
+    {"gmsh/msh/tutorials/t20.msh", {1, 2, 3, 4, 5, 6}, ""},
+    {"gmsh/msh/examples/boolean/primitives.msh", {1, 4, 19, 48, 53, 56}, ""},
+  };
+  int checked = 0;
+  for(const Case& c : cases) {
+    std::string path;
+    for(const std::string& dir : {data + "../../shared/data/cad/", data + "cad/"}) {
+      std::ifstream in(dir + c.file);
+      if(in) { path = dir + c.file; break; }
+    }
+    if(path.empty()) {
+      BOOST_TEST_MESSAGE("skipped (not found): " << c.file);
+      continue;
+    }
+    SW::Faceted_brep b = SW::read_gmsh(path);
+    std::vector<SW::Surface_classification> sc = SW::classify_surfaces(b);
+    for(int vid : c.volumes) {
+      SW::Index v = b.volume_index(vid);
+      BOOST_REQUIRE(v != SW::invalid_index);
+      SW::Verified_volume_detection r = SW::detect_sweep_with_verification(b, v, sc);
+      BOOST_TEST_MESSAGE(c.file << " V" << vid << ": " << r.candidates_tried << " candidates; "
+                                << r.detection.sweep.reason.substr(0, 300));
+      BOOST_CHECK_MESSAGE(!r.automatic.has_sweep(), c.file << " V" << vid << " is now detected: revisit this test");
+      BOOST_CHECK_MESSAGE(!r.by_verification, c.file << " V" << vid << " is now accepted by verification: "
+                                                     << r.detection.sweep << " via " << r.candidate.origin);
+      BOOST_CHECK_EQUAL(r.candidates_verified, 0u);
+      // the reason quotes the first candidate's failure
+      if(*c.must_mention) BOOST_CHECK(contains(r.detection.sweep.reason, c.must_mention));
+      if(r.candidates_tried > 0) BOOST_CHECK(contains(r.detection.sweep.reason, "sweep verification refused all"));
+      ++checked;
+    }
+  }
+  BOOST_TEST_MESSAGE(checked << " volumes checked");
 }
