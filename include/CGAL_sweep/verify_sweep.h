@@ -308,7 +308,6 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
   }
   std::sort(R.curve_types.begin(), R.curve_types.end(),
             [](const Verified_curve_type& x, const Verified_curve_type& y) { return x.curve < y.curve; });
-  auto forged_type = [&](Index c) { return find_curve(forged_cc, c)->type; };
 
   // ---- step 3: the problem of vertex types on linking surfaces ----
   Verification_problem P;
