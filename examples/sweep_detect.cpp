@@ -1,9 +1,17 @@
-// sweep_detect MODEL [--json] [--angle-tolerance DEG]
-// Detects which volumes of a CAD model can be swept, and from which surfaces to which.
+// sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG]
+// sweep_detect MODEL --volume V --source 1,2 --target 3,4 [--vertex-type SURF:VERT=end]...
+//              [--curve-type CURVE=corner]... [--json]
+// Detects which volumes of a CAD model can be swept, from which surfaces to which, and in which
+// order an assembly's volumes are meshed; or verifies (forges) the sweep the user names.
 #include <CGAL_sweep/IO/read_model.h>
 #include <CGAL_sweep/IO/write_json.h>
 #include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/verify_sweep.h>
 
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <climits>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -18,36 +26,113 @@ static std::string ids(const std::vector<int>& v)
   return r.empty() ? "-" : r;
 }
 
+static bool is_cad(const std::string& file)
+{
+  const std::string e = SW::file_extension(file);
+  return e == ".step" || e == ".stp" || e == ".brep" || e == ".igs" || e == ".iges" || e == ".geo";
+}
+
+// CAD files go through a module that links gmsh, loaded only here (gmsh and OpenCASCADE cost
+// about 0.1 s and 40 MB at start-up, which .msh input does not need).
+static SW::Faceted_brep read_cad(const std::string& file)
+{
+#ifdef CGAL_SWEEP_CAD_MODULE
+  std::string dir = ".";
+  char self[PATH_MAX];
+  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if(n > 0) {
+    self[n] = '\0';
+    dir = std::string(self);
+    dir = dir.substr(0, dir.find_last_of('/'));
+  }
+  void* module = dlopen((dir + "/" + CGAL_SWEEP_CAD_MODULE).c_str(), RTLD_NOW | RTLD_LOCAL);
+  if(!module) module = dlopen(CGAL_SWEEP_CAD_MODULE, RTLD_NOW | RTLD_LOCAL);
+  if(!module) throw SW::Input_error(std::string("cannot load the CAD import module: ") + dlerror(), file);
+  typedef int (*Import)(const char*, double, SW::Triangle_soup*, std::string*, long*);
+  Import import = reinterpret_cast<Import>(dlsym(module, "cgal_sweep_import_cad"));
+  if(!import) throw SW::Input_error("the CAD import module has no entry point", file);
+  SW::Triangle_soup soup;
+  std::string error;
+  long line = 0;
+  if(import(file.c_str(), 1.0, &soup, &error, &line) != 0) throw SW::Input_error(error);
+  return SW::build_faceted_brep(soup);
+#else
+  throw SW::Input_error("this build of sweep_detect cannot read CAD files (configure with gmsh: libgmsh-dev)", file);
+#endif
+}
+
+static void usage(std::ostream& os)
+{
+  os << "usage: sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG]\n"
+        "       sweep_detect MODEL --volume V --source IDS --target IDS [--vertex-type SURF:VERT=TYPE]...\n"
+        "                    [--curve-type CURVE=TYPE]... [--json]\n"
+        "MODEL: .msh (gmsh MSH 4.1 with $Entities), or .step/.stp/.brep/.igs/.iges/.geo (read with gmsh)\n"
+        "--details: also print every surface's loops (curve, i/j direction, vertex type and angle)\n"
+        "           and every curve's type per volume\n"
+        "--volume/--source/--target: verify the sweep of volume V from the given surfaces (comma lists);\n"
+        "           --vertex-type and --curve-type fix types by hand (end, side, corner, reversal: hard)\n";
+}
+
 int main(int argc, char** argv)
 {
   std::string file = CGAL_SWEEP_DATA_DIR "/geo/box_blind_hole.msh";
   bool json = false, details = false;
   double tolerance = SW::default_angle_tolerance;
-  for(int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if(a == "--json") json = true;
-    else if(a == "--details") details = true;
-    else if(a == "--angle-tolerance" && i + 1 < argc) {
-      char* end = nullptr;
-      tolerance = std::strtod(argv[++i], &end);
-      if(*end != '\0' || !(tolerance > 0 && tolerance <= 45)) {
-        std::cerr << "sweep_detect: --angle-tolerance needs a number of degrees in (0, 45]\n";
-        return 2;
-      }
-    } else if(a == "-h" || a == "--help") {
-      std::cout << "usage: sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG]\n"
-                   "--details: also print every surface's loops (curve, i/j direction, vertex type and angle)\n"
-                   "           and every curve's type per volume\n"
-                   "MODEL: .msh (gmsh MSH 4.1 with $Entities), or .step/.stp/.brep/.igs/.iges/.geo\n";
-      return 0;
-    } else if(!a.empty() && a[0] == '-') {
-      std::cerr << "sweep_detect: unknown option " << a << "\n";
-      return 2;
-    } else file = a;
+  int volume = 0;
+  std::vector<int> sources, targets;
+  SW::Verification_settings settings;
+  try {
+    for(int i = 1; i < argc; ++i) {
+      std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= argc) throw SW::Input_error("option " + a + " needs a value");
+        return argv[++i];
+      };
+      if(a == "--json") json = true;
+      else if(a == "--details") details = true;
+      else if(a == "--angle-tolerance") {
+        std::string v = value();
+        char* end = nullptr;
+        tolerance = std::strtod(v.c_str(), &end);
+        if(*end != '\0' || !(tolerance > 0 && tolerance <= 45))
+          throw SW::Input_error("--angle-tolerance needs a number of degrees in (0, 45], not '" + v + "'");
+      } else if(a == "--volume") volume = SW::parse_id_list(value()).at(0);
+      else if(a == "--source") sources = SW::parse_id_list(value());
+      else if(a == "--target") targets = SW::parse_id_list(value());
+      else if(a == "--vertex-type") SW::parse_vertex_type_spec(value(), settings);
+      else if(a == "--curve-type") SW::parse_curve_type_spec(value(), settings);
+      else if(a == "-h" || a == "--help") {
+        usage(std::cout);
+        return 0;
+      } else if(!a.empty() && a[0] == '-') throw SW::Input_error("unknown option " + a);
+      else file = a;
+    }
+    if((volume != 0 || !sources.empty() || !targets.empty()) && (volume == 0 || sources.empty() || targets.empty()))
+      throw SW::Input_error("verification needs --volume, --source and --target together");
+  } catch(const SW::Input_error& e) {
+    std::cerr << "sweep_detect: " << e.what() << "\n";
+    usage(std::cerr);
+    return 2;
   }
   try {
-    SW::Faceted_brep brep = SW::read_model(file);
-    SW::Assembly_detection a = SW::detect_assembly(brep, SW::parameters::angle_tolerance(tolerance));
+    SW::Faceted_brep brep = is_cad(file) ? read_cad(file) : SW::read_model(file);
+    const auto np = SW::parameters::angle_tolerance(tolerance);
+    if(volume != 0) {
+      SW::Index v = brep.volume_index(volume);
+      if(v == SW::invalid_index) throw SW::Input_error("the model has no volume " + std::to_string(volume), file);
+      SW::Verification_result r = SW::verify_sweep(brep, v, sources, targets, settings, np);
+      if(json) std::cout << "{\"volumes\":[" << SW::to_json(r, brep) << "]}\n";
+      else {
+        std::cout << r.sweep << "\n";
+        for(const auto& c : r.curve_types)
+          std::cout << "  curve " << c.curve << ": " << SW::to_string(c.type) << " (" << SW::to_string(c.firmness) << ")\n";
+        for(const auto& t : r.vertex_types)
+          std::cout << "  surface " << t.surface << " vertex " << t.vertex << ": " << SW::to_string(t.type) << " ("
+                    << SW::to_string(t.firmness) << ")\n";
+      }
+      return r.ok ? 0 : 4;
+    }
+    SW::Assembly_detection a = SW::detect_assembly(brep, np);
     const SW::Detection_result& r = a.detection;
     for(const std::string& w : a.warnings) std::cerr << "sweep_detect: warning: " << w << "\n";
     if(json) {
@@ -62,16 +147,15 @@ int main(int argc, char** argv)
     for(const SW::Volume_detection& vd : r.volumes) {
       const SW::Sweep_scheme& s = vd.sweep;
       std::cout << std::setw(7) << s.volume << std::setw(14) << SW::to_string(s.scheme) << std::setw(14)
-                << SW::to_string(s.variety) << std::setw(16) << ids(s.sources) << std::setw(16) << ids(s.targets)
-                << ids(s.linking) << "\n";
+                << SW::to_string(s.variety) << std::setw(15) << ids(s.sources) << " " << std::setw(15)
+                << ids(s.targets) << " " << ids(s.linking) << "\n";
       if(!s.reason.empty()) std::cout << "       reason: " << s.reason << "\n";
     }
     if(brep.volumes.size() > 1) {
       std::cout << "\nsweep groups (meshing order; independent groups can be meshed concurrently)\n";
       for(std::size_t g = 0; g < a.grouping.groups.size(); ++g)
         std::cout << "  group " << g + 1 << ": " << ids(a.grouping.groups[g].order) << "\n";
-      if(!a.grouping.not_sweepable.empty())
-        std::cout << "  not sweepable: " << ids(a.grouping.not_sweepable) << "\n";
+      if(!a.grouping.not_sweepable.empty()) std::cout << "  not sweepable: " << ids(a.grouping.not_sweepable) << "\n";
       if(!a.grouping.flipped.empty()) std::cout << "  flipped to align: " << ids(a.grouping.flipped) << "\n";
     }
     if(details) {
@@ -84,8 +168,8 @@ int main(int argc, char** argv)
           const auto& uses = brep.surfaces[i].loops[l].uses;
           for(std::size_t k = 0; k < uses.size(); ++k) {
             const auto& v = sc.vertex_types.loops[l][k];
-            std::cout << "  [v" << brep.vertices[v.vertex].id << " " << SW::to_string(v.type) << " "
-                      << std::fixed << std::setprecision(1) << v.angle << "] c" << brep.curves[uses[k].curve].id
+            std::cout << "  [v" << brep.vertices[v.vertex].id << " " << SW::to_string(v.type) << " " << std::fixed
+                      << std::setprecision(1) << v.angle << "] c" << brep.curves[uses[k].curve].id
                       << (uses[k].reversed ? "-" : "+") << " " << SW::direction_name(sc.directions[l][k]);
           }
           std::cout << "\n";
@@ -96,8 +180,7 @@ int main(int argc, char** argv)
         for(const SW::Curve_classification& c : vd.curves)
           std::cout << "  curve " << brep.curves[c.curve].id << " volume " << brep.volumes[vd.volume].id << ": "
                     << SW::to_string(c.type) << " " << c.angle << " [" << c.min_angle << ", " << c.max_angle
-                    << "] surfaces " << brep.surfaces[c.surfaces[0]].id << "," << brep.surfaces[c.surfaces[1]].id
-                    << "\n";
+                    << "] surfaces " << brep.surfaces[c.surfaces[0]].id << "," << brep.surfaces[c.surfaces[1]].id << "\n";
     }
     return 0;
   } catch(const SW::Input_error& e) {

@@ -5,6 +5,9 @@ function(cgal_sweep_add_test name)
                         Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE
     CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}" BOOST_TEST_DYN_LINK)
+  if(TARGET CGAL::GLPK_support)
+    target_link_libraries(${name} PRIVATE CGAL::GLPK_support)  # the integer program of verification
+  endif()
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
 endfunction()
 
@@ -30,9 +33,6 @@ endif()
 # Sweep verification and forging (issue 4).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_verification.cpp)
   cgal_sweep_add_test(test_verification test_verification.cpp)
-  if(TARGET CGAL::GLPK_support)
-    target_link_libraries(test_verification PRIVATE CGAL::GLPK_support)
-  endif()
 endif()
 
 # libFuzzer target for the MSH reader (not in CI): cmake -DCGAL_SWEEP_BUILD_FUZZER=ON -DCMAKE_CXX_COMPILER=clang++

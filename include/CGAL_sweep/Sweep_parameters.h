@@ -15,6 +15,7 @@ namespace Sweep {
 namespace internal_np {
 enum angle_tolerance_t { angle_tolerance };
 enum number_of_threads_t { number_of_threads };
+enum use_sweep_verification_t { use_sweep_verification };
 } // namespace internal_np
 
 namespace parameters {
@@ -53,6 +54,23 @@ number_of_threads(unsigned n, const CGAL::Named_function_parameters<T, Tag, Base
 {
   return CGAL::Named_function_parameters<unsigned, internal_np::number_of_threads_t,
                                          CGAL::Named_function_parameters<T, Tag, Base>>(n, np);
+}
+
+/// Whether detect_assembly() falls back on sweep verification for the volumes that local
+/// detection rejects (Shepherd et al. 2000, §6; see detect_sweep_with_verification.h).
+/// Default: true.
+inline CGAL::Named_function_parameters<bool, internal_np::use_sweep_verification_t> use_sweep_verification(bool b)
+{
+  return CGAL::Named_function_parameters<bool, internal_np::use_sweep_verification_t>(b);
+}
+
+/// Same, appended to other named parameters: `use_sweep_verification(false, angle_tolerance(30))`.
+template <class T, class Tag, class Base>
+CGAL::Named_function_parameters<bool, internal_np::use_sweep_verification_t, CGAL::Named_function_parameters<T, Tag, Base>>
+use_sweep_verification(bool b, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return CGAL::Named_function_parameters<bool, internal_np::use_sweep_verification_t,
+                                         CGAL::Named_function_parameters<T, Tag, Base>>(b, np);
 }
 
 using CGAL::parameters::default_values;

@@ -7,9 +7,11 @@
 /// for touching but unmerged surfaces, and sweep grouping with meshing order.
 
 #include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/detect_sweep_with_verification.h>
 #include <CGAL_sweep/find_coincident_surfaces.h>
 #include <CGAL_sweep/group_sweeps.h>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,11 @@ struct Assembly_detection
   Detection_result detection;
   Sweep_grouping grouping;
   std::vector<Coincident_surfaces> coincident;
-  /// Human-readable warnings: touching unmerged surfaces, dependency cycles, alignment conflicts.
+  /// Volumes (ids) that local detection rejected and sweep verification accepted, with the
+  /// adjustment it needed (also reported in `warnings`).
+  std::vector<int> verified;
+  /// Human-readable warnings: volumes accepted by verification, touching unmerged surfaces,
+  /// dependency cycles, alignment conflicts.
   std::vector<std::string> warnings;
 };
 
@@ -35,6 +41,31 @@ Assembly_detection detect_assembly(const Faceted_brep& brep, const NamedParamete
 {
   Assembly_detection a;
   a.detection = detect_sweeps(brep, np);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  if(choose_parameter(get_parameter(np, internal_np::use_sweep_verification), true)) {
+    // Shepherd et al. 2000, §6: verify candidate sources and targets of the rejected volumes
+    std::vector<Index> rejected;
+    for(Index v = 0; v < brep.volumes.size(); ++v)
+      if(!a.detection.volumes[v].sweep.has_sweep()) rejected.push_back(v);
+    std::vector<Verified_volume_detection> vd(rejected.size());
+    internal::parallel_for(rejected.size(), get_number_of_threads(np), [&](std::size_t i) {
+      vd[i] = detect_sweep_with_verification(brep, rejected[i], a.detection.surfaces, Verification_settings(), np);
+    });
+    for(std::size_t i = 0; i < rejected.size(); ++i) {
+      if(!vd[i].by_verification) continue;
+      Volume_detection& d = a.detection.volumes[rejected[i]];
+      d.sweep = vd[i].detection.sweep;
+      d.alternatives.clear();
+      const Verification_result& r = vd[i].verification;
+      a.verified.push_back(d.sweep.volume);
+      std::ostringstream os;
+      os << "volume " << d.sweep.volume << " was accepted by sweep verification (local detection: "
+         << vd[i].automatic.reason << "); adjusted " << r.adjusted_curve_types << " curve type(s) and "
+         << r.adjusted_vertex_types << " vertex type(s), total fuzziness change " << r.fuzziness_change;
+      a.warnings.push_back(os.str());
+    }
+  }
   if(brep.volumes.size() > 1) a.coincident = find_coincident_surfaces(brep);
   a.grouping = group_sweeps(brep, a.detection);
   for(const Coincident_surfaces& c : a.coincident)

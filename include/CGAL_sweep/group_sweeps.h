@@ -178,70 +178,75 @@ inline Sweep_grouping group_sweeps(const Faceted_brep& brep, Detection_result& r
     else g.not_sweepable.push_back(s.volume);
   }
   std::sort(g.not_sweepable.begin(), g.not_sweepable.end());
-  // surface id -> (volume, role) for the sources and targets of sweepable volumes
-  struct Use { std::size_t volume; int role; };  // role 0 source, 1 target
-  std::map<int, std::vector<Use>> uses;
+  // (surface id, volume, role) for the sources (role 0) and targets (role 1), sorted by surface
+  struct Use
+  {
+    int surface;
+    std::size_t volume;
+    int role;
+    bool operator<(const Use& o) const { return surface < o.surface || (surface == o.surface && volume < o.volume); }
+  };
+  std::vector<Use> uses;
   for(std::size_t v = 0; v < nv; ++v) {
     if(!sw[v]) continue;
-    for(int id : sw[v]->sources) uses[id].push_back(Use{v, 0});
-    for(int id : sw[v]->targets) uses[id].push_back(Use{v, 1});
+    for(int id : sw[v]->sources) uses.push_back(Use{id, v, 0});
+    for(int id : sw[v]->targets) uses.push_back(Use{id, v, 1});
   }
-  auto fixed = [&](std::size_t v) { return sw[v]->variety == Sweep_variety::MANY_TO_ONE; };
-  // 1. alignment: bit(v) = 1 means "flip v"; ground node nv stands for "not flipped"
+  std::sort(uses.begin(), uses.end());
+  // 1. alignment: bit(v) = 1 means "flip v"; node nv is the ground ("not flipped")
   internal::Parity_union_find uf(nv + 1);
   for(std::size_t v = 0; v < nv; ++v)
-    if(sw[v] && fixed(v)) uf.unite(v, nv, 0);
-  std::vector<std::pair<int, std::pair<std::size_t, std::size_t>>> shared;  // surface, (a, b)
-  for(const auto& u : uses) {
-    if(u.second.size() != 2) continue;
-    const Use &a = u.second[0], &b = u.second[1];
-    if(a.volume == b.volume) continue;
-    shared.push_back({u.first, {a.volume, b.volume}});
-    // after flipping, the roles must differ: role_a ^ bit_a != role_b ^ bit_b
-    if(!uf.unite(a.volume, b.volume, (a.role ^ b.role) ^ 1))
-      g.conflicts.push_back("surface " + std::to_string(u.first) + " is a " + (a.role ? "target" : "source") +
-                            " of volume " + std::to_string(sw[a.volume]->volume) + " and a " +
-                            (b.role ? "target" : "source") + " of volume " + std::to_string(sw[b.volume]->volume) +
-                            ", and the group cannot be aligned so that it is the target of one and a source of the other");
-  }
-  // free components: choose the parity that flips fewest volumes
-  std::map<std::size_t, std::pair<int, int>> votes;  // root -> (volumes with parity 0 wanting..., count parity 1)
-  for(std::size_t v = 0; v < nv; ++v) {
-    if(!sw[v]) continue;
-    auto r = uf.find(v);
-    auto& c = votes[r.first];
-    (r.second ? c.second : c.first)++;
-  }
-  const std::size_t ground = uf.find(nv).first;
-  std::vector<char> flip(nv, 0);
-  for(std::size_t v = 0; v < nv; ++v) {
-    if(!sw[v]) continue;
-    auto r = uf.find(v);
-    int root_bit;
-    if(r.first == ground) root_bit = uf.find(nv).second;  // bit(ground) = 0
-    else {
-      const auto& c = votes[r.first];
-      // bit(v) = root_bit ^ parity; flips = #(parity == 1 - root_bit)
-      root_bit = c.second > c.first ? 1 : 0;
-      if(c.first == c.second) root_bit = 0;  // the root is the lowest index: keep it unflipped
+    if(sw[v] && sw[v]->variety == Sweep_variety::MANY_TO_ONE) uf.unite(v, nv, 0);  // keeps its many sources
+  struct Shared
+  {
+    int surface;
+    std::size_t a, b;
+  };
+  std::vector<Shared> shared;
+  for(std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while(j < uses.size() && uses[j].surface == uses[i].surface) ++j;
+    if(j - i == 2 && uses[i].volume != uses[i + 1].volume) {
+      const Use &a = uses[i], &b = uses[i + 1];
+      shared.push_back(Shared{a.surface, a.volume, b.volume});
+      // after flipping, the roles must differ: role_a ^ bit_a != role_b ^ bit_b
+      if(!uf.unite(a.volume, b.volume, (a.role ^ b.role) ^ 1))
+        g.conflicts.push_back("surface " + std::to_string(a.surface) + " is a " + (a.role ? "target" : "source") +
+                              " of volume " + std::to_string(sw[a.volume]->volume) + " and a " +
+                              (b.role ? "target" : "source") + " of volume " + std::to_string(sw[b.volume]->volume) +
+                              ", and the group cannot be aligned so that it is the target of one and a source of the other");
     }
-    flip[v] = char(root_bit ^ r.second);
-    if(r.first == ground) flip[v] = char(uf.find(nv).second ^ r.second);
+    i = j;
   }
+  // free components: the parity that flips fewest volumes (ties: the root, the lowest index, unflipped)
+  std::vector<std::pair<int, int>> votes(nv + 1, {0, 0});  // per root: members with parity 0, parity 1
   for(std::size_t v = 0; v < nv; ++v)
-    if(sw[v] && flip[v]) {
+    if(sw[v]) {
+      auto r = uf.find(v);
+      (r.second ? votes[r.first].second : votes[r.first].first)++;
+    }
+  const auto ground = uf.find(nv);  // bit(ground root) = ground.second, as bit(nv) = 0
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(!sw[v]) continue;
+    auto r = uf.find(v);
+    int root_bit = r.first == ground.first ? ground.second : (votes[r.first].second > votes[r.first].first ? 1 : 0);
+    if(root_bit ^ r.second) {
       std::swap(sw[v]->sources, sw[v]->targets);
       g.flipped.push_back(sw[v]->volume);
     }
-  std::sort(g.flipped.begin(), g.flipped.end());
+  }
 
-  // 2. dependencies: target of a -> source of b
-  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS> Graph;
-  Graph dag(nv);
-  // volume v is dag vertex nv - 1 - v: boost::topological_sort starts its depth-first searches
-  // at vertex 0, and the reversed numbering puts lower volume ids first among independent volumes
-  auto vx = [nv](std::size_t v) { return nv - 1 - v; };
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> edge_surfaces;
+  // 2. dependencies: target of `from` -> source of `to`
+  struct Dependency
+  {
+    std::size_t from, to;
+    int surface;
+    bool operator<(const Dependency& o) const
+    {
+      return from < o.from || (from == o.from && (to < o.to || (to == o.to && surface < o.surface)));
+    }
+  };
+  std::vector<Dependency> deps;
   std::vector<std::size_t> comp(nv);
   std::iota(comp.begin(), comp.end(), 0);
   auto find = [&](std::size_t x) {
@@ -249,76 +254,93 @@ inline Sweep_grouping group_sweeps(const Faceted_brep& brep, Detection_result& r
     return x;
   };
   auto has = [](const std::vector<int>& l, int id) { return std::find(l.begin(), l.end(), id) != l.end(); };
-  for(const auto& sh : shared) {
-    std::size_t a = sh.second.first, b = sh.second.second;
-    bool at = has(sw[a]->targets, sh.first), bs = has(sw[b]->sources, sh.first);
-    bool as = has(sw[a]->sources, sh.first), bt = has(sw[b]->targets, sh.first);
-    std::size_t from, to;
-    if(at && bs) { from = a; to = b; }
-    else if(bt && as) { from = b; to = a; }
+  for(const Shared& sh : shared) {
+    if(has(sw[sh.a]->targets, sh.surface) && has(sw[sh.b]->sources, sh.surface)) deps.push_back(Dependency{sh.a, sh.b, sh.surface});
+    else if(has(sw[sh.b]->targets, sh.surface) && has(sw[sh.a]->sources, sh.surface)) deps.push_back(Dependency{sh.b, sh.a, sh.surface});
     else continue;  // reported as a conflict
-    auto& es = edge_surfaces[{from, to}];
-    if(es.empty()) boost::add_edge(vx(from), vx(to), dag);
-    es.push_back(sh.first);
-    std::size_t ra = find(a), rb = find(b);
+    std::size_t ra = find(sh.a), rb = find(sh.b);
     if(ra != rb) comp[(std::max)(ra, rb)] = (std::min)(ra, rb);
   }
+  std::sort(deps.begin(), deps.end());
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS> Graph;
+  // volume v is dag vertex nv - 1 - v: boost::topological_sort starts its depth-first searches
+  // at vertex 0, and the reversed numbering puts lower volume ids first among independent volumes
+  auto vx = [nv](std::size_t v) { return nv - 1 - v; };
+  Graph dag(nv);
+  for(std::size_t i = 0; i < deps.size(); ++i)
+    if(i == 0 || deps[i].from != deps[i - 1].from || deps[i].to != deps[i - 1].to)
+      boost::add_edge(vx(deps[i].from), vx(deps[i].to), dag);
+  auto surfaces_of = [&](std::size_t from, std::size_t to) {
+    std::vector<int> r;
+    auto it = std::lower_bound(deps.begin(), deps.end(), Dependency{from, to, std::numeric_limits<int>::min()});
+    for(; it != deps.end() && it->from == from && it->to == to; ++it) r.push_back(it->surface);
+    return r;
+  };
 
-  // 3. cycles: strongly connected components with more than one volume
+  // 3. order: boost::topological_sort writes the reverse order and throws on a cycle; cycles are
+  // then found as strongly connected components and broken, and the sort is run again
+  std::vector<std::size_t> rev;
   for(;;) {
+    rev.clear();
+    try {
+      boost::topological_sort(dag, std::back_inserter(rev));
+      break;
+    } catch(const boost::not_a_dag&) {
+    }
     std::vector<int> scc(nv);
     int nscc = boost::strong_components(dag, boost::make_iterator_property_map(scc.begin(), get(boost::vertex_index, dag)));
     std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(nscc));
     for(std::size_t v = 0; v < nv; ++v) members[std::size_t(scc[vx(v)])].push_back(v);
-    bool any = false;
     for(const auto& m : members) {
       if(m.size() < 2) continue;
-      any = true;
+      const int id = scc[vx(m[0])];
       Sweep_cycle cy;
       for(std::size_t v : m) cy.volumes.push_back(sw[v]->volume);
       std::sort(cy.volumes.begin(), cy.volumes.end());
-      for(const auto& e : edge_surfaces)
-        if(scc[vx(e.first.first)] == scc[vx(m[0])] && scc[vx(e.first.second)] == scc[vx(m[0])])
-          cy.surfaces.insert(cy.surfaces.end(), e.second.begin(), e.second.end());
+      for(const Dependency& d : deps)
+        if(scc[vx(d.from)] == id && scc[vx(d.to)] == id) cy.surfaces.push_back(d.surface);
       std::sort(cy.surfaces.begin(), cy.surfaces.end());
       // break at the lowest-id one-to-one volume, else at the lowest-id volume
       std::size_t breaker = m[0];
       bool found = false;
       for(std::size_t v : m)
-        if(sw[v]->variety == Sweep_variety::ONE_TO_ONE &&
-           (!found || sw[v]->volume < sw[breaker]->volume)) { breaker = v; found = true; }
+        if(sw[v]->variety == Sweep_variety::ONE_TO_ONE && (!found || sw[v]->volume < sw[breaker]->volume)) {
+          breaker = v;
+          found = true;
+        }
       if(!found)
         for(std::size_t v : m)
           if(sw[v]->volume < sw[breaker]->volume) breaker = v;
       cy.resolved = found;
       cy.broken_at = sw[breaker]->volume;
-      // the breaker is swept after the volumes that depend on its targets: drop its out-edges in the cycle
+      // the breaker is swept after the volumes that need its targets: it sweeps onto their meshes
       std::vector<std::size_t> outs;
       for(auto e : boost::make_iterator_range(out_edges(vx(breaker), dag)))
-        if(scc[target(e, dag)] == scc[vx(breaker)]) outs.push_back(vx(target(e, dag)));
+        if(scc[target(e, dag)] == id) outs.push_back(vx(target(e, dag)));
       for(std::size_t t : outs) {
         boost::remove_edge(vx(breaker), vx(t), dag);
-        const auto& es = edge_surfaces[{breaker, t}];
+        std::vector<int> es = surfaces_of(breaker, t);
         cy.surfaces_premeshed.insert(cy.surfaces_premeshed.end(), es.begin(), es.end());
-        boost::add_edge(vx(t), vx(breaker), dag);  // the breaker comes after
+        boost::add_edge(vx(t), vx(breaker), dag);
       }
       std::sort(cy.surfaces_premeshed.begin(), cy.surfaces_premeshed.end());
       g.cycles.push_back(std::move(cy));
     }
-    if(!any) break;
   }
+  std::sort(g.cycles.begin(), g.cycles.end(),
+            [](const Sweep_cycle& a, const Sweep_cycle& b) { return a.volumes.front() < b.volumes.front(); });
 
-  // 4. order: boost::topological_sort (it writes the reverse order)
-  std::vector<std::size_t> rev;
-  boost::topological_sort(dag, std::back_inserter(rev));
-  std::map<std::size_t, std::vector<int>> by_comp;
+  // 4. groups: connected components, each in topological order, listed by their first volume
+  std::vector<std::vector<int>> by_root(nv);
   for(auto it = rev.rbegin(); it != rev.rend(); ++it) {
     std::size_t v = vx(*it);
-    if(sw[v]) by_comp[find(v)].push_back(sw[v]->volume);
+    if(sw[v]) by_root[find(v)].push_back(sw[v]->volume);
   }
-  for(auto& c : by_comp) g.groups.push_back(Sweep_group{std::move(c.second)});
+  for(auto& c : by_root)
+    if(!c.empty()) g.groups.push_back(Sweep_group{std::move(c)});
   std::sort(g.groups.begin(), g.groups.end(),
             [](const Sweep_group& a, const Sweep_group& b) { return a.order.front() < b.order.front(); });
+  std::sort(g.flipped.begin(), g.flipped.end());
   return g;
 }
 

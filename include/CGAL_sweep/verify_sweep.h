@@ -16,7 +16,7 @@
 /// vertex types on sources and targets are irrelevant to sweeping and stay DEFAULT (unset).
 
 #include <CGAL_sweep/Error.h>
-#include <CGAL_sweep/IO/write_json.h>
+#include <CGAL_sweep/IO/internal/json.h>
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/internal/verification_ip.h>
 #include <CGAL_sweep/internal/verification_problem.h>

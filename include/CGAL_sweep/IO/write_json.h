@@ -6,6 +6,7 @@
 /// Writes detection results as the JSON documented in the README:
 /// `{"volumes":[...],"surfaces":[...],"curves":[...]}`.
 
+#include <CGAL_sweep/IO/internal/json.h>
 #include <CGAL_sweep/detect_assembly.h>
 
 #include <cstdio>
@@ -16,49 +17,6 @@
 
 namespace CGAL {
 namespace Sweep {
-namespace internal {
-
-inline std::string json_string(const std::string& s)
-{
-  std::string r = "\"";
-  for(char c : s) {
-    if(c == '"' || c == '\\') { r += '\\'; r += c; }
-    else if(c == '\n') r += "\\n";
-    else if(static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      r += buf;
-    } else r += c;
-  }
-  return r + "\"";
-}
-
-inline std::string json_ids(const std::vector<int>& v)
-{
-  std::string r = "[";
-  for(std::size_t i = 0; i < v.size(); ++i) r += (i ? "," : "") + std::to_string(v[i]);
-  return r + "]";
-}
-
-inline std::string json_angle(double a)
-{
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", a);
-  return buf;
-}
-
-} // namespace internal
-
-/// JSON of one volume's sweep: `{"id":..,"scheme":..,"variety":..,"sources":[..],"targets":[..],
-/// "linking":[..],"reason":".."}`.
-inline std::string to_json(const Sweep_scheme& s)
-{
-  using namespace internal;
-  return "{\"id\":" + std::to_string(s.volume) + ",\"scheme\":\"" + to_string(s.scheme) + "\",\"variety\":\"" +
-         to_string(s.variety) + "\",\"sources\":" + json_ids(s.sources) + ",\"targets\":" + json_ids(s.targets) +
-         ",\"linking\":" + json_ids(s.linking) + ",\"reason\":" + json_string(s.reason) + "}";
-}
-
 /// Writes the whole detection result of `brep`; with `assembly`, also
 /// `"groups":[{"order":[3,2,1]},...]` (meshing order of each independent group) and
 /// `"warnings":["..."]`, and the volumes' sources and targets are the aligned ones. Surfaces and curves are listed by increasing id;

@@ -78,8 +78,11 @@ public:
 private:
   Triangle_soup& in;
   Faceted_brep out;
-  std::vector<Index> star_offset, star;   // node -> incident triangles
-  std::vector<std::int64_t> twin;         // half-edge -> opposite half-edge in the same surface, -1 on features
+  // node -> outgoing half-edges (CSR), with their heads stored alongside for cache-friendly scans;
+  // every triangle at a node has exactly one half-edge leaving it
+  std::vector<std::uint32_t> out_offset, out_he, out_head;
+  static constexpr std::uint32_t no_twin = 0xffffffffu;
+  std::vector<std::uint32_t> twin;        // half-edge -> opposite half-edge in the same surface, no_twin on features
   std::vector<std::uint32_t> he_feature;  // half-edge -> feature edge + 1, 0 if interior
   struct Feature_edge
   {
@@ -161,14 +164,20 @@ private:
   void build_stars()
   {
     const std::size_t n = in.points.size();
-    star_offset.assign(n + 1, 0);
+    if(3 * in.triangles.size() >= no_twin) fail("too many triangles");
+    out_offset.assign(n + 1, 0);
     for(const auto& tr : in.triangles)
-      for(int k = 0; k < 3; ++k) ++star_offset[tr[k] + 1];
-    for(std::size_t i = 0; i < n; ++i) star_offset[i + 1] += star_offset[i];
-    star.resize(star_offset[n]);
-    std::vector<Index> fill(star_offset.begin(), star_offset.end() - 1);
+      for(int k = 0; k < 3; ++k) ++out_offset[tr[k] + 1];
+    for(std::size_t i = 0; i < n; ++i) out_offset[i + 1] += out_offset[i];
+    out_he.resize(out_offset[n]);
+    out_head.resize(out_offset[n]);
+    std::vector<std::uint32_t> fill(out_offset.begin(), out_offset.end() - 1);
     for(Index t = 0; t < in.triangles.size(); ++t)
-      for(int k = 0; k < 3; ++k) star[fill[in.triangles[t][k]]++] = t;
+      for(int k = 0; k < 3; ++k) {
+        std::uint32_t at = fill[in.triangles[t][k]]++;
+        out_he[at] = std::uint32_t(3 * t + k);
+        out_head[at] = in.triangles[t][(k + 1) % 3];
+      }
   }
 
   Node_index tail(Index h) const { return in.triangles[h / 3][h % 3]; }
@@ -178,35 +187,34 @@ private:
   void match_edges()
   {
     const Index nh = 3 * in.triangles.size();
-    twin.assign(nh, -1);
+    twin.assign(nh, no_twin);
     he_feature.assign(nh, 0);
     std::vector<Index> group;
     for(Index h = 0; h < nh; ++h) {
+      if(twin[h] != no_twin) continue;  // matched from its twin
       Node_index a = tail(h), b = head(h);
+      // half-edges a->b (same direction) and b->a (opposite) on this edge
       group.clear();
       group.push_back(h);
       bool first = true;
-      for(Index i = star_offset[a]; i < star_offset[a + 1]; ++i) {
-        Index t = star[i];
-        if(t == h / 3) continue;
-        const auto& tr = in.triangles[t];
-        for(int k = 0; k < 3; ++k) {
-          Node_index u = tr[k], v = tr[(k + 1) % 3];
-          if((u == a && v == b) || (u == b && v == a)) {
-            Index g = 3 * t + k;
-            if(g < h) first = false;
-            group.push_back(g);
-          }
+      for(std::uint32_t i = out_offset[a]; i < out_offset[a + 1]; ++i)
+        if(out_head[i] == b && out_he[i] != h) {
+          group.push_back(out_he[i]);
+          first = first && out_he[i] > h;
         }
-      }
+      for(std::uint32_t i = out_offset[b]; i < out_offset[b + 1]; ++i)
+        if(out_head[i] == a) {
+          group.push_back(out_he[i]);
+          first = first && out_he[i] > h;
+        }
       if(!first) continue;  // handled from the smallest half-edge of the edge
       if(group.size() == 2 && tri_surface[group[0] / 3] == tri_surface[group[1] / 3]) {
         if(tail(group[1]) != b)
           fail("surface " + std::to_string(out.surfaces[tri_surface[h / 3]].id) +
                ": triangles are not consistently oriented at " + edge_name(a, b) + " (" +
                tri_name(group[0] / 3) + ", " + tri_name(group[1] / 3) + ")");
-        twin[group[0]] = std::int64_t(group[1]);
-        twin[group[1]] = std::int64_t(group[0]);
+        twin[group[0]] = std::uint32_t(group[1]);
+        twin[group[1]] = std::uint32_t(group[0]);
         continue;
       }
       Feature_edge fe;
@@ -326,8 +334,8 @@ private:
       c.node_normals.assign(c.nodes.size(), std::vector<Faceted_brep::Vector_3>(c.surfaces.size(), Faceted_brep::Vector_3(0, 0, 0)));
       for(std::size_t k = 0; k < c.nodes.size(); ++k) {
         Node_index v = c.nodes[k];
-        for(Index i = star_offset[v]; i < star_offset[v + 1]; ++i) {
-          Index t = star[i];
+        for(std::uint32_t i = out_offset[v]; i < out_offset[v + 1]; ++i) {
+          Index t = out_he[i] / 3;
           auto it = std::find(c.surfaces.begin(), c.surfaces.end(), tri_surface[t]);
           if(it == c.surfaces.end()) continue;
           const auto& tr = in.triangles[t];
@@ -396,20 +404,26 @@ private:
 
   void make_loops()
   {
-    const Index nh = 3 * in.triangles.size();
-    std::vector<double> head_angle(nh, 0.);
-    std::vector<Index> next_boundary(nh, invalid_index);
+    // boundary half-edges (on feature edges), numbered compactly: b_index[h]
+    std::vector<Index> boundary;
+    for(const Feature_edge& f : features) boundary.insert(boundary.end(), f.half_edges.begin(), f.half_edges.end());
+    std::sort(boundary.begin(), boundary.end());
+    std::unordered_map<Index, std::uint32_t> b_index;
+    b_index.reserve(2 * boundary.size());
+    for(std::uint32_t i = 0; i < boundary.size(); ++i) b_index[boundary[i]] = i;
+    std::vector<double> head_angle(boundary.size(), 0.);
+    std::vector<Index> next_boundary(boundary.size(), invalid_index);
     std::unordered_map<Index, Faceted_brep::Vector_3> head_normal;  // at B-rep vertices only
     // Fan walk around the head of each boundary half-edge inside its surface: finds the next
     // boundary half-edge and the surface's interior angle at that corner.
-    for(Index h = 0; h < nh; ++h) {
-      if(!he_feature[h]) continue;
+    for(std::uint32_t bi = 0; bi < boundary.size(); ++bi) {
+      const Index h = boundary[bi];
       Node_index b = head(h);
       double angle = 0;
       const bool at_vertex = is_brep_vertex(b);
       Faceted_brep::Vector_3 normal(0, 0, 0);
       Index cur = h;
-      std::size_t guard = star_offset[b + 1] - star_offset[b] + 1;
+      std::size_t guard = out_offset[b + 1] - out_offset[b] + 1;
       for(;;) {
         const auto& tr = in.triangles[cur / 3];
         int kb = (cur % 3 + 1) % 3;
@@ -417,32 +431,33 @@ private:
         if(at_vertex)
           normal = normal + CGAL::cross_product(in.points[tr[(kb + 1) % 3]] - in.points[b],
                                                 in.points[tr[(kb + 2) % 3]] - in.points[b]);
-        Index out_he = next(cur);
-        if(he_feature[out_he]) { next_boundary[h] = out_he; break; }
-        if(twin[out_he] < 0 || --guard == 0)
+        Index oh = next(cur);
+        if(he_feature[oh]) { next_boundary[bi] = oh; break; }
+        if(twin[oh] == no_twin || --guard == 0)
           fail("surface " + std::to_string(out.surfaces[tri_surface[h / 3]].id) +
                ": cannot walk around node " + node_name(b) + " (broken triangle fan)");
-        cur = Index(twin[out_he]);
+        cur = Index(twin[oh]);
       }
-      head_angle[h] = angle * 180.0 / CGAL_PI;
+      head_angle[bi] = angle * 180.0 / CGAL_PI;
       if(at_vertex) head_normal[h] = normal;
     }
-    std::vector<char> done(nh, 0);
+    std::vector<char> done(boundary.size(), 0);
     for(Index s = 0; s < out.surfaces.size(); ++s) {
       for(Index t : out.surfaces[s].triangles)
         for(int k = 0; k < 3; ++k) {
           Index h0 = 3 * t + k;
-          if(!he_feature[h0] || done[h0]) continue;
+          if(!he_feature[h0] || done[b_index.at(h0)]) continue;
           // collect the cycle
           std::vector<Index> cycle;
           Index h = h0;
           do {
-            if(done[h])
+            std::uint32_t bi = b_index.at(h);
+            if(done[bi])
               fail("surface " + std::to_string(out.surfaces[s].id) + ": boundary loops cross at node " +
                    node_name(tail(h)));
-            done[h] = 1;
+            done[bi] = 1;
             cycle.push_back(h);
-            h = next_boundary[h];
+            h = next_boundary[bi];
           } while(h != h0);
           // rotate so the cycle starts at a vertex
           std::size_t start = 0;
@@ -450,7 +465,9 @@ private:
           if(start == cycle.size())
             fail("surface " + std::to_string(out.surfaces[s].id) + ": a boundary loop has no vertex");
           std::rotate(cycle.begin(), cycle.begin() + start, cycle.end());
-          correct_vertex_angles(cycle, head_angle, head_normal);
+          std::vector<double> cycle_angle(cycle.size());
+          for(std::size_t i = 0; i < cycle.size(); ++i) cycle_angle[i] = head_angle[b_index.at(cycle[i])];
+          correct_vertex_angles(cycle, cycle_angle, head_normal);
           Faceted_brep::Loop loop;
           for(std::size_t i = 0; i < cycle.size(); ++i) {
             Index he = cycle[i];
@@ -460,7 +477,7 @@ private:
               bool forward = c.nodes[f.position] == tail(he);
               Index prev = cycle[(i + cycle.size() - 1) % cycle.size()];
               loop.uses.push_back(Faceted_brep::Curve_use{
-                  f.curve, !forward, vertex_at(tail(he)), head_angle[prev]});
+                  f.curve, !forward, vertex_at(tail(he)), cycle_angle[(i + cycle.size() - 1) % cycle.size()]});
             }
           }
           out.surfaces[s].loops.push_back(std::move(loop));
@@ -490,7 +507,7 @@ private:
   // curved curve the chord leaves the vertex at half the segment's turning angle from the
   // tangent (a circle meshed with 5 segments would give a hole loop vertex of 252 degrees
   // instead of 180). Replace the chords by second-order tangents of the polylines.
-  void correct_vertex_angles(const std::vector<Index>& cycle, std::vector<double>& head_angle,
+  void correct_vertex_angles(const std::vector<Index>& cycle, std::vector<double>& cycle_angle,
                              const std::unordered_map<Index, Faceted_brep::Vector_3>& head_normal)
   {
     const std::size_t n = cycle.size();
@@ -514,8 +531,9 @@ private:
       Faceted_brep::Vector_3 t_out = polyline_tangent(pv, in.points[head(out_he)], p2o);
       Faceted_brep::Vector_3 t_in = polyline_tangent(pv, in.points[tail(in_he)], p2i);
       double d_out = signed_angle(c_out, t_out, nrm), d_in = signed_angle(c_in, t_in, nrm);
-      double corrected = head_angle[in_he] + (d_in - d_out) * 180.0 / CGAL_PI;
-      if(corrected > 0 && corrected < 360.0 + 1e-9) head_angle[in_he] = corrected;
+      const std::size_t ip = (i + n - 1) % n;  // cycle_angle[ip] is the angle at the head of in_he
+      double corrected = cycle_angle[ip] + (d_in - d_out) * 180.0 / CGAL_PI;
+      if(corrected > 0 && corrected < 360.0 + 1e-9) cycle_angle[ip] = corrected;
     }
   }
 
