@@ -48,3 +48,10 @@ add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DMODEL=${CGAL_SWEEP_DATA_DIR}/geo/box_blind_hole.msh
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+
+# The main example's command line: JSON, groups, verification, exit codes, CAD input.
+if(TARGET sweep_detect)
+  add_test(NAME sweep_detect_cli
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sweep_detect> -DDATA=${CGAL_SWEEP_DATA_DIR}
+                   -DHAVE_GMSH=${CGAL_SWEEP_HAVE_GMSH} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+endif()

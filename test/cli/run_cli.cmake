@@ -1,0 +1,41 @@
+# ctest driver for the sweep_detect command line: runs it and checks exit codes and output.
+function(run expect_rc)
+  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "${expect_rc}")
+    message(FATAL_ERROR "sweep_detect ${ARGN}: exit ${rc}, expected ${expect_rc}\n${out}\n${err}")
+  endif()
+  set(OUT "${out}" PARENT_SCOPE)
+  set(ERR "${err}" PARENT_SCOPE)
+endfunction()
+function(expect text where)
+  string(FIND "${where}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected '${text}' in:\n${where}")
+  endif()
+endfunction()
+
+# automatic detection, JSON
+run(0 ${DATA}/geo/box_blind_hole.msh --json)
+expect("{\"id\":3,\"scheme\":\"sweep\",\"variety\":\"many_to_one\",\"sources\":[3,8],\"targets\":[5],\"linking\":[1,2,4,6,7],\"reason\":\"\"}" "${OUT}")
+expect("\"groups\":[\n  {\"order\":[3]}]" "${OUT}")
+# an assembly: groups in the table
+run(0 ${DATA}/geo/assembly/cylinder_stack.msh)
+expect("group 1: 3,2,1" "${OUT}")
+# verification by hand, and the verification fallback of automatic detection
+run(0 ${DATA}/geo/verify/rounded_block.msh --volume 1 --source 4,7,11,12,15,19,20,23,26 --target 3,6,9,10,14,17,18,22,25 --json)
+expect("\"scheme\":\"sweep\",\"variety\":\"many_to_many\"" "${OUT}")
+expect("\"verified\":true" "${OUT}")
+run(0 ${DATA}/geo/verify/rounded_block.msh)
+expect("was accepted by sweep verification" "${ERR}")
+# bad input: exit 1 with the file and the entity; bad command line: exit 2
+run(1 ${DATA}/geo/verify/rounded_block.msh --volume 1 --source 4,99 --target 3)
+expect("surface 99 named as a source is not a surface of volume 1" "${ERR}")
+run(1 ${DATA}/README.md.xyz)
+expect("unknown file extension '.xyz'" "${ERR}")
+run(2 ${DATA}/geo/box.msh --angle-tolerance 90)
+run(2 ${DATA}/geo/box.msh --volume 1)
+# CAD input through gmsh
+if(HAVE_GMSH)
+  run(0 ${DATA}/cad/mambo/B0.step --json)
+  expect("{\"id\":1,\"scheme\":\"sweep\",\"variety\":\"one_to_one\",\"sources\":[2],\"targets\":[4]" "${OUT}")
+endif()
