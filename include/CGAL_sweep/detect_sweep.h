@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -461,35 +462,60 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
 
 namespace internal {
 
-// Runs f(i) for i in [0, n) on `threads` threads (dynamic distribution); f writes only slot i.
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, const F& f)
+// Runs f1(i) for i in [0, n1), then f2(j) for j in [0, n2), on `threads` threads started once
+// (dynamic distribution in chunks; every call writes only its own output slot). The second
+// phase starts when the first is complete. Exceptions are passed to the caller.
+template <class F1, class F2>
+void parallel_two_phases(unsigned threads, std::size_t n1, const F1& f1, std::size_t n2, const F2& f2)
 {
-  if(threads <= 1 || n < 2) {
-    for(std::size_t i = 0; i < n; ++i) f(i);
+  if(threads <= 1 || (n1 < 2 && n2 < 2)) {
+    for(std::size_t i = 0; i < n1; ++i) f1(i);
+    for(std::size_t i = 0; i < n2; ++i) f2(i);
     return;
   }
-  std::atomic<std::size_t> next(0);
+  const unsigned nt = unsigned((std::min)(std::size_t(threads), (std::max)(n1, n2)));
+  auto chunk_of = [nt](std::size_t n) { return n / (std::size_t(nt) * 32) == 0 ? std::size_t(1) : n / (std::size_t(nt) * 32); };
+  const std::size_t c1 = chunk_of(n1), c2 = chunk_of(n2);
+  std::atomic<std::size_t> next1(0), next2(0);
+  std::atomic<unsigned> done1(0);
+  std::atomic<bool> failed(false);
   std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&]() {
+  std::mutex m;
+  std::condition_variable cv;
+  auto run = [&](std::atomic<std::size_t>& next, std::size_t n, std::size_t c, const auto& f) {
     for(;;) {
-      std::size_t i = next.fetch_add(1);
-      if(i >= n) return;
+      std::size_t b = next.fetch_add(c);
+      if(b >= n || failed) return;
       try {
-        f(i);
+        for(std::size_t i = b; i < (std::min)(n, b + c); ++i) f(i);
       } catch(...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
+        std::lock_guard<std::mutex> lock(m);
         if(!error) error = std::current_exception();
-        next = n;
+        failed = true;
       }
     }
   };
+  auto work = [&]() {
+    run(next1, n1, c1, f1);
+    {
+      std::unique_lock<std::mutex> lock(m);
+      if(++done1 == nt) cv.notify_all();
+      else cv.wait(lock, [&] { return done1 == nt; });
+    }
+    run(next2, n2, c2, f2);
+  };
   std::vector<std::thread> pool;
-  for(unsigned t = 1; t < (std::min)(std::size_t(threads), n); ++t) pool.emplace_back(work);
+  for(unsigned t = 1; t < nt; ++t) pool.emplace_back(work);
   work();
   for(auto& t : pool) t.join();
   if(error) std::rethrow_exception(error);
+}
+
+// Runs f(i) for i in [0, n) on `threads` threads (see parallel_two_phases()).
+template <class F>
+void parallel_for(std::size_t n, unsigned threads, const F& f)
+{
+  parallel_two_phases(threads, n, f, 0, [](std::size_t) {});
 }
 
 } // namespace internal
@@ -505,12 +531,11 @@ Detection_result detect_sweeps(const Faceted_brep& brep, const NamedParameters& 
   const unsigned threads = get_number_of_threads(np);
   const double tol = get_angle_tolerance(np);
   r.surfaces.resize(brep.surfaces.size());
-  internal::parallel_for(brep.surfaces.size(), brep.volumes.size() > 1 ? threads : 1u, [&](std::size_t s) {
-    r.surfaces[s] = assign_surface_scheme(brep, s, classify_surface_vertex_types(brep, s, tol));
-  });
   r.volumes.resize(brep.volumes.size());
-  internal::parallel_for(brep.volumes.size(), threads,
-                         [&](std::size_t v) { r.volumes[v] = detect_sweep(brep, v, r.surfaces, np); });
+  internal::parallel_two_phases(
+      brep.volumes.size() > 1 ? threads : 1u, brep.surfaces.size(),
+      [&](std::size_t s) { r.surfaces[s] = assign_surface_scheme(brep, s, classify_surface_vertex_types(brep, s, tol)); },
+      brep.volumes.size(), [&](std::size_t v) { r.volumes[v] = detect_sweep(brep, v, r.surfaces, np); });
   return r;
 }
 
