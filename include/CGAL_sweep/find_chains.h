@@ -39,15 +39,19 @@ struct Chain_set
 {
   /// Valid chains: every traversal path came back to a side already traversed.
   std::vector<std::vector<Surface_side>> chains;
-  /// Side -> chain index, -1 for a side whose traversal ended on a surface that is not mappable
-  /// (or on a curve the traversal cannot cross).
-  std::map<Surface_side, int> chain_of;
 
+  /// The chain of side (s, layer), -1 for a side whose traversal ended on a surface that is not
+  /// mappable (or on a curve the traversal cannot cross), or that is not a side of the volume.
   int chain(Index s, int layer) const
   {
-    auto it = chain_of.find(Surface_side{s, layer});
-    return it == chain_of.end() ? -1 : it->second;
+    auto it = std::lower_bound(surfaces.begin(), surfaces.end(), s);
+    if(it == surfaces.end() || *it != s || layer < 0 || layer > 1) return -1;
+    return chain_of[2 * std::size_t(it - surfaces.begin()) + std::size_t(layer)];
   }
+
+  /// the volume's surfaces, sorted, and the chain of each of their two sides (-1: none)
+  std::vector<Index> surfaces;
+  std::vector<int> chain_of;
 };
 
 namespace internal {
@@ -70,16 +74,25 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
 {
   typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
   const Faceted_brep::Volume_view view(brep, v);
+  Chain_set result;
+  for(const auto& vs : brep.volumes[v].surfaces) result.surfaces.push_back(vs.surface);
+  std::sort(result.surfaces.begin(), result.surfaces.end());
+  result.chain_of.assign(2 * result.surfaces.size(), -1);
+  // graph node of side (s, layer), or -1
+  std::vector<std::int64_t> node(2 * result.surfaces.size(), -1);
   std::vector<Surface_side> sides;
-  std::map<Surface_side, std::size_t> node_of;
-  for(const auto& vs : brep.volumes[v].surfaces) {
-    Index s = vs.surface;
+  for(std::size_t i = 0; i < result.surfaces.size(); ++i) {
+    Index s = result.surfaces[i];
     if(!sc[s].mappable()) continue;
     for(int layer = 0; layer < (sc[s].scheme == Surface_scheme::PERIODIC ? 1 : 2); ++layer) {
-      node_of[Surface_side{s, layer}] = sides.size();
+      node[2 * i + std::size_t(layer)] = std::int64_t(sides.size());
       sides.push_back(Surface_side{s, layer});
     }
   }
+  auto node_of = [&](Index s, int layer) -> std::int64_t {
+    Index l = view.local(s);
+    return l == invalid_index ? -1 : node[2 * l + std::size_t(layer)];
+  };
   // direction of curve c on surface s (first use)
   auto direction = [&](Index s, Index c) {
     const auto& loops = brep.surfaces[s].loops;
@@ -103,13 +116,11 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
         int dt = direction(t, c);
         if(dt < 0 || sc[t].scheme == Surface_scheme::PERIODIC) { dead[i] = 1; continue; }
         // the curve is traversed on t too: t's layer parameter is the other one
-        auto it = node_of.find(Surface_side{t, 1 - dt % 2});
-        if(it == node_of.end()) { dead[i] = 1; continue; }
-        if(it->second > i) boost::add_edge(i, it->second, g);
-        else if(it->second == i) continue;
+        std::int64_t j = node_of(t, 1 - dt % 2);
+        if(j < 0) { dead[i] = 1; continue; }
+        if(std::size_t(j) > i) boost::add_edge(i, std::size_t(j), g);
       }
   }
-  Chain_set result;
   std::vector<boost::default_color_type> color(sides.size(), boost::white_color);
   auto cmap = boost::make_iterator_property_map(color.begin(), boost::get(boost::vertex_index, g));
   for(std::size_t i = 0; i < sides.size(); ++i) {
@@ -126,7 +137,7 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
       std::sort(chain.begin(), chain.end());
       result.chains.push_back(std::move(chain));
     }
-    for(std::size_t n : comp) result.chain_of[sides[n]] = id;
+    for(std::size_t n : comp) result.chain_of[2 * view.local(sides[n].surface) + std::size_t(sides[n].layer)] = id;
   }
   return result;
 }
