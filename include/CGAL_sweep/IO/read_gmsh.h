@@ -70,7 +70,6 @@ private:
   std::size_t pos = 0;
   bool binary = false;
   std::vector<std::pair<int, std::vector<int>>> volume_surfaces;
-  std::unordered_map<int, int> entity_point;  // point tag -> 1 (known points)
   // node tag -> index: dense when tags are compact
   std::vector<std::int64_t> dense;
   std::unordered_map<long, Node_index> sparse;
@@ -196,16 +195,15 @@ private:
 
   void read_entities()
   {
-    skip_binary_if_needed();
+    skip_binary_newline();
     const std::size_t limit = s.size();
     std::size_t np = count("number of points", limit), nc = count("number of curves", limit),
                 ns = count("number of surfaces", limit), nv = count("number of volumes", limit);
     for(std::size_t i = 0; i < np; ++i) {
-      int t = tag("point tag");
+      tag("point tag");
       for(int k = 0; k < 3; ++k) real("point coordinate");
       std::size_t nphys = count("number of physical tags", limit);
       for(std::size_t k = 0; k < nphys; ++k) tag("physical tag");
-      entity_point[t] = 1;
     }
     auto bounded = [&](std::size_t n, const char* what, std::vector<std::pair<int, std::vector<int>>>* keep) {
       for(std::size_t i = 0; i < n; ++i) {
@@ -221,14 +219,10 @@ private:
     };
     bounded(nc, "curve tag", nullptr);
     bounded(ns, "surface tag", nullptr);
-    std::size_t before = pos;
     bounded(nv, "volume tag", &volume_surfaces);
-    (void)before;
     skip_binary_newline();
     end_section("Entities");
   }
-
-  void skip_binary_if_needed() { skip_binary_newline(); }
 
   Node_index node(long t, const char* what)
   {

@@ -358,10 +358,7 @@ private:
   {
     // vertices
     int max_id = 0;
-    std::vector<char> taken;
-    if(!in.node_vertex_id.empty()) {
-      for(int id : in.node_vertex_id) max_id = (std::max)(max_id, id);
-    }
+    for(int id : in.node_vertex_id) max_id = (std::max)(max_id, id);
     std::unordered_map<int, int> used;
     for(Faceted_brep::Vertex& v : out.vertices) {
       int id = in.node_vertex_id.empty() ? 0 : in.node_vertex_id[v.node];
@@ -475,7 +472,6 @@ private:
               const Feature_edge& f = features[he_feature[he] - 1];
               const Faceted_brep::Curve& c = out.curves[f.curve];
               bool forward = c.nodes[f.position] == tail(he);
-              Index prev = cycle[(i + cycle.size() - 1) % cycle.size()];
               loop.uses.push_back(Faceted_brep::Curve_use{
                   f.curve, !forward, vertex_at(tail(he)), cycle_angle[(i + cycle.size() - 1) % cycle.size()]});
             }
