@@ -6,6 +6,7 @@
 #include <CGAL_sweep/IO/read_model.h>
 #include <CGAL_sweep/IO/write_json.h>
 #include <CGAL_sweep/build_faceted_brep.h>
+#include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/detect_sweep.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -291,5 +292,23 @@ BOOST_AUTO_TEST_CASE(step_import_matches_the_msh_file)
   BOOST_TEST(SW::detect_sweeps(step).volumes[0].sweep == SW::detect_sweeps(msh).volumes[0].sweep);
   BOOST_CHECK_EXCEPTION(SW::read_model(data + "EXPECTED.md.step"), SW::Input_error,
                         [](const SW::Input_error& e) { return e.file() == data + "EXPECTED.md.step"; });
+}
+
+BOOST_AUTO_TEST_CASE(cad_assembly_is_fragmented_on_import)
+{
+  // assygen_default's .msh (meshed without fragmenting) has 24 surfaces and six touching pairs
+  // (test_assembly); imported through gmsh it is fragmented: the touching faces become shared
+  SW::Faceted_brep b = SW::read_model(data + "cad/meshkit/assygen_default.brep");
+  BOOST_TEST(b.volumes.size() == 4u);
+  BOOST_TEST(b.surfaces.size() == 18u);
+  SW::Assembly_detection a = SW::detect_assembly(b);
+  BOOST_TEST(a.coincident.empty());
+  BOOST_TEST(a.warnings.empty());
+  std::size_t shared = 0;
+  std::vector<int> owners(b.surfaces.size(), 0);
+  for(const auto& v : b.volumes)
+    for(const auto& vs : v.surfaces) shared += ++owners[vs.surface] == 2;
+  BOOST_TEST(shared == 6u);
+  for(const auto& v : a.detection.volumes) BOOST_TEST(v.sweep.has_sweep());
 }
 #endif

@@ -67,20 +67,18 @@ inline Triangle_soup import_cad_triangle_soup(const std::string& filename, const
     gmsh::open(filename);
     std::vector<std::pair<int, int>> vols;
     gmsh::model::getEntities(vols, 3);
-    std::string factory;
     if(opt.fragment && vols.size() > 1) {
       // only the OpenCASCADE kernel can fragment; .geo files with the built-in kernel stay as they are
       try {
-        std::vector<std::pair<int, int>> out;
+        std::vector<std::pair<int, int>> objects, tools, out;
         std::vector<std::vector<std::pair<int, int>>> map;
-        gmsh::model::occ::synchronize();
-        gmsh::model::occ::getEntities(out, 3);
-        if(!out.empty()) {
-          std::vector<std::pair<int, int>> tool;
-          gmsh::model::occ::fragment(out, tool, out, map);
+        gmsh::model::occ::getEntities(objects, 3);
+        if(objects.size() > 1) {
+          gmsh::model::occ::fragment(objects, tools, out, map);  // out must not alias objects
           gmsh::model::occ::synchronize();
         }
       } catch(...) {
+        // a model from the built-in kernel has no OpenCASCADE entities to fragment: keep it as it is
       }
     }
     gmsh::option::setNumber("Mesh.MeshSizeFactor", opt.mesh_size_factor);
