@@ -169,6 +169,17 @@ assign_surface_schemes(const Faceted_brep& brep, const std::vector<Surface_verte
   return result;
 }
 
+/// The parameter direction (0..3) of curve `c` on surface `s`, from its first use in the surface's
+/// loops; -1 when the surface is paved or does not contain the curve.
+inline int curve_direction(const Faceted_brep& brep, const std::vector<Surface_classification>& sc, Index s, Index c)
+{
+  const auto& loops = brep.surfaces[s].loops;
+  for(Index l = 0; l < loops.size(); ++l)
+    for(std::size_t k = 0; k < loops[l].uses.size(); ++k)
+      if(loops[l].uses[k].curve == c) return sc[s].directions[l][k];
+  return -1;
+}
+
 /// Vertex types and schemes of all surfaces in one call. Named parameters: `angle_tolerance`.
 template <class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<Surface_classification>

@@ -168,14 +168,7 @@ private:
   const Curve_classification& ctype(Index c) const { return *find_curve(cc, c); }
   static const char* list_name(int q) { return q == SOURCE ? "source" : q == TARGET ? "target" : "linking"; }
 
-  int direction(Index s, Index c) const
-  {
-    const auto& loops = brep.surfaces[s].loops;
-    for(Index l = 0; l < loops.size(); ++l)
-      for(std::size_t k = 0; k < loops[l].uses.size(); ++k)
-        if(loops[l].uses[k].curve == c) return sc[s].directions[l][k];
-    return -1;
-  }
+  int direction(Index s, Index c) const { return curve_direction(brep, sc, s, c); }
 
   bool reversed(Index s, Index c) const
   {

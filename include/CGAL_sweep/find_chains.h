@@ -93,14 +93,6 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
     Index l = view.local(s);
     return l == invalid_index ? -1 : node[2 * l + std::size_t(layer)];
   };
-  // direction of curve c on surface s (first use)
-  auto direction = [&](Index s, Index c) {
-    const auto& loops = brep.surfaces[s].loops;
-    for(Index l = 0; l < loops.size(); ++l)
-      for(std::size_t k = 0; k < loops[l].uses.size(); ++k)
-        if(loops[l].uses[k].curve == c) return sc[s].directions[l][k];
-    return -1;
-  };
   Graph g(sides.size());
   std::vector<char> dead(sides.size(), 0);
   for(std::size_t i = 0; i < sides.size(); ++i) {
@@ -113,7 +105,7 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
         Index c = loops[l].uses[k].curve;
         Index t = view.other_surface(c, sd.surface);
         if(t == invalid_index || !sc[t].mappable()) { dead[i] = 1; continue; }
-        int dt = direction(t, c);
+        int dt = curve_direction(brep, sc, t, c);
         if(dt < 0 || sc[t].scheme == Surface_scheme::PERIODIC) { dead[i] = 1; continue; }
         // the curve is traversed on t too: t's layer parameter is the other one
         std::int64_t j = node_of(t, 1 - dt % 2);
