@@ -404,6 +404,7 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
   bool found = false;
   std::tuple<int, std::size_t, std::size_t> best_key;
   std::vector<std::pair<std::tuple<int, std::size_t, std::size_t>, Sweep_scheme>> candidates;
+  std::vector<signed char> planar(order.size(), -1);  // per entry of `order`, computed once, on demand
   std::string first_reason;
   for(std::size_t i = 0; i < starts.size(); ++i) {
     internal::Sweep_traversal tr(brep, v, sc, d.curves, d.chains, tol);
@@ -415,13 +416,16 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
     Sweep_scheme s;
     s.volume = V.id;
     int curved = 0;
-    for(Index x : order) {
-      int r = tr.role_of(x);
-      int id = brep.surfaces[x].id;
+    for(std::size_t k = 0; k < order.size(); ++k) {
+      int r = tr.role_of(order[k]);
+      int id = brep.surfaces[order[k]].id;
       if(r == internal::LINKING) s.linking.push_back(id);
       else {
         (r == internal::SOURCE ? s.sources : s.targets).push_back(id);
-        curved += internal::is_planar(brep, x) ? 0 : 1;
+        if(all_mappable) {  // only compared between candidates
+          if(planar[k] < 0) planar[k] = internal::is_planar(brep, order[k]) ? 1 : 0;
+          curved += planar[k] ? 0 : 1;
+        }
       }
     }
     // the many side are the sources; for equal counts the side with the lowest id
