@@ -11,6 +11,7 @@
 #include <CGAL_sweep/detect_sweep.h>
 
 #include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/strong_components.hpp>
 #include <boost/graph/topological_sort.hpp>
 
@@ -266,10 +267,13 @@ inline Sweep_grouping group_sweeps(const Faceted_brep& brep, Detection_result& r
   // volume v is dag vertex nv - 1 - v: boost::topological_sort starts its depth-first searches
   // at vertex 0, and the reversed numbering puts lower volume ids first among independent volumes
   auto vx = [nv](std::size_t v) { return nv - 1 - v; };
-  Graph dag(nv);
+  // distinct edges, by source, each source's targets in the order of `deps` (decreasing vertex)
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  edges.reserve(deps.size());
   for(std::size_t i = 0; i < deps.size(); ++i)
     if(i == 0 || deps[i].from != deps[i - 1].from || deps[i].to != deps[i - 1].to)
-      boost::add_edge(vx(deps[i].from), vx(deps[i].to), dag);
+      edges.emplace_back(vx(deps[i].from), vx(deps[i].to));
+  std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   auto surfaces_of = [&](std::size_t from, std::size_t to) {
     std::vector<int> r;
     auto it = std::lower_bound(deps.begin(), deps.end(), Dependency{from, to, std::numeric_limits<int>::min()});
@@ -277,10 +281,22 @@ inline Sweep_grouping group_sweeps(const Faceted_brep& brep, Detection_result& r
     return r;
   };
 
-  // 3. order: boost::topological_sort writes the reverse order and throws on a cycle; cycles are
-  // then found as strongly connected components and broken, and the sort is run again
+  // 3. order: boost::topological_sort writes the reverse order and throws on a cycle. The common
+  // acyclic case runs on a compressed sparse row graph built in one go; on a cycle, the strongly
+  // connected components of the adjacency list are found and broken, and the sort is run again.
   std::vector<std::size_t> rev;
-  for(;;) {
+  {
+    boost::compressed_sparse_row_graph<boost::directedS> csr(boost::edges_are_sorted, edges.begin(), edges.end(), nv);
+    try {
+      boost::topological_sort(csr, std::back_inserter(rev));
+    } catch(const boost::not_a_dag&) {
+      rev.clear();
+    }
+  }
+  Graph dag(rev.size() == nv ? 0 : nv);
+  if(rev.size() != nv)
+    for(const auto& e : edges) boost::add_edge(e.first, e.second, dag);
+  for(; rev.size() != nv;) {
     rev.clear();
     try {
       boost::topological_sort(dag, std::back_inserter(rev));
