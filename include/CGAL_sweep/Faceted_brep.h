@@ -122,23 +122,6 @@ public:
   Index vertex_index(int id) const { return find_id(vertices, id); }
   Index volume_index(int id) const { return find_id(volumes, id); }
 
-  /// The other surface of volume `v` along curve `c` seen from surface `s` (invalid_index if none).
-  /// `in_volume` must be the membership mask of the volume's surfaces.
-  Index other_surface(Index c, Index s, const std::vector<char>& in_volume) const
-  {
-    for(Index t : curves[c].surfaces)
-      if(t != s && in_volume[t]) return t;
-    return invalid_index;
-  }
-
-  /// Membership mask of the surfaces of volume `v`.
-  std::vector<char> volume_mask(Index v) const
-  {
-    std::vector<char> m(surfaces.size(), 0);
-    for(const Volume_surface& vs : volumes[v].surfaces) m[vs.surface] = 1;
-    return m;
-  }
-
   /// Unit normal of a triangle (zero vector for a degenerate one).
   Vector_3 triangle_normal(Index t) const
   {

@@ -127,7 +127,7 @@ inline std::vector<Sweep_candidate> axis_candidates(const Faceted_brep& brep, In
 // and the targets.
 inline std::vector<Sweep_candidate> chain_candidates(const Faceted_brep& brep, Index v, const Chain_set& chains)
 {
-  const std::vector<char> in_volume = brep.volume_mask(v);
+  const Faceted_brep::Volume_view view(brep, v);
   std::vector<Sweep_candidate> out;
   for(std::size_t k = 0; k < chains.chains.size(); ++k) {
     std::vector<char> link(brep.surfaces.size(), 0);
@@ -143,7 +143,7 @@ inline std::vector<Sweep_candidate> chain_candidates(const Faceted_brep& brep, I
         stack.pop_back();
         for(const auto& loop : brep.surfaces[s].loops)
           for(const auto& u : loop.uses) {
-            Index t = brep.other_surface(u.curve, s, in_volume);
+            Index t = view.other_surface(u.curve, s);
             if(t == invalid_index || link[t] || comp[t] >= 0) continue;
             comp[t] = ncomp;
             stack.push_back(t);

@@ -189,7 +189,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
 {
   const double tol = get_angle_tolerance(np);
   const Faceted_brep::Volume& V = brep.volumes[v];
-  const std::vector<char> in_volume = brep.volume_mask(v);
+  const Faceted_brep::Volume_view view(brep, v);
   Verification_result R;
   R.sweep.volume = V.id;
   R.sweep.scheme = Volume_scheme::NOT_SWEEPABLE;
@@ -206,7 +206,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
     for(int id : pass == 0 ? source_ids : target_ids) {
       Index s = brep.surface_index(id);
       const char* what = pass == 0 ? "source" : "target";
-      if(s == invalid_index || !in_volume[s])
+      if(s == invalid_index || !view.contains(s))
         throw Input_error("sweep verification of " + vol_name + ": surface " + std::to_string(id) + " named as a " +
                           what + " is not a surface of " + vol_name);
       int want = pass == 0 ? SOURCE : TARGET;
@@ -223,7 +223,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
   // settings refer to entities of this volume
   for(const auto& e : settings.vertex_types) {
     Index s = brep.surface_index(e.first.first), x = brep.vertex_index(e.first.second);
-    if(s == invalid_index || !in_volume[s])
+    if(s == invalid_index || !view.contains(s))
       throw Input_error("sweep verification of " + vol_name + ": vertex type set on surface " +
                         std::to_string(e.first.first) + ", which is not a surface of " + vol_name);
     bool found = false;
@@ -236,7 +236,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
   }
   for(const auto& e : settings.surface_schemes) {
     Index s = brep.surface_index(e.first);
-    if(s == invalid_index || !in_volume[s])
+    if(s == invalid_index || !view.contains(s))
       throw Input_error("sweep verification of " + vol_name + ": scheme set on surface " + std::to_string(e.first) +
                         ", which is not a surface of " + vol_name);
     if(is_link(s) && e.second == Surface_scheme::PAVE)
