@@ -53,6 +53,17 @@ find_program(GMSH_EXECUTABLE gmsh)
 
 set(CGAL_SWEEP_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# An executable of this project (example, test or benchmark): the library, the shipped data
+# folder, and GLPK when found (the integer program of sweep verification).
+function(cgal_sweep_add_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL_sweep::CGAL_sweep)
+  target_compile_definitions(${name} PRIVATE CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}")
+  if(TARGET CGAL::GLPK_support)
+    target_link_libraries(${name} PRIVATE CGAL::GLPK_support)
+  endif()
+endfunction()
+
 if(CGAL_SWEEP_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

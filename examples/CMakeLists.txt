@@ -1,10 +1,5 @@
 function(cgal_sweep_add_example name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE CGAL_sweep::CGAL_sweep)
-  target_compile_definitions(${name} PRIVATE CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}")
-  if(TARGET CGAL::GLPK_support)
-    target_link_libraries(${name} PRIVATE CGAL::GLPK_support)  # the integer program of verification
-  endif()
+  cgal_sweep_add_executable(${name} ${ARGN})
 endfunction()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sweep_detect.cpp)

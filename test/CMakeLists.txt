@@ -1,13 +1,8 @@
 # One Boost.Test executable per feature; each suite is registered with ctest.
 function(cgal_sweep_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE CGAL_sweep::CGAL_sweep CGAL::Eigen3_support
-                        Boost::unit_test_framework)
-  target_compile_definitions(${name} PRIVATE
-    CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}" BOOST_TEST_DYN_LINK)
-  if(TARGET CGAL::GLPK_support)
-    target_link_libraries(${name} PRIVATE CGAL::GLPK_support)  # the integer program of verification
-  endif()
+  cgal_sweep_add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL::Eigen3_support Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
 endfunction()
 
