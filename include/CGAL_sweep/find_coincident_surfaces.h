@@ -49,6 +49,9 @@ inline std::vector<Coincident_surfaces> find_coincident_surfaces(const Faceted_b
   const double diag = std::sqrt(CGAL::square(all.xmax() - all.xmin()) + CGAL::square(all.ymax() - all.ymin()) +
                                 CGAL::square(all.zmax() - all.zmin()));
   const double tol = relative_tolerance * diag;
+  auto inflate = [tol](const CGAL::Bbox_3& b) {
+    return CGAL::Bbox_3(b.xmin() - tol, b.ymin() - tol, b.zmin() - tol, b.xmax() + tol, b.ymax() + tol, b.zmax() + tol);
+  };
   struct Box { CGAL::Bbox_3 box; Index s; };
   std::vector<Box> boxes;
   for(Index s = 0; s < ns; ++s) {
@@ -56,8 +59,7 @@ inline std::vector<Coincident_surfaces> find_coincident_surfaces(const Faceted_b
     CGAL::Bbox_3 b;
     for(Index t : brep.surfaces[s].triangles)
       for(int k = 0; k < 3; ++k) b += brep.points[brep.triangles[t][k]].bbox();
-    boxes.push_back(Box{CGAL::Bbox_3(b.xmin() - tol, b.ymin() - tol, b.zmin() - tol, b.xmax() + tol, b.ymax() + tol,
-                                     b.zmax() + tol), s});
+    boxes.push_back(Box{inflate(b), s});
   }
   std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.box.xmin() < b.box.xmin(); });
   // does some centroid of a lie on b, with opposite outward normals?
@@ -72,10 +74,7 @@ inline std::vector<Coincident_surfaces> find_coincident_surfaces(const Faceted_b
       for(Index t : brep.surfaces[b].triangles) {
         const auto& u = brep.triangles[t];
         Faceted_brep::Kernel::Triangle_3 tri(brep.points[u[0]], brep.points[u[1]], brep.points[u[2]]);
-        if(!CGAL::do_overlap(c.bbox(), tri.bbox() + CGAL::Bbox_3(tri.bbox().xmin() - tol, tri.bbox().ymin() - tol,
-                                                                 tri.bbox().zmin() - tol, tri.bbox().xmax() + tol,
-                                                                 tri.bbox().ymax() + tol, tri.bbox().zmax() + tol)))
-          continue;
+        if(!CGAL::do_overlap(c.bbox(), inflate(tri.bbox()))) continue;
         if(CGAL::squared_distance(c, tri) > tol * tol) continue;
         Faceted_brep::Vector_3 nb = brep.triangle_normal(t) * double(orient[b]);
         if(na * nb < -0.996) return true;
