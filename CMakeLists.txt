@@ -17,11 +17,16 @@ include(CTest)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
-find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
 find_package(Threads REQUIRED)
+# GLPK (optional): the integer programs of sweep verification and interval assignment.
 find_package(GLPK)
+set(CGAL_SWEEP_HAVE_GLPK OFF)
 if(GLPK_FOUND)
   include(CGAL_GLPK_support)
+  set(CGAL_SWEEP_HAVE_GLPK ON)
+endif()
+if(BUILD_TESTING)
+  find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
 endif()
 
 # The library: header only.
@@ -31,7 +36,10 @@ target_include_directories(CGAL_sweep INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(CGAL_sweep INTERFACE cxx_std_17)
-target_link_libraries(CGAL_sweep INTERFACE CGAL::CGAL Threads::Threads)
+target_link_libraries(CGAL_sweep INTERFACE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)
+if(CGAL_SWEEP_HAVE_GLPK)
+  target_link_libraries(CGAL_sweep INTERFACE CGAL::GLPK_support)
+endif()
 
 # Optional gmsh C++ API (no CMake config in Debian: find the header and the library).
 set(CGAL_SWEEP_HAVE_GMSH OFF)
@@ -42,6 +50,7 @@ if(CGAL_SWEEP_WITH_GMSH)
     set(CGAL_SWEEP_HAVE_GMSH ON)
     add_library(CGAL_sweep_gmsh INTERFACE)
     add_library(CGAL_sweep::gmsh ALIAS CGAL_sweep_gmsh)
+    set_target_properties(CGAL_sweep_gmsh PROPERTIES EXPORT_NAME gmsh)
     target_include_directories(CGAL_sweep_gmsh INTERFACE ${GMSH_INCLUDE_DIR})
     target_link_libraries(CGAL_sweep_gmsh INTERFACE ${GMSH_LIBRARY})
     target_compile_definitions(CGAL_sweep_gmsh INTERFACE CGAL_SWEEP_USE_GMSH)
@@ -53,15 +62,12 @@ find_program(GMSH_EXECUTABLE gmsh)
 
 set(CGAL_SWEEP_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# An executable of this project (example, test or benchmark): the library, the shipped data
-# folder, and GLPK when found (the integer program of sweep verification).
+# An executable of this project (example, test or benchmark): the library (with Eigen, and GLPK
+# when found) and the shipped data folder.
 function(cgal_sweep_add_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE CGAL_sweep::CGAL_sweep)
   target_compile_definitions(${name} PRIVATE CGAL_SWEEP_DATA_DIR="${CGAL_SWEEP_DATA_DIR}")
-  if(TARGET CGAL::GLPK_support)
-    target_link_libraries(${name} PRIVATE CGAL::GLPK_support)
-  endif()
 endfunction()
 
 if(CGAL_SWEEP_BUILD_EXAMPLES)
@@ -79,6 +85,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/CGAL_sweep DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS CGAL_sweep EXPORT CGAL_sweepTargets)
+if(CGAL_SWEEP_HAVE_GMSH)
+  install(TARGETS CGAL_sweep_gmsh EXPORT CGAL_sweepTargets)
+endif()
 install(EXPORT CGAL_sweepTargets NAMESPACE CGAL_sweep::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_sweep)
 configure_package_config_file(cmake/CGAL_sweepConfig.cmake.in

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
-// Benchmark of issue 5: bind and morph time of Harmonic_cage_2 against cage size and domain size,
+// Benchmark: bind and morph time of Harmonic_cage_2 against cage size and domain size,
 // side by side with CGAL's Harmonic_coordinates_2 on the same simple polygon and refinement.
 //
 //   bench_harmonic_cage [--quick]

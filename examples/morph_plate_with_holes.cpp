@@ -8,6 +8,7 @@
 // morph_plate_before.vtk, morph_plate_harmonic.vtk, morph_plate_mean_value.vtk.
 
 #include <CGAL_sweep/Harmonic_cage_2.h>
+#include <CGAL_sweep/Mean_value_cage_2.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

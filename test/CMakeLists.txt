@@ -1,34 +1,24 @@
 # One Boost.Test executable per feature; each suite is registered with ctest.
 function(cgal_sweep_add_test name)
   cgal_sweep_add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE CGAL::Eigen3_support Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
 endfunction()
 
-# B-rep, classification, chains and sweep detection (issue 2).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_detection.cpp)
-  cgal_sweep_add_test(test_detection test_detection.cpp)
+# B-rep, classification, chains and sweep detection.
+cgal_sweep_add_test(test_detection test_detection.cpp)
+# Readers and bad input.
+cgal_sweep_add_test(test_io test_io.cpp)
+if(CGAL_SWEEP_HAVE_GMSH)
+  target_link_libraries(test_io PRIVATE CGAL_sweep::gmsh)
 endif()
-# Readers and bad input (issue 2).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_io.cpp)
-  cgal_sweep_add_test(test_io test_io.cpp)
-  if(CGAL_SWEEP_HAVE_GMSH)
-    target_link_libraries(test_io PRIVATE CGAL_sweep::gmsh)
-  endif()
-endif()
-# Assemblies: grouping and meshing order (issue 3).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_assembly.cpp)
-  cgal_sweep_add_test(test_assembly test_assembly.cpp)
-endif()
-# Harmonic-coordinate cage morphing (issue 5).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_harmonic_cage.cpp)
-  cgal_sweep_add_test(test_harmonic_cage test_harmonic_cage.cpp)
-endif()
-# Sweep verification and forging (issue 4).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_verification.cpp)
-  cgal_sweep_add_test(test_verification test_verification.cpp)
-endif()
+# Assemblies: grouping and meshing order.
+cgal_sweep_add_test(test_assembly test_assembly.cpp)
+# Harmonic-coordinate cage morphing.
+cgal_sweep_add_test(test_harmonic_cage test_harmonic_cage.cpp)
+# Sweep verification and forging.
+cgal_sweep_add_test(test_verification test_verification.cpp)
 
 # libFuzzer target for the MSH reader (not in CI): cmake -DCGAL_SWEEP_BUILD_FUZZER=ON -DCMAKE_CXX_COMPILER=clang++
 if(CGAL_SWEEP_BUILD_FUZZER)
@@ -42,6 +32,7 @@ endif()
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DMODEL=${CGAL_SWEEP_DATA_DIR}/geo/box_blind_hole.msh
+                 -DCAD=${CGAL_SWEEP_DATA_DIR}/cad/meshkit/brick.stp
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
 # The main example's command line: JSON, groups, verification, exit codes, CAD input.

@@ -1,9 +1,10 @@
 // Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
-// Tests of issue 5: harmonic-coordinate cage morphing (seed 002, Sect. 3-4).
+// Harmonic-coordinate cage morphing (Cai & Tautges 2014, §3-4).
 #define BOOST_TEST_MODULE harmonic_cage
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL_sweep/Harmonic_cage_2.h>
+#include <CGAL_sweep/Mean_value_cage_2.h>
 #include <CGAL_sweep/project_loops_to_plane.h>
 #include <CGAL_sweep/propagate_inner_loops.h>
 
@@ -11,6 +12,8 @@
 #include <CGAL/Barycentric_coordinates_2/Harmonic_coordinates_2.h>
 #include <CGAL/Barycentric_coordinates_2/Mean_value_coordinates_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -315,6 +318,32 @@ BOOST_AUTO_TEST_CASE(bind_adjoint_and_direct_paths_agree)
   double d = 0;
   for(std::size_t p = 0; p < pts.size(); ++p) d = (std::max)(d, dist(a[p], b[p]));
   BOOST_TEST(d < 1e-10);
+}
+
+// The solver is a template parameter: any model of SparseLinearAlgebraWithFactorTraits_d. A sparse
+// LU factorisation (not symmetric, other ordering) through CGAL's Eigen_solver_traits must give the
+// same coordinates and morph as the default SimplicialLDLT.
+BOOST_AUTO_TEST_CASE(second_solver_traits_gives_the_same_morph)
+{
+  typedef CGAL::Eigen_sparse_matrix<double>::EigenType Eigen_matrix;
+  typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen_matrix, Eigen::COLAMDOrdering<int> > > LU_traits;
+  Harmonic_cage_2<K> ldlt(plate());
+  Harmonic_cage_2<K, LU_traits> lu(plate());
+  BOOST_TEST(lu.number_of_domain_vertices() == ldlt.number_of_domain_vertices());
+  const auto pts = random_points(ldlt, 0, 0, 10, 6, 50, 4);
+  Loops moved = plate();
+  for(auto& p : moved[2]) p = Point_2(p.x() - 0.4, p.y() + 0.2 * p.x() - 1.2);
+  const auto a = ldlt.morph(moved, pts), b = lu.morph(moved, pts);
+  const auto pa = ldlt.bind(pts), pb = lu.bind(pts);
+  double d = 0, e = 0;
+  for(std::size_t p = 0; p < pts.size(); ++p) d = (std::max)(d, dist(a[p], b[p]));
+  BOOST_TEST(d < 1e-9);
+  e = (pa.phi - pb.phi).cwiseAbs().maxCoeff();
+  BOOST_TEST(e < 1e-9);
+  // the morph really moved the points near the displaced hole
+  double moved_most = 0;
+  for(std::size_t p = 0; p < pts.size(); ++p) moved_most = (std::max)(moved_most, dist(a[p], pts[p]));
+  BOOST_TEST(moved_most > 0.1);
 }
 
 BOOST_AUTO_TEST_CASE(embedded_loop_is_part_of_the_cage)

@@ -3,8 +3,8 @@
 #define CGAL_SWEEP_PROJECT_LOOPS_TO_PLANE_H
 
 /// \file project_loops_to_plane.h
-/// Planar projection of 3-D loops by the pseudo-area normal and its inverse (seed 002,
-/// Cai & Tautges IMR 2014, Sect. 3.2, eqs. 3-5, after Ruiz-Girones et al.). A sweep layer whose
+/// Planar projection of 3-D loops by the pseudo-area normal and its inverse (Cai & Tautges,
+/// IMR 2014, §3.2, eqs. 3-5, after Ruiz-Girones et al.). A sweep layer whose
 /// loops are not planar is mapped to 2-D computational coordinates (u, v) plus a height h along
 /// the pseudo-normal; the height is kept so that the projection can be lifted back exactly.
 
@@ -46,7 +46,7 @@ struct Loop_plane_3
   }
 };
 
-/// Pseudo-area vector of a loop, seed 002 eq. (3): a = sum_i x_i x x_{i+1} (twice the vector
+/// Pseudo-area vector of a loop, Cai & Tautges 2014, eq. (3): a = sum_i x_i x x_{i+1} (twice the vector
 /// area; independent of the origin for a closed loop).
 template <class Kernel>
 typename Kernel::Vector_3 pseudo_area_vector(const std::vector<typename Kernel::Point_3>& loop)
@@ -62,7 +62,7 @@ typename Kernel::Vector_3 pseudo_area_vector(const std::vector<typename Kernel::
   return a;
 }
 
-/// The plane of a loop: pseudo-normal n = a / |a| (seed 002 eq. 4) through the centroid of the
+/// The plane of a loop: pseudo-normal n = a / |a| (Cai & Tautges 2014, eq. 4) through the centroid of the
 /// loop points. \throws Input_error (naming `loop_index`) for fewer than three points or a
 /// pseudo-area that vanishes relative to the loop size.
 template <class Kernel>
@@ -131,7 +131,7 @@ Projected_loops_2<Kernel> project_loops_to_plane(const std::vector<std::vector<t
   return out;
 }
 
-/// Projects every loop of a layer onto the plane of `loops[reference]` (seed 002 Sect. 3.2,
+/// Projects every loop of a layer onto the plane of `loops[reference]` (Cai & Tautges 2014, §3.2,
 /// eqs. 3-5). \throws Input_error as `pseudo_area_plane` for the reference loop.
 template <class Kernel>
 Projected_loops_2<Kernel> project_loops_to_plane(const std::vector<std::vector<typename Kernel::Point_3> >& loops,

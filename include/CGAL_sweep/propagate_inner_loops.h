@@ -3,7 +3,7 @@
 #define CGAL_SWEEP_PROPAGATE_INNER_LOOPS_H
 
 /// \file propagate_inner_loops.h
-/// Seed 002 (Cai & Tautges, IMR 2014), Sect. 4.1, Algorithm 2: propagate the edge patches of
+/// Cai & Tautges, IMR 2014, §4.1, Algorithm 2: propagate the edge patches of
 /// sweep layer k to layer k+1 (or k-1). The bounding patches dS^b (connected to linking surfaces)
 /// are propagated by the caller through the linking surfaces' (i, j, k) space (Algorithm 2, lines
 /// 6-10); this file does lines 11-14: with dS^b on layer k as the undeformed cage and dS'^b on
@@ -41,7 +41,7 @@ std::vector<std::vector<Point> > unflatten_like(const std::vector<Point>& flat,
 }
 } // namespace internal
 
-/// Seed 002 Algorithm 2, lines 11-14, in the plane: `cage_now` are the bounding loops dS^b of
+/// Cai & Tautges 2014, Algorithm 2, lines 11-14, in the plane: `cage_now` are the bounding loops dS^b of
 /// layer k (loop 0 outer), `cage_next` the same loops propagated to the next layer, `inner_now`
 /// the interior loops dS^c of layer k (open or closed point lists). Returns dS'^c, the interior
 /// loops on the next layer (same shape as `inner_now`).
@@ -60,7 +60,7 @@ propagate_inner_loops_2(const std::vector<std::vector<typename Kernel::Point_2> 
   return internal::unflatten_like(moved, inner_now);
 }
 
-/// Seed 002 Algorithm 2 for non-planar 3-D layers (Sect. 3.2 + 3.3): the loops of layer k are
+/// Cai & Tautges 2014, Algorithm 2 for non-planar 3-D layers (§3.2 and §3.3): the loops of layer k are
 /// projected onto the pseudo-area plane of `cage_now[0]` (eqs. 3-5), those of the next layer onto
 /// the plane of `cage_next[0]`; the in-plane coordinates are morphed by harmonic coordinates
 /// (eq. 2). Each interior point keeps its own height above the plane plus the change of height

@@ -14,7 +14,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE r
 if(r)
   message(FATAL_ERROR "building the consumer failed")
 endif()
-execute_process(COMMAND ${WORK}/build/consumer ${MODEL} RESULT_VARIABLE r OUTPUT_VARIABLE out)
+execute_process(COMMAND ${WORK}/build/consumer ${MODEL} ${CAD} RESULT_VARIABLE r OUTPUT_VARIABLE out)
 message("${out}")
 if(r)
   message(FATAL_ERROR "the consumer returned ${r}")

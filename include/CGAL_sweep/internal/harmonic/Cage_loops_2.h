@@ -7,6 +7,7 @@
 /// vertices (loop 0 first, then loop 1, ...), the inside/outside test with a readable reason, the
 /// snap of points that are outside by less than a tolerance, and the product of eq. (2).
 
+#include <CGAL_sweep/Cage_options.h>
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/internal/harmonic/validate_loops_2.h>
 
@@ -24,35 +25,6 @@
 
 namespace CGAL {
 namespace Sweep {
-
-/// Options shared by `Harmonic_cage_2` and `Mean_value_cage_2`. Every field has a default, so
-/// `Cage_options()` is the common call.
-struct Cage_options
-{
-  /// Upper bound on the edge length of the triangulation of the domain (harmonic coordinates
-  /// only). 0 (default) means the bounding-box diagonal of the outer loop divided by 50.
-  double max_edge_length = 0;
-  /// Shape bound of CGAL's Delaunay refinement (`Delaunay_mesh_size_criteria_2`): 0.125 (default)
-  /// guarantees angles of at least about 20.6 degrees.
-  double shape_bound = 0.125;
-  /// Role of inner loop j (loop index j+1). Missing entries (the default: empty) mean HOLE.
-  std::vector<Loop_role> inner_loop_roles;
-  /// A query point farther than this outside the domain is an error (`Input_error`); a point
-  /// closer is snapped to the nearest cage edge. Negative (default): 1e-9 times the bounding-box
-  /// diagonal. 0: strict, every point outside the closed domain is an error.
-  double outside_tolerance = -1;
-  /// Number of right-hand sides solved at once in `bind()` (memory: interior vertices x block).
-  std::size_t block_size = 256;
-};
-
-/// Coordinates of a batch of points: `phi(p, i)` is the coordinate of point `p` with respect to
-/// cage vertex `i` (global numbering: loop 0 first, then loop 1, ...). Seed 002 eq. (6).
-struct Cage_binding_2
-{
-  Eigen::MatrixXd phi;
-  std::size_t number_of_points() const { return std::size_t(phi.rows()); }
-  std::size_t number_of_cage_vertices() const { return std::size_t(phi.cols()); }
-};
 
 namespace internal {
 
@@ -151,7 +123,7 @@ public:
     return V;
   }
 
-  /// Seed 002 eqs. (2) and (7): eta' = sum_i phi_i(eta) v'_i, for all bound points at once.
+  /// Cai & Tautges 2014, eqs. (2) and (7): eta' = sum_i phi_i(eta) v'_i, for all bound points at once.
   std::vector<Point_2> morph(const Loops& deformed, const Cage_binding_2& binding) const
   {
     if(binding.number_of_cage_vertices() != number_of_cage_vertices()) {
@@ -166,8 +138,6 @@ public:
     for(Eigen::Index r = 0; r < X.rows(); ++r) out.push_back(Point_2(X(r, 0), X(r, 1)));
     return out;
   }
-
-  const std::string& who() const { return m_who; }
 
 protected:
   Loops m_loops;

@@ -7,6 +7,7 @@
 /// loops, each simple, none crossing another, every inner loop inside the outer one and none inside
 /// a hole. Every failure throws `CGAL::Sweep::Input_error` naming the loop and point at fault.
 
+#include <CGAL_sweep/Cage_options.h>
 #include <CGAL_sweep/Error.h>
 
 #include <CGAL/Bbox_2.h>
@@ -24,10 +25,6 @@
 
 namespace CGAL {
 namespace Sweep {
-
-/// What an inner loop of a cage is: a hole (the domain stops at it; seed 002, Fig. 3, loops
-/// `dS_1`) or an embedded loop (its points are cage vertices, but the domain continues inside it).
-enum class Loop_role { HOLE, EMBEDDED };
 
 namespace internal {
 
