@@ -5,13 +5,12 @@
 
 #include <string>
 
-extern "C" int cgal_sweep_import_cad(const char* file, double mesh_size_factor, CGAL::Sweep::Triangle_soup* soup,
+extern "C" int cgal_sweep_import_cad(const char* file, const CGAL::Sweep::Cad_import_options* options,
+                                     CGAL::Sweep::Triangle_soup* soup, CGAL::Sweep::Cad_import_report* report,
                                      std::string* error, long* line)
 {
   try {
-    CGAL::Sweep::Cad_import_options opt;
-    opt.mesh_size_factor = mesh_size_factor;
-    *soup = CGAL::Sweep::import_cad_triangle_soup(file, opt);
+    *soup = CGAL::Sweep::import_cad_triangle_soup(file, *options, report);
     return 0;
   } catch(const CGAL::Sweep::Input_error& e) {
     *error = e.what();

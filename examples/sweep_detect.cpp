@@ -1,4 +1,4 @@
-// sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG]
+// sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG] [--mesh-size H] [--curvature-segments N]
 // sweep_detect MODEL --volume V --source 1,2 --target 3,4 [--vertex-type SURF:VERT=end]...
 //              [--curve-type CURVE=corner]... [--json]
 // Detects which volumes of a CAD model can be swept, from which surfaces to which, and in which
@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -26,15 +27,10 @@ static std::string ids(const std::vector<int>& v)
   return r.empty() ? "-" : r;
 }
 
-static bool is_cad(const std::string& file)
-{
-  const std::string e = SW::file_extension(file);
-  return e == ".step" || e == ".stp" || e == ".brep" || e == ".igs" || e == ".iges" || e == ".geo";
-}
-
 // CAD files go through a module that links gmsh, loaded only here (gmsh and OpenCASCADE cost
 // about 0.1 s and 40 MB at start-up, which .msh input does not need).
-static SW::Faceted_brep read_cad(const std::string& file)
+static SW::Faceted_brep read_cad(const std::string& file, const SW::Cad_import_options& options,
+                                  SW::Cad_import_report& report)
 {
 #ifdef CGAL_SWEEP_CAD_MODULE
   std::string dir = ".";
@@ -48,25 +44,31 @@ static SW::Faceted_brep read_cad(const std::string& file)
   void* module = dlopen((dir + "/" + CGAL_SWEEP_CAD_MODULE).c_str(), RTLD_NOW | RTLD_LOCAL);
   if(!module) module = dlopen(CGAL_SWEEP_CAD_MODULE, RTLD_NOW | RTLD_LOCAL);
   if(!module) throw SW::Input_error(std::string("cannot load the CAD import module: ") + dlerror(), file);
-  typedef int (*Import)(const char*, double, SW::Triangle_soup*, std::string*, long*);
+  typedef int (*Import)(const char*, const SW::Cad_import_options*, SW::Triangle_soup*, SW::Cad_import_report*,
+                        std::string*, long*);
   Import import = reinterpret_cast<Import>(dlsym(module, "cgal_sweep_import_cad"));
   if(!import) throw SW::Input_error("the CAD import module has no entry point", file);
   SW::Triangle_soup soup;
   std::string error;
   long line = 0;
-  if(import(file.c_str(), 1.0, &soup, &error, &line) != 0) throw SW::Input_error(error);
+  if(import(file.c_str(), &options, &soup, &report, &error, &line) != 0) throw SW::Input_error(error);
   return SW::build_faceted_brep(soup);
 #else
+  (void)options;
+  (void)report;
   throw SW::Input_error("this build of sweep_detect cannot read CAD files (configure with gmsh: libgmsh-dev)", file);
 #endif
 }
 
 static void usage(std::ostream& os)
 {
-  os << "usage: sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG]\n"
+  os << "usage: sweep_detect MODEL [--json] [--details] [--angle-tolerance DEG] [--mesh-size H]\n"
+        "                    [--curvature-segments N]\n"
         "       sweep_detect MODEL --volume V --source IDS --target IDS [--vertex-type SURF:VERT=TYPE]...\n"
         "                    [--curve-type CURVE=TYPE]... [--json]\n"
         "MODEL: .msh (gmsh MSH 4.1 with $Entities), or .step/.stp/.brep/.igs/.iges/.geo (read with gmsh)\n"
+        "--mesh-size, --curvature-segments (CAD input): the largest mesh size (default 5 % of the\n"
+        "           bounding-box diagonal) and the segments per full circle of curvature (default 12, 0: off)\n"
         "--details: also print every surface's loops (curve, i/j direction, vertex type and angle)\n"
         "           and every curve's type per volume\n"
         "--volume/--source/--target: verify the sweep of volume V from the given surfaces (comma lists);\n"
@@ -76,6 +78,7 @@ static void usage(std::ostream& os)
 int main(int argc, char** argv)
 {
   std::string file = CGAL_SWEEP_DATA_DIR "/geo/box_blind_hole.msh";
+  SW::Cad_import_options cad;
   bool json = false, details = false;
   double tolerance = SW::default_angle_tolerance;
   int volume = 0;
@@ -96,6 +99,19 @@ int main(int argc, char** argv)
         tolerance = std::strtod(v.c_str(), &end);
         if(*end != '\0' || !(tolerance > 0 && tolerance <= 45))
           throw SW::Input_error("--angle-tolerance needs a number of degrees in (0, 45], not '" + v + "'");
+      } else if(a == "--mesh-size") {
+        std::string v = value();
+        char* end = nullptr;
+        cad.mesh_size = std::strtod(v.c_str(), &end);
+        if(*end != '\0' || !(cad.mesh_size > 0) || !std::isfinite(cad.mesh_size))
+          throw SW::Input_error("--mesh-size needs a positive length, not '" + v + "'");
+      } else if(a == "--curvature-segments") {
+        std::string v = value();
+        char* end = nullptr;
+        long n = std::strtol(v.c_str(), &end, 10);
+        if(*end != '\0' || n < 0 || n > 1000)
+          throw SW::Input_error("--curvature-segments needs an integer in [0, 1000], not '" + v + "'");
+        cad.curvature_segments = int(n);
       } else if(a == "--volume") volume = SW::parse_id_list(value()).at(0);
       else if(a == "--source") sources = SW::parse_id_list(value());
       else if(a == "--target") targets = SW::parse_id_list(value());
@@ -115,11 +131,16 @@ int main(int argc, char** argv)
     return 2;
   }
   try {
-    SW::Faceted_brep brep = is_cad(file) ? read_cad(file) : SW::read_model(file);
+    SW::Cad_import_report report;
+    const bool is_cad = SW::is_cad_file(file);
+    SW::Faceted_brep brep = is_cad ? read_cad(file, cad, report) : SW::read_model(file);
+    for(const std::string& l : report.log) std::cerr << "sweep_detect: " << l << "\n";
     const auto np = SW::parameters::angle_tolerance(tolerance);
     if(volume != 0) {
       SW::Index v = brep.volume_index(volume);
       if(v == SW::invalid_index) throw SW::Input_error("the model has no volume " + std::to_string(volume), file);
+      if(!brep.volumes[v].defects.empty())
+        throw SW::Input_error("volume " + std::to_string(volume) + " cannot be verified: " + brep.volume_defect_reason(v), file);
       SW::Verification_result r = SW::verify_sweep(brep, v, sources, targets, settings, np);
       if(json) std::cout << "{\"volumes\":[" << SW::to_json(r, brep) << "]}\n";
       else {
@@ -134,9 +155,10 @@ int main(int argc, char** argv)
     }
     SW::Assembly_detection a = SW::detect_assembly(brep, np);
     const SW::Detection_result& r = a.detection;
+    for(const SW::Faceted_brep::Defect& d : brep.defects) std::cerr << "sweep_detect: warning: " << d.message << "\n";
     for(const std::string& w : a.warnings) std::cerr << "sweep_detect: warning: " << w << "\n";
     if(json) {
-      SW::write_json(std::cout, brep, a);
+      SW::write_json(std::cout, brep, a, is_cad ? &report : nullptr);
       return 0;
     }
     std::cout << file << ": " << brep.volumes.size() << " volume(s), " << brep.surfaces.size() << " surfaces, "

@@ -17,6 +17,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_io.cpp)
     target_link_libraries(test_io PRIVATE CGAL_sweep::gmsh)
   endif()
 endif()
+# Every CAD model of data/cad, from its CAD file (with gmsh) and its .msh: one table of expectations.
+cgal_sweep_add_test(test_real_models test_real_models.cpp)
+if(CGAL_SWEEP_HAVE_GMSH)
+  target_link_libraries(test_real_models PRIVATE CGAL_sweep::gmsh)
+endif()
 # Assemblies: grouping and meshing order (issue 3).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_assembly.cpp)
   cgal_sweep_add_test(test_assembly test_assembly.cpp)

@@ -66,6 +66,9 @@ public:
     int id;
     std::vector<Index> triangles;
     std::vector<Loop> loops;
+    /// true when the surface's triangulation is unusable (see `defects`): it then has no loops and
+    /// lies on no curve, and the volumes it bounds are not processed.
+    bool defective = false;
   };
 
   struct Curve
@@ -102,6 +105,36 @@ public:
   {
     int id;
     std::vector<Volume_surface> surfaces;
+    /// Entries of Faceted_brep::defects that make this volume unusable (a defective surface of it,
+    /// or the volume itself not closed / not orientable); empty for a valid volume.
+    std::vector<Index> defects;
+  };
+
+  /// What is wrong with (or was repaired in) the triangulation, found while the B-rep is built.
+  enum class Defect_kind
+  {
+    REORIENTED_TRIANGLES,  ///< repaired: triangles of one surface listed with mixed orientation
+    ZERO_AREA_TRIANGLE,    ///< a triangle with a repeated node or no area
+    FOLDED_TRIANGLE,       ///< two neighbouring triangles of one surface folded onto each other
+    NON_MANIFOLD_EDGE,     ///< more than two triangles of one surface at an edge, or two where other surfaces meet too
+    NON_MANIFOLD_VERTEX,   ///< the surface's triangle fans touch at a node (broken fan, crossing boundary loops)
+    NOT_ORIENTABLE,        ///< the surface's triangles cannot be oriented consistently
+    MISSING_TRIANGLES,     ///< a volume lists a surface that has no triangles
+    OPEN_VOLUME,           ///< a curve bounds only one surface of the volume
+    NON_MANIFOLD_VOLUME,   ///< a curve bounds more than two surfaces of the volume
+    VOLUME_NOT_ORIENTABLE, ///< the volume's surfaces cannot be oriented consistently, or enclose no volume
+  };
+
+  /// One defect of the triangulation. Surface defects reject only the volumes the surface bounds;
+  /// volume defects only their volume; a repaired defect rejects nothing.
+  struct Defect
+  {
+    Defect_kind kind;
+    Index surface = invalid_index;  ///< the defective surface (invalid_index for a volume defect)
+    Index volume = invalid_index;   ///< the defective volume (invalid_index for a surface defect)
+    std::vector<long> nodes;        ///< mesh nodes where it is, as the input names them (gmsh node tags)
+    std::string message;            ///< "surface 33: non-manifold edge (nodes 155, 154): ...; re-mesh finer"
+    bool repaired() const { return kind == Defect_kind::REORIENTED_TRIANGLES; }
   };
 
   std::vector<Point_3> points;
@@ -111,8 +144,18 @@ public:
   std::vector<Curve> curves;
   std::vector<Vertex> vertices;
   std::vector<Volume> volumes;
+  /// Defects and repairs of the triangulation, in the order found (see Defect).
+  std::vector<Defect> defects;
   /// Name of the input (a file name), used in messages.
   std::string source_name;
+
+  /// Why volume `v` cannot be processed (its defects' messages), or "" for a valid volume.
+  std::string volume_defect_reason(Index v) const
+  {
+    std::string r;
+    for(Index d : volumes[v].defects) r += (r.empty() ? "" : "; ") + defects[d].message;
+    return r;
+  }
 
   std::size_t number_of_triangles() const { return triangles.size(); }
 

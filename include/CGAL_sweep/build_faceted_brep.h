@@ -3,12 +3,15 @@
 #define CGAL_SWEEP_BUILD_FACETED_BREP_H
 
 /// \file build_faceted_brep.h
-/// Builds the faceted B-rep from any CGAL face graph (`Surface_mesh`, `Polyhedron_3`, ...) whose
-/// faces carry a surface id through a property map, for example the patch ids written by
+/// Builds the faceted B-rep from a Triangle_soup, the one place where topology is derived, and
+/// from any CGAL face graph (`Surface_mesh`, `Polyhedron_3`, ...) whose faces carry a surface id
+/// through a property map, for example the patch ids written by
 /// `CGAL::Polygon_mesh_processing::sharp_edges_segmentation()`.
 
 #include <CGAL_sweep/Sweep_parameters.h>
-#include <CGAL_sweep/internal/build_brep_from_soup.h>
+#include <CGAL_sweep/Triangle_soup.h>
+#include <CGAL_sweep/internal/brep_topology.h>
+#include <CGAL_sweep/internal/orient_volumes.h>
 
 #include <CGAL/boost/graph/graph_concepts.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -25,6 +28,33 @@
 namespace CGAL {
 namespace Sweep {
 
+/// Builds the faceted B-rep from a triangle soup with surface ids: surfaces, curves, vertices and
+/// oriented loops (internal/brep_topology.h), then the volumes, each surface oriented out of or
+/// into each volume it bounds (internal/orient_volumes.h). The soup's points and triangles are
+/// moved into the result.
+///
+/// Defects of the triangulation are local (see `Faceted_brep::defects`): a surface with a
+/// degenerate or folded triangle, a non-manifold edge or node, or triangles that cannot be
+/// oriented consistently is left out of the topology and makes the volumes it bounds defective;
+/// so does a volume that is not closed or not orientable. Triangles of one surface listed with
+/// mixed orientation are re-oriented (a repaired defect).
+/// \throws Input_error for what makes the whole input unusable: no triangles, non-finite
+///         coordinates, triangles that refer to missing nodes, a surface listed twice by a volume
+///         or claimed by three, overlapping volumes.
+inline Faceted_brep build_faceted_brep(Triangle_soup& soup)
+{
+  Faceted_brep brep;
+  internal::Brep_topology(soup, brep).run();
+  try {
+    internal::Volume_orienter(brep, soup.volumes).run();
+  } catch(...) {
+    soup.points = std::move(brep.points);  // leave the soup as it came when the build fails
+    soup.triangles = std::move(brep.triangles);
+    throw;
+  }
+  return brep;
+}
+
 /// Builds the faceted B-rep of a face graph.
 ///
 /// \tparam FaceListGraph a model of `FaceListGraph` (faces with three or more vertices; polygons
@@ -39,8 +69,8 @@ namespace Sweep {
 ///
 /// Surfaces keep the ids of `surface_ids`; curves and vertices are numbered from 1 in a
 /// deterministic order; every connected set of surfaces (through shared curves) is one volume,
-/// numbered from 1.
-/// \throws Input_error for non-finite points, degenerate faces, non-manifold edges, open volumes.
+/// numbered from 1. Defects are local as for the soup overload.
+/// \throws Input_error for non-finite points and faces with fewer than three vertices.
 template <class FaceListGraph, class SurfaceIdMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Faceted_brep build_faceted_brep(const FaceListGraph& g, SurfaceIdMap surface_ids,
@@ -78,11 +108,7 @@ Faceted_brep build_faceted_brep(const FaceListGraph& g, SurfaceIdMap surface_ids
     if(poly.size() < 3)
       throw Input_error("face " + std::to_string(tag) + " has fewer than three vertices", soup.source_name);
     int sid = int(get(surface_ids, f));
-    for(std::size_t k = 1; k + 1 < poly.size(); ++k) {
-      soup.triangles.push_back({poly[0], poly[k], poly[k + 1]});
-      soup.triangle_surface_id.push_back(sid);
-      soup.triangle_tag.push_back(tag);
-    }
+    for(std::size_t k = 1; k + 1 < poly.size(); ++k) soup.add_triangle(poly[0], poly[k], poly[k + 1], sid, tag);
   }
   return build_faceted_brep(soup);
 }

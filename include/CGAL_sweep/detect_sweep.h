@@ -384,6 +384,11 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
   d.volume = v;
   const Faceted_brep::Volume& V = brep.volumes[v];
   d.sweep.volume = V.id;
+  if(!V.defects.empty()) {  // the volume's triangulation is unusable (Faceted_brep::defects)
+    d.sweep.scheme = Volume_scheme::NOT_SWEEPABLE;
+    d.sweep.reason = brep.volume_defect_reason(v);
+    return d;
+  }
   d.chains = find_chains(brep, v, sc);
   d.curves = classify_curve_types(brep, v, np);
   const double tol = get_angle_tolerance(np);

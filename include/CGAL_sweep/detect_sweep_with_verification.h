@@ -198,7 +198,7 @@ Verified_volume_detection detect_sweep_with_verification(const Faceted_brep& bre
   Verified_volume_detection r;
   r.detection = detect_sweep(brep, v, sc, np);
   r.automatic = r.detection.sweep;
-  if(r.detection.sweep.has_sweep()) return r;
+  if(r.detection.sweep.has_sweep() || !brep.volumes[v].defects.empty()) return r;
   Verification_settings vs = settings;
   vs.source_target_firmness = Firmness::SOFT;
   vs.find_conflicts = false;

@@ -8,7 +8,8 @@
 /// entity tags. gmsh lists a volume's surfaces without orientation: the builder computes it.
 
 #include <CGAL_sweep/Error.h>
-#include <CGAL_sweep/internal/build_brep_from_soup.h>
+#include <CGAL_sweep/Triangle_soup.h>
+#include <CGAL_sweep/build_faceted_brep.h>
 
 #include <algorithm>
 #include <cctype>
@@ -18,8 +19,16 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#endif
 
 namespace CGAL {
 namespace Sweep {
@@ -28,7 +37,7 @@ namespace internal {
 class Msh_parser
 {
 public:
-  Msh_parser(const std::string& text, std::string name) : s(text), name(std::move(name)) {}
+  Msh_parser(std::string_view text, std::string name) : s(text), name(std::move(name)) {}
 
   Triangle_soup parse()
   {
@@ -65,7 +74,7 @@ public:
   }
 
 private:
-  const std::string& s;
+  std::string_view s;
   std::string name;
   std::size_t pos = 0;
   bool binary = false;
@@ -91,7 +100,7 @@ private:
     skip_space();
     std::size_t b = pos;
     while(pos < s.size() && !std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
-    return s.substr(b, pos - b);
+    return std::string(s.substr(b, pos - b));
   }
   void need_more(const char* what)
   {
@@ -106,7 +115,7 @@ private:
     T v{};
     auto r = std::from_chars(s.data() + pos, s.data() + s.size(), v);
     if(r.ec != std::errc() || (r.ptr < s.data() + s.size() && !std::isspace(static_cast<unsigned char>(*r.ptr))))
-      fail_here(std::string("expected an integer (") + what + "), found '" + s.substr(pos, 16) + "'");
+      fail_here(std::string("expected an integer (") + what + "), found '" + std::string(s.substr(pos, 16)) + "'");
     pos = std::size_t(r.ptr - s.data());
     return v;
   }
@@ -120,12 +129,12 @@ private:
     if(r.ec == std::errc::result_out_of_range) fail_here(std::string("number out of range (") + what + ")");
     if(r.ec != std::errc() || (r.ptr < s.data() + s.size() && !std::isspace(static_cast<unsigned char>(*r.ptr)))) {
       // accept nan/inf spelled by printf so that the B-rep builder reports them by node
-      std::string w = s.substr(pos, 4);
+      std::string w(s.substr(pos, 4));
       if(w.rfind("nan", 0) == 0 || w.rfind("-nan", 0) == 0 || w.rfind("inf", 0) == 0 || w.rfind("-inf", 0) == 0) {
         word();
         return std::numeric_limits<double>::quiet_NaN();
       }
-      fail_here(std::string("expected a number (") + what + "), found '" + s.substr(pos, 16) + "'");
+      fail_here(std::string("expected a number (") + what + "), found '" + std::string(s.substr(pos, 16)) + "'");
     }
     pos = std::size_t(r.ptr - s.data());
     return v;
@@ -162,7 +171,7 @@ private:
   {
     std::string end = "$End" + section.substr(1);
     std::size_t p = s.find(end, pos);
-    if(p == std::string::npos) fail_here("unterminated section " + section);
+    if(p == std::string_view::npos) fail_here("unterminated section " + section);
     pos = p + end.size();
   }
 
@@ -323,18 +332,10 @@ private:
         for(int k = 0; k < nn; ++k)
           nodes[k] = binary ? long(binary_value<std::uint64_t>("element node")) : integer<long>("element node");
         if(dim == 2 && (type == 2 || type == 9 || type == 20 || type == 21)) {
-          soup.triangles.push_back({node(nodes[0], "triangle"), node(nodes[1], "triangle"), node(nodes[2], "triangle")});
-          soup.triangle_surface_id.push_back(etag);
-          soup.triangle_tag.push_back(et);
+          soup.add_triangle(node(nodes[0], "triangle"), node(nodes[1], "triangle"), node(nodes[2], "triangle"), etag, et);
         } else if(dim == 2 && (type == 3 || type == 10 || type == 16 || type == 36 || type == 37)) {
-          Node_index q[4] = {node(nodes[0], "quadrangle"), node(nodes[1], "quadrangle"),
-                             node(nodes[2], "quadrangle"), node(nodes[3], "quadrangle")};
-          soup.triangles.push_back({q[0], q[1], q[2]});
-          soup.triangles.push_back({q[0], q[2], q[3]});
-          soup.triangle_surface_id.push_back(etag);
-          soup.triangle_surface_id.push_back(etag);
-          soup.triangle_tag.push_back(et);
-          soup.triangle_tag.push_back(et);
+          soup.add_quadrangle(node(nodes[0], "quadrangle"), node(nodes[1], "quadrangle"), node(nodes[2], "quadrangle"),
+                              node(nodes[3], "quadrangle"), etag, et);
         } else if(dim == 1 && (type == 1 || type == 8 || type == 26 || type == 27 || type == 28)) {
           soup.curve_edges.push_back({{node(nodes[0], "line"), node(nodes[1], "line")}, etag});
         }
@@ -354,6 +355,38 @@ private:
 /// \throws Input_error naming the file and line for malformed or unsupported files.
 inline Triangle_soup read_gmsh_triangle_soup(const std::string& filename)
 {
+#if defined(__unix__) || defined(__APPLE__)
+  // mapped, not copied: the parser reads the page cache directly (a 57 MB file costs no 57 MB
+  // buffer of our own and no copy)
+  int fd = ::open(filename.c_str(), O_RDONLY);
+  if(fd < 0) throw Input_error("cannot open file", filename);
+  struct stat st;
+  if(::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw Input_error("cannot read file (not a regular file)", filename);
+  }
+  const std::size_t size = std::size_t(st.st_size);
+  if(size == 0) {
+    ::close(fd);
+    return internal::Msh_parser(std::string_view(), filename).parse();
+  }
+#ifdef MAP_POPULATE
+  const int flags = MAP_PRIVATE | MAP_POPULATE;
+#else
+  const int flags = MAP_PRIVATE;
+#endif
+  void* map = ::mmap(nullptr, size, PROT_READ, flags, fd, 0);
+  ::close(fd);
+  if(map == MAP_FAILED) throw Input_error("cannot read file", filename);
+  ::madvise(map, size, MADV_SEQUENTIAL);
+  struct Unmap
+  {
+    void* p;
+    std::size_t n;
+    ~Unmap() { ::munmap(p, n); }
+  } unmap{map, size};
+  return internal::Msh_parser(std::string_view(static_cast<const char*>(map), size), filename).parse();
+#else
   std::ifstream f(filename, std::ios::binary);
   if(!f) throw Input_error("cannot open file", filename);
   std::string text;
@@ -365,6 +398,7 @@ inline Triangle_soup read_gmsh_triangle_soup(const std::string& filename)
   f.read(&text[0], size);
   if(!f) throw Input_error("cannot read file", filename);
   return internal::Msh_parser(text, filename).parse();
+#endif
 }
 
 /// Reads a gmsh MSH 4.1 file and builds its faceted B-rep (ids are gmsh entity tags).

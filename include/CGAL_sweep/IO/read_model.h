@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <string>
 
 namespace CGAL {
@@ -26,14 +27,24 @@ inline std::string file_extension(const std::string& filename)
   return e;
 }
 
-/// Reads `filename` into a faceted B-rep, choosing the reader by extension.
+/// True when `filename` has the extension of a CAD file read through gmsh's API (.step, .stp,
+/// .brep, .igs, .iges, .geo).
+inline bool is_cad_file(const std::string& filename)
+{
+  static const char* const cad[] = {".step", ".stp", ".brep", ".igs", ".iges", ".geo"};
+  const std::string e = file_extension(filename);
+  return std::find(std::begin(cad), std::end(cad), e) != std::end(cad);
+}
+
+/// Reads `filename` into a faceted B-rep, choosing the reader by extension; `report` (CAD files
+/// only) receives the mesh sizes used.
 /// \throws Input_error for an unknown extension or a file the reader rejects.
-inline Faceted_brep read_model(const std::string& filename, const Cad_import_options& opt = {})
+inline Faceted_brep read_model(const std::string& filename, const Cad_import_options& opt = {},
+                               Cad_import_report* report = nullptr)
 {
   const std::string e = file_extension(filename);
   if(e == ".msh") return read_gmsh(filename);
-  if(e == ".step" || e == ".stp" || e == ".brep" || e == ".igs" || e == ".iges" || e == ".geo")
-    return import_cad(filename, opt);
+  if(is_cad_file(filename)) return import_cad(filename, opt, report);
   throw Input_error("unknown file extension '" + e + "' (expected .msh, .step, .stp, .brep, .igs, .iges or .geo)",
                     filename);
 }

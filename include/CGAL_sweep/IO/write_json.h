@@ -6,12 +6,14 @@
 /// Writes detection results as the JSON documented in the README:
 /// `{"volumes":[...],"surfaces":[...],"curves":[...]}`.
 
+#include <CGAL_sweep/IO/import_cad.h>
 #include <CGAL_sweep/IO/internal/json.h>
 #include <CGAL_sweep/detect_assembly.h>
 
 #include <cstdio>
 #include <map>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,7 +21,8 @@ namespace CGAL {
 namespace Sweep {
 /// Writes the whole detection result of `brep`; with `assembly`, also
 /// `"groups":[{"order":[3,2,1]},...]` (meshing order of each independent group) and
-/// `"warnings":["..."]`, and the volumes' sources and targets are the aligned ones. Surfaces and curves are listed by increasing id;
+/// `"warnings":["..."]`, and the volumes' sources and targets are the aligned ones. The defects
+/// and repairs of the triangulation (`brep.defects`) are always in `warnings`. Surfaces and curves are listed by increasing id;
 /// `vertex_types` lists each vertex occurrence of the surface's loops in loop order; a curve's
 /// `types` lists, per volume, the type and the min and max interior dihedral angle in degrees.
 inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detection_result& r,
@@ -66,18 +69,42 @@ inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detecti
       os << (i ? ",\n  " : "\n  ") << "{\"order\":" << json_ids(grouping->groups[i].order) << "}";
     os << "]";
   }
-  if(warnings) {
+  if(warnings || !brep.defects.empty()) {
+    // defects of the triangulation (and repairs) first, then the detection's warnings
     os << ",\n \"warnings\":[";
-    for(std::size_t i = 0; i < warnings->size(); ++i) os << (i ? ",\n  " : "\n  ") << json_string((*warnings)[i]);
+    std::size_t i = 0;
+    for(const Faceted_brep::Defect& d : brep.defects) os << (i++ ? ",\n  " : "\n  ") << json_string(d.message);
+    if(warnings)
+      for(const std::string& w : *warnings) os << (i++ ? ",\n  " : "\n  ") << json_string(w);
     os << "]";
   }
   os << "}\n";
 }
 
-/// Writes the result of detect_assembly(): volumes (aligned), surfaces, curves, groups, warnings.
-inline void write_json(std::ostream& os, const Faceted_brep& brep, const Assembly_detection& a)
+/// Writes the result of detect_assembly(): volumes (aligned), surfaces, curves, groups, warnings;
+/// with `mesh` (CAD input), also `"mesh":{"diagonal":..,"mesh_size":..,"min_size":..,
+/// "curvature_segments":..,"tries":..,"log":[..]}`, the sizes import_cad() used.
+inline void write_json(std::ostream& os, const Faceted_brep& brep, const Assembly_detection& a,
+                       const Cad_import_report* mesh = nullptr)
 {
-  write_json(os, brep, a.detection, &a.grouping, &a.warnings);
+  if(!mesh) {
+    write_json(os, brep, a.detection, &a.grouping, &a.warnings);
+    return;
+  }
+  auto number = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", x);
+    return std::string(b);
+  };
+  std::ostringstream body;
+  write_json(body, brep, a.detection, &a.grouping, &a.warnings);
+  std::string s = body.str();
+  s.erase(s.find_last_of('}'));  // reopen the object
+  os << s << ",\n \"mesh\":{\"diagonal\":" << number(mesh->diagonal)
+     << ",\"mesh_size\":" << number(mesh->mesh_size) << ",\"min_size\":" << number(mesh->min_size)
+     << ",\"curvature_segments\":" << mesh->curvature_segments << ",\"tries\":" << mesh->tries << ",\"log\":[";
+  for(std::size_t i = 0; i < mesh->log.size(); ++i) os << (i ? "," : "") << internal::json_string(mesh->log[i]);
+  os << "]}}\n";
 }
 
 } // namespace Sweep

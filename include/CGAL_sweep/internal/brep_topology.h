@@ -1,18 +1,21 @@
 // Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
-#ifndef CGAL_SWEEP_INTERNAL_BUILD_BREP_FROM_SOUP_H
-#define CGAL_SWEEP_INTERNAL_BUILD_BREP_FROM_SOUP_H
+#ifndef CGAL_SWEEP_INTERNAL_BREP_TOPOLOGY_H
+#define CGAL_SWEEP_INTERNAL_BREP_TOPOLOGY_H
 
-// The one place where topology is derived from triangles: every reader (gmsh files, the gmsh
-// API, CGAL face graphs) fills a Triangle_soup and calls build_brep_from_soup().
+// First job of build_faceted_brep(): from a triangle soup to surfaces, curves, vertices and
+// oriented loops. A surface whose triangulation is unusable is recorded in Faceted_brep::defects
+// and left out of the topology (no loops, on no curve), so that every other surface is built as
+// usual; triangles of one surface listed with mixed orientation are re-oriented.
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Faceted_brep.h>
+#include <CGAL_sweep/Triangle_soup.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
+#include <cstdint>
+#include <limits>
 #include <map>
-#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -20,29 +23,6 @@
 
 namespace CGAL {
 namespace Sweep {
-
-/// Input of the B-rep builder: a triangle soup with a surface id per triangle, plus what a
-/// reader may know beyond the triangles.
-struct Triangle_soup
-{
-  std::vector<Faceted_brep::Point_3> points;
-  std::vector<std::array<Node_index, 3>> triangles;
-  std::vector<int> triangle_surface_id;
-  /// Optional: a name per triangle for messages (gmsh element tags); empty means "index + 1".
-  std::vector<long> triangle_tag;
-  /// Optional: per node, the id of an input vertex (gmsh point) placed there, 0 if none.
-  std::vector<int> node_vertex_id;
-  /// Optional: mesh edges with the id of the input curve they lie on (gmsh line elements).
-  std::vector<std::pair<std::array<Node_index, 2>, int>> curve_edges;
-  /// Optional: volumes as (id, surface ids). Empty: one volume per connected set of surfaces.
-  std::vector<std::pair<int, std::vector<int>>> volumes;
-  /// Optional: per node, a name for messages (gmsh node tags); empty means "index + 1".
-  std::vector<long> node_tag;
-  std::string source_name;
-  /// How triangles are called in messages ("triangle" for gmsh elements, "face" for face graphs).
-  std::string element_word = "triangle";
-};
-
 namespace internal {
 
 inline double corner_angle(const Faceted_brep::Point_3& p, const Faceted_brep::Point_3& a,
@@ -53,31 +33,39 @@ inline double corner_angle(const Faceted_brep::Point_3& p, const Faceted_brep::P
   return std::atan2(std::sqrt(c), u * v);
 }
 
-class Brep_builder
+class Brep_topology
 {
   typedef Faceted_brep::Point_3 Point_3;
+  typedef Faceted_brep::Defect_kind Defect_kind;
 
 public:
-  explicit Brep_builder(Triangle_soup& soup) : in(soup) {}
+  Brep_topology(Triangle_soup& soup, Faceted_brep& result) : in(soup), out(result) {}
 
-  Faceted_brep run()
+  /// Fills `out` except its volumes; moves the points and triangles of the soup into it (the
+  /// triangles of re-oriented surfaces flipped).
+  void run()
   {
     out.source_name = in.source_name;
     check_input();
     make_surfaces();
-    build_stars();
-    match_edges();
-    make_curves();
-    make_loops();
-    make_volumes();
+    find_degenerate_triangles();
+    // Each pass either succeeds or finds new defective surfaces (or re-orients some) and starts
+    // again without them: a clean model takes one pass.
+    for(;;) {
+      reset();
+      build_stars();
+      if(match_edges()) continue;
+      if(find_folds()) continue;
+      make_curves();
+      if(make_loops()) break;
+    }
     out.points = std::move(in.points);
     out.triangles = std::move(in.triangles);
-    return std::move(out);
   }
 
 private:
   Triangle_soup& in;
-  Faceted_brep out;
+  Faceted_brep& out;
   // node -> outgoing half-edges (CSR), with their heads stored alongside for cache-friendly scans;
   // every triangle at a node has exactly one half-edge leaving it
   std::vector<std::uint32_t> out_offset, out_he, out_head;
@@ -93,6 +81,36 @@ private:
   };
   std::vector<Feature_edge> features;
   std::vector<Index> tri_surface;
+  std::vector<char> needs_orientation;  // per surface: found two of its triangles listed in the same direction
+  std::vector<char> reoriented;         // per surface: orient_surface() ran
+
+  void reset()
+  {
+    features.clear();
+    out.curves.clear();
+    out.vertices.clear();
+    vertex_node_map.clear();
+    for(Faceted_brep::Surface& sf : out.surfaces) sf.loops.clear();
+    needs_orientation.assign(out.surfaces.size(), 0);
+  }
+  bool excluded(Index t) const { return out.surfaces[tri_surface[t]].defective; }
+  std::string sid(Index s) const { return std::to_string(out.surfaces[s].id); }
+
+  // Records a defect of surface s (the first of each surface rejects it; later ones are not
+  // searched for, since the surface is left out from then on).
+  void surface_defect(Index s, Defect_kind kind, std::vector<Node_index> nodes, const std::string& what)
+  {
+    Faceted_brep::Defect d;
+    d.kind = kind;
+    d.surface = s;
+    for(Node_index n : nodes) d.nodes.push_back(in.node_tag.empty() ? long(n + 1) : in.node_tag[n]);
+    d.message = "surface " + sid(s) + ": " + what;
+    if(kind != Defect_kind::REORIENTED_TRIANGLES) {
+      d.message += "; re-mesh finer";
+      out.surfaces[s].defective = true;
+    }
+    out.defects.push_back(std::move(d));
+  }
 
   [[noreturn]] void fail(const std::string& what) const { throw Input_error(what, in.source_name); }
 
@@ -122,19 +140,30 @@ private:
         fail("node " + node_name(Node_index(i)) + " has a non-finite coordinate");
     }
     const std::size_t n = in.points.size();
-    for(std::size_t t = 0; t < in.triangles.size(); ++t) {
-      const auto& tr = in.triangles[t];
+    for(std::size_t t = 0; t < in.triangles.size(); ++t)
       for(int k = 0; k < 3; ++k)
-        if(tr[k] >= n) fail(tri_name(t) + " refers to a node that does not exist");
-      if(tr[0] == tr[1] || tr[1] == tr[2] || tr[2] == tr[0])
-        fail("degenerate " + tri_name(t) + " on surface " + std::to_string(in.triangle_surface_id[t]) +
-             ": a node is repeated");
+        if(in.triangles[t][k] >= n) fail(tri_name(t) + " refers to a node that does not exist");
+  }
+
+  // A repeated node or a zero area rejects the triangle's surface.
+  void find_degenerate_triangles()
+  {
+    for(std::size_t t = 0; t < in.triangles.size(); ++t) {
+      const Index s = tri_surface[t];
+      if(out.surfaces[s].defective) continue;
+      const auto& tr = in.triangles[t];
+      if(tr[0] == tr[1] || tr[1] == tr[2] || tr[2] == tr[0]) {
+        surface_defect(s, Defect_kind::ZERO_AREA_TRIANGLE, {tr[0], tr[1], tr[2]},
+                       "degenerate " + tri_name(t) + " (a node is repeated)");
+        continue;
+      }
       const Point_3 &a = in.points[tr[0]], &b = in.points[tr[1]], &c = in.points[tr[2]];
       double area2 = CGAL::cross_product(b - a, c - a).squared_length();
       double scale = (std::max)({(b - a).squared_length(), (c - a).squared_length(), (c - b).squared_length()});
       if(!(area2 > 1e-24 * scale * scale))
-        fail("degenerate " + tri_name(t) + " on surface " + std::to_string(in.triangle_surface_id[t]) +
-             ": zero area");
+        surface_defect(s, Defect_kind::ZERO_AREA_TRIANGLE, {tr[0], tr[1], tr[2]},
+                       "degenerate " + tri_name(t) + " (zero area, nodes " + node_name(tr[0]) + ", " +
+                           node_name(tr[1]) + ", " + node_name(tr[2]) + ")");
     }
   }
 
@@ -159,6 +188,7 @@ private:
     for(Index s = 0; s < ids.size(); ++s) out.surfaces[s].triangles.reserve(count[s]);
     for(std::size_t t = 0; t < in.triangles.size(); ++t) out.surfaces[tri_surface[t]].triangles.push_back(t);
     out.triangle_surface = tri_surface;
+    reoriented.assign(ids.size(), 0);
   }
 
   void build_stars()
@@ -166,14 +196,15 @@ private:
     const std::size_t n = in.points.size();
     if(3 * in.triangles.size() >= no_twin) fail("too many triangles");
     out_offset.assign(n + 1, 0);
-    for(const auto& tr : in.triangles)
-      for(int k = 0; k < 3; ++k) ++out_offset[tr[k] + 1];
+    for(Index t = 0; t < in.triangles.size(); ++t)
+      if(!excluded(t))
+        for(int k = 0; k < 3; ++k) ++out_offset[in.triangles[t][k] + 1];
     for(std::size_t i = 0; i < n; ++i) out_offset[i + 1] += out_offset[i];
     out_he.resize(out_offset[n]);
     out_head.resize(out_offset[n]);
     std::vector<std::uint32_t> fill(out_offset.begin(), out_offset.end() - 1);
     for(Index t = 0; t < in.triangles.size(); ++t)
-      for(int k = 0; k < 3; ++k) {
+      for(int k = 0; k < 3 && !excluded(t); ++k) {
         std::uint32_t at = fill[in.triangles[t][k]]++;
         out_he[at] = std::uint32_t(3 * t + k);
         out_head[at] = in.triangles[t][(k + 1) % 3];
@@ -184,14 +215,18 @@ private:
   Node_index head(Index h) const { return in.triangles[h / 3][(h % 3 + 1) % 3]; }
   static Index next(Index h) { return 3 * (h / 3) + (h % 3 + 1) % 3; }
 
-  void match_edges()
+  // Pairs the half-edges of each surface into twins and collects the feature edges (where the
+  // surfaces change). Returns true when it found new defective surfaces or re-oriented some: the
+  // caller starts again.
+  bool match_edges()
   {
     const Index nh = 3 * in.triangles.size();
     twin.assign(nh, no_twin);
     he_feature.assign(nh, 0);
+    const std::size_t defects_before = out.defects.size();
     std::vector<Index> group;
     for(Index h = 0; h < nh; ++h) {
-      if(twin[h] != no_twin) continue;  // matched from its twin
+      if(twin[h] != no_twin || excluded(h / 3)) continue;  // matched from its twin, or left out
       Node_index a = tail(h), b = head(h);
       // half-edges a->b (same direction) and b->a (opposite) on this edge
       group.clear();
@@ -209,10 +244,7 @@ private:
         }
       if(!first) continue;  // handled from the smallest half-edge of the edge
       if(group.size() == 2 && tri_surface[group[0] / 3] == tri_surface[group[1] / 3]) {
-        if(tail(group[1]) != b)
-          fail("surface " + std::to_string(out.surfaces[tri_surface[h / 3]].id) +
-               ": triangles are not consistently oriented at " + edge_name(a, b) + " (" +
-               tri_name(group[0] / 3) + ", " + tri_name(group[1] / 3) + ")");
+        if(tail(group[1]) != b) needs_orientation[tri_surface[h / 3]] = 1;
         twin[group[0]] = std::uint32_t(group[1]);
         twin[group[1]] = std::uint32_t(group[0]);
         continue;
@@ -222,22 +254,115 @@ private:
       fe.b = (std::max)(a, b);
       std::sort(group.begin(), group.end(),
                 [&](Index x, Index y) { return tri_surface[x / 3] < tri_surface[y / 3]; });
-      if(tri_surface[group.front() / 3] == tri_surface[group.back() / 3] && group.size() > 2)
-        fail("non-manifold " + edge_name(a, b) + ": " + std::to_string(group.size()) +
-             " triangles of surface " + std::to_string(out.surfaces[tri_surface[h / 3]].id) + " share it");
+      bool bad = false;
       for(std::size_t i = 0; i < group.size(); ++i) {
         Index s = tri_surface[group[i] / 3];
-        if(i > 0 && tri_surface[group[i - 1] / 3] == s)
-          fail("non-manifold " + edge_name(a, b) + ": surface " + std::to_string(out.surfaces[s].id) +
-               " has " + std::to_string(std::count_if(group.begin(), group.end(), [&](Index g) {
-                 return tri_surface[g / 3] == s;
-               })) + " triangles there, while other surfaces meet along it too");
+        if(i > 0 && tri_surface[group[i - 1] / 3] == s) {
+          if(!out.surfaces[s].defective) {
+            std::size_t k = std::size_t(std::count_if(group.begin(), group.end(), [&](Index g) { return tri_surface[g / 3] == s; }));
+            surface_defect(s, Defect_kind::NON_MANIFOLD_EDGE, {a, b},
+                           "non-manifold " + edge_name(a, b) + ": " +
+                               (k == group.size() ? std::to_string(k) + " of its triangles share it"
+                                                  : std::to_string(k) + " of its triangles meet there, and other surfaces too") +
+                               " (the triangulation folds onto itself)");
+          }
+          bad = true;
+          continue;
+        }
         fe.surfaces.push_back(s);
         fe.half_edges.push_back(group[i]);
       }
+      if(bad) continue;
       for(Index g : group) he_feature[g] = std::uint32_t(features.size() + 1);
       features.push_back(std::move(fe));
     }
+    if(out.defects.size() != defects_before) return true;
+    bool flipped = false;
+    for(Index s = 0; s < out.surfaces.size(); ++s)
+      if(needs_orientation[s]) {
+        if(reoriented[s])  // cannot happen after a successful pass; a guard against looping
+          surface_defect(s, Defect_kind::NOT_ORIENTABLE, {}, "its triangles cannot be oriented consistently");
+        else
+          orient_surface(s);
+        reoriented[s] = 1;
+        flipped = true;
+      }
+    return flipped;
+  }
+
+  Faceted_brep::Vector_3 triangle_cross(Index t) const
+  {
+    const auto& tr = in.triangles[t];
+    return CGAL::cross_product(in.points[tr[1]] - in.points[tr[0]], in.points[tr[2]] - in.points[tr[0]]);
+  }
+
+  // Re-orients the triangles of surface s consistently across its interior edges, as
+  // CGAL::Polygon_mesh_processing::orient_polygon_soup() does for a soup: a breadth-first pass
+  // per connected part, which keeps the orientation of the larger area. A part that cannot be
+  // oriented (a Moebius band) makes the surface defective.
+  void orient_surface(Index s)
+  {
+    const std::vector<Index>& tris = out.surfaces[s].triangles;
+    std::unordered_map<Index, signed char> flip;  // triangle -> 0/1, set when reached
+    flip.reserve(2 * tris.size());
+    std::size_t flipped = 0;
+    std::vector<Index> part, queue;
+    for(Index t0 : tris) {
+      if(flip.count(t0)) continue;
+      part.clear();
+      queue.assign(1, t0);
+      flip[t0] = 0;
+      for(std::size_t qi = 0; qi < queue.size(); ++qi) {
+        const Index t = queue[qi];
+        part.push_back(t);
+        for(int k = 0; k < 3; ++k) {
+          const Index h = 3 * t + k;
+          if(twin[h] == no_twin) continue;
+          const Index u = twin[h] / 3;
+          const int rel = (tail(twin[h]) == tail(h)) ? 1 : 0;  // listed in the same direction
+          auto it = flip.find(u);
+          if(it == flip.end()) {
+            flip[u] = static_cast<signed char>(flip[t] ^ rel);
+            queue.push_back(u);
+          } else if(it->second != (flip[t] ^ rel)) {
+            surface_defect(s, Defect_kind::NOT_ORIENTABLE, {tail(h), head(h)},
+                           "its triangles cannot be oriented consistently (non-orientable at " +
+                               edge_name(tail(h), head(h)) + ")");
+            return;
+          }
+        }
+      }
+      double keep = 0, turn = 0;
+      for(Index t : part) (flip[t] ? turn : keep) += std::sqrt(triangle_cross(t).squared_length());
+      const signed char flip_value = turn > keep ? 0 : 1;
+      for(Index t : part)
+        if(flip[t] == flip_value) {
+          std::swap(in.triangles[t][1], in.triangles[t][2]);
+          ++flipped;
+        }
+    }
+    surface_defect(s, Defect_kind::REORIENTED_TRIANGLES, {},
+                   std::to_string(flipped) + " triangle(s) listed against the orientation of the others were re-oriented");
+  }
+
+  // Two neighbouring triangles of one surface whose normals are more than 150 degrees apart: the
+  // triangulation folds back onto itself (a smooth face meshed this coarsely is not usable either).
+  bool find_folds()
+  {
+    const std::size_t defects_before = out.defects.size();
+    const double c2 = 0.75;  // cos^2(150 degrees)
+    for(Index h = 0; h < twin.size(); ++h) {
+      if(twin[h] == no_twin || twin[h] < h) continue;
+      const Index t = h / 3, u = twin[h] / 3;
+      if(out.surfaces[tri_surface[t]].defective) continue;
+      const Faceted_brep::Vector_3 n1 = triangle_cross(t), n2 = triangle_cross(u);
+      const double d = n1 * n2;
+      if(d < 0 && d * d > c2 * n1.squared_length() * n2.squared_length())
+        surface_defect(tri_surface[t], Defect_kind::FOLDED_TRIANGLE, {tail(h), head(h)},
+                       tri_name(t) + " and " + tri_name(u) + " are folded onto each other at " +
+                           edge_name(tail(h), head(h)));
+    }
+    return out.defects.size() != defects_before;
   }
 
   void make_curves()
@@ -399,7 +524,8 @@ private:
       if(c.id == 0) c.id = nc++;
   }
 
-  void make_loops()
+  // Returns false when a surface's boundary cannot be walked (it is then defective: start again).
+  bool make_loops()
   {
     // boundary half-edges (on feature edges), numbered compactly: b_index[h]
     std::vector<Index> boundary;
@@ -430,9 +556,11 @@ private:
                                                 in.points[tr[(kb + 2) % 3]] - in.points[b]);
         Index oh = next(cur);
         if(he_feature[oh]) { next_boundary[bi] = oh; break; }
-        if(twin[oh] == no_twin || --guard == 0)
-          fail("surface " + std::to_string(out.surfaces[tri_surface[h / 3]].id) +
-               ": cannot walk around node " + node_name(b) + " (broken triangle fan)");
+        if(twin[oh] == no_twin || --guard == 0) {
+          surface_defect(tri_surface[h / 3], Defect_kind::NON_MANIFOLD_VERTEX, {b},
+                         "cannot walk around node " + node_name(b) + " (broken triangle fan)");
+          return false;
+        }
         cur = Index(twin[oh]);
       }
       head_angle[bi] = angle * 180.0 / CGAL_PI;
@@ -449,9 +577,11 @@ private:
           Index h = h0;
           do {
             std::uint32_t bi = b_index.at(h);
-            if(done[bi])
-              fail("surface " + std::to_string(out.surfaces[s].id) + ": boundary loops cross at node " +
-                   node_name(tail(h)));
+            if(done[bi]) {
+              surface_defect(s, Defect_kind::NON_MANIFOLD_VERTEX, {tail(h)},
+                             "its boundary loops cross at node " + node_name(tail(h)));
+              return false;
+            }
             done[bi] = 1;
             cycle.push_back(h);
             h = next_boundary[bi];
@@ -459,8 +589,11 @@ private:
           // rotate so the cycle starts at a vertex
           std::size_t start = 0;
           while(start < cycle.size() && !is_brep_vertex(tail(cycle[start]))) ++start;
-          if(start == cycle.size())
-            fail("surface " + std::to_string(out.surfaces[s].id) + ": a boundary loop has no vertex");
+          if(start == cycle.size()) {
+            surface_defect(s, Defect_kind::NON_MANIFOLD_VERTEX, {tail(cycle[0])},
+                           "a boundary loop through node " + node_name(tail(cycle[0])) + " has no vertex");
+            return false;
+          }
           std::rotate(cycle.begin(), cycle.begin() + start, cycle.end());
           std::vector<double> cycle_angle(cycle.size());
           for(std::size_t i = 0; i < cycle.size(); ++i) cycle_angle[i] = head_angle[b_index.at(cycle[i])];
@@ -479,6 +612,7 @@ private:
           out.surfaces[s].loops.push_back(std::move(loop));
         }
     }
+    return true;
   }
 
   Index curve_of(Index h) const { return features[he_feature[h] - 1].curve; }
@@ -541,156 +675,9 @@ private:
     return vertex_node_map.count(n) != 0;
   }
   Index vertex_at(Node_index n) { return vertex_node_map.at(n); }
-
-  void make_volumes()
-  {
-    const Index ns = out.surfaces.size();
-    std::vector<std::pair<int, std::vector<Index>>> vols;
-    if(in.volumes.empty()) {
-      // one volume per connected set of surfaces (through shared curves)
-      std::vector<Index> parent(ns);
-      std::iota(parent.begin(), parent.end(), 0);
-      std::function<Index(Index)> find = [&](Index x) {
-        while(parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-      };
-      for(const Faceted_brep::Curve& c : out.curves)
-        for(std::size_t i = 1; i < c.surfaces.size(); ++i) {
-          Index a = find(c.surfaces[0]), b = find(c.surfaces[i]);
-          if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
-        }
-      std::map<Index, std::vector<Index>> comp;
-      for(Index s = 0; s < ns; ++s) comp[find(s)].push_back(s);
-      int id = 1;
-      for(auto& c : comp) vols.emplace_back(id++, std::move(c.second));
-    } else {
-      std::vector<int> claims(ns, 0);
-      for(const auto& v : in.volumes) {
-        std::vector<Index> list;
-        for(int sid : v.second) {
-          Index s = out.surface_index(sid);
-          if(s == invalid_index)
-            fail("volume " + std::to_string(v.first) + " refers to surface " + std::to_string(sid) +
-                 ", which has no triangles");
-          if(std::find(list.begin(), list.end(), s) != list.end())
-            fail("volume " + std::to_string(v.first) + " lists surface " + std::to_string(sid) + " twice");
-          if(++claims[s] > 2)
-            fail("surface " + std::to_string(sid) + " is claimed by more than two volumes (volume " +
-                 std::to_string(v.first) + " is the third)");
-          list.push_back(s);
-        }
-        vols.emplace_back(v.first, std::move(list));
-      }
-    }
-    // signed volume contribution of each surface, about the model's centroid
-    double cx = 0, cy = 0, cz = 0;
-    for(const Point_3& p : in.points) { cx += p.x(); cy += p.y(); cz += p.z(); }
-    const double np = double(in.points.size());
-    Point_3 o(cx / np, cy / np, cz / np);
-    std::vector<double> sv(ns, 0.);
-    for(Index t = 0; t < in.triangles.size(); ++t) {
-      const auto& tr = in.triangles[t];
-      sv[tri_surface[t]] += CGAL::determinant(in.points[tr[0]] - o, in.points[tr[1]] - o, in.points[tr[2]] - o) / 6.;
-    }
-    // curve -> uses, reset per volume
-    struct Use { Index surface; bool reversed; };
-    std::vector<std::vector<Use>> uses(out.curves.size());
-    for(auto& v : vols) {
-      const int vid = v.first;
-      std::vector<Index> touched;
-      for(Index s : v.second)
-        for(const auto& loop : out.surfaces[s].loops)
-          for(const auto& u : loop.uses) {
-            if(uses[u.curve].empty()) touched.push_back(u.curve);
-            uses[u.curve].push_back(Use{s, u.reversed});
-          }
-      std::sort(touched.begin(), touched.end());
-      for(Index c : touched) {
-        const auto& us = uses[c];
-        if(us.size() == 1)
-          fail("volume " + std::to_string(vid) + " is not closed: curve " + std::to_string(out.curves[c].id) +
-               " bounds only surface " + std::to_string(out.surfaces[us[0].surface].id) + " of it");
-        if(us.size() > 2) {
-          std::string list;
-          for(const Use& u : us) list += (list.empty() ? "" : ", ") + std::to_string(out.surfaces[u.surface].id);
-          fail("volume " + std::to_string(vid) + " is not a 2-manifold: curve " +
-               std::to_string(out.curves[c].id) + " bounds " + std::to_string(us.size()) +
-               " of its surfaces (" + list + ")");
-        }
-      }
-      // orient by BFS over shared curves
-      std::unordered_map<Index, int> orient;
-      std::unordered_map<Index, int> comp_of;
-      std::vector<double> comp_volume;
-      for(Index s0 : v.second) {
-        if(orient.count(s0)) continue;
-        int comp = int(comp_volume.size());
-        comp_volume.push_back(0.);
-        std::vector<Index> queue{s0};
-        orient[s0] = 1;
-        comp_of[s0] = comp;
-        for(std::size_t qi = 0; qi < queue.size(); ++qi) {
-          Index s = queue[qi];
-          for(const auto& loop : out.surfaces[s].loops)
-            for(const auto& u : loop.uses) {
-              const auto& us = uses[u.curve];
-              const Use& other = (us[0].surface == s) ? us[1] : us[0];
-              if(other.surface == s) continue;
-              // orientations are consistent when the two uses run in opposite directions
-              int want = orient[s] * ((u.reversed == other.reversed) ? -1 : 1);
-              auto it = orient.find(other.surface);
-              if(it == orient.end()) {
-                orient[other.surface] = want;
-                comp_of[other.surface] = comp;
-                queue.push_back(other.surface);
-              } else if(it->second != want)
-                fail("volume " + std::to_string(vid) + " is not orientable: surfaces " +
-                     std::to_string(out.surfaces[s].id) + " and " + std::to_string(out.surfaces[other.surface].id) +
-                     " disagree along curve " + std::to_string(out.curves[u.curve].id));
-            }
-        }
-      }
-      for(Index s : v.second) comp_volume[comp_of[s]] += orient[s] * sv[s];
-      // the component of largest enclosed volume is the outer shell; the others are voids
-      std::size_t outer = 0;
-      for(std::size_t c = 1; c < comp_volume.size(); ++c)
-        if(std::abs(comp_volume[c]) > std::abs(comp_volume[outer])) outer = c;
-      Faceted_brep::Volume vol;
-      vol.id = vid;
-      for(Index s : v.second) {
-        int c = comp_of[s];
-        double cv = comp_volume[c];
-        int sign = ((std::size_t(c) == outer) == (cv > 0)) ? 1 : -1;
-        vol.surfaces.push_back(Faceted_brep::Volume_surface{s, orient[s] * sign});
-      }
-      if(comp_volume[outer] == 0.)
-        fail("volume " + std::to_string(vid) + " encloses no volume");
-      for(Index c : touched) uses[c].clear();
-      out.volumes.push_back(std::move(vol));
-    }
-    // a surface shared by two volumes must face out of one and into the other
-    std::vector<std::pair<Index, int>> seen(ns, {invalid_index, 0});
-    for(Index v = 0; v < out.volumes.size(); ++v)
-      for(const auto& vs : out.volumes[v].surfaces) {
-        auto& sn = seen[vs.surface];
-        if(sn.first == invalid_index) sn = {v, vs.orientation};
-        else if(sn.second == vs.orientation)
-          fail("volumes " + std::to_string(out.volumes[sn.first].id) + " and " + std::to_string(out.volumes[v].id) +
-               " overlap: both lie on the same side of their shared surface " + std::to_string(out.surfaces[vs.surface].id));
-      }
-  }
 };
 
 } // namespace internal
-
-/// Builds the faceted B-rep from a triangle soup with surface ids (see Triangle_soup).
-/// \throws Input_error when the triangles are not a valid set of closed, orientable volumes:
-///         non-finite coordinates, degenerate triangles, non-manifold edges, open volumes.
-inline Faceted_brep build_faceted_brep(Triangle_soup& soup)
-{
-  return internal::Brep_builder(soup).run();
-}
-
 } // namespace Sweep
 } // namespace CGAL
 
