@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
-// Benchmark of issue 4: Sweep Verification time (steps 1-5 of Shepherd et al. §2.2.1 with the
+// Benchmark: Sweep Verification time (steps 1-5 of Shepherd et al. §2.2.1 with the
 // pigeonhole loop, then the Table I check) and integer-program time (§6, GLPK; the pigeonhole loop
 // switched off) against the number of vertex-surface incidences on the linking surfaces.
 //

@@ -11,6 +11,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <climits>
 #include <cstdlib>
 #include <iomanip>
@@ -24,6 +25,90 @@ static std::string ids(const std::vector<int>& v)
   std::string r;
   for(std::size_t i = 0; i < v.size(); ++i) r += (i ? "," : "") + std::to_string(v[i]);
   return r.empty() ? "-" : r;
+}
+
+// Command-line specs (--volume, --source/--target, --vertex-type, --curve-type); each throws
+// SW::Input_error with the offending spec and leaves the settings unchanged.
+
+/// Parses a type name: end, side, corner, reversal (case-insensitive).
+static SW::Angle_type parse_angle_type(const std::string& name)
+{
+  std::string s;
+  for(char ch : name) s += char(std::tolower(static_cast<unsigned char>(ch)));
+  if(s == "end") return SW::Angle_type::END;
+  if(s == "side") return SW::Angle_type::SIDE;
+  if(s == "corner") return SW::Angle_type::CORNER;
+  if(s == "reversal") return SW::Angle_type::REVERSAL;
+  throw SW::Input_error("unknown type '" + name + "' (expected end, side, corner or reversal)");
+}
+
+static int parse_id(const std::string& s, const std::string& spec, const char* what)
+{
+  std::size_t pos = 0;
+  long x = 0;
+  bool ok = !s.empty();
+  try {
+    x = std::stol(s, &pos);
+  } catch(...) {
+    ok = false;
+  }
+  if(!ok || pos != s.size() || x <= 0 || x > 2147483647L)
+    throw SW::Input_error("'" + spec + "': " + what + " '" + s + "' is not a positive integer id");
+  return int(x);
+}
+
+/// Parses a list of ids "1,2,5" (the --source / --target argument).
+static std::vector<int> parse_id_list(const std::string& spec)
+{
+  std::vector<int> r;
+  std::size_t b = 0;
+  for(;;) {
+    std::size_t e = spec.find(',', b);
+    r.push_back(parse_id(spec.substr(b, e == std::string::npos ? std::string::npos : e - b), spec, "id"));
+    if(e == std::string::npos) break;
+    b = e + 1;
+  }
+  return r;
+}
+
+/// Parses "SURF:VERT=type" (the --vertex-type argument) into a HARD vertex type of `settings`.
+/// Setting the same vertex twice to different types is an error; `settings` is unchanged on error.
+static void parse_vertex_type_spec(const std::string& spec, SW::Verification_settings& settings)
+{
+  std::size_t colon = spec.find(':'), eq = spec.find('=');
+  if(colon == std::string::npos || eq == std::string::npos || eq < colon)
+    throw SW::Input_error("'" + spec + "': a vertex type is SURFACE:VERTEX=TYPE, e.g. 3:7=end");
+  int s = parse_id(spec.substr(0, colon), spec, "surface");
+  int v = parse_id(spec.substr(colon + 1, eq - colon - 1), spec, "vertex");
+  SW::Angle_type t = parse_angle_type(spec.substr(eq + 1));
+  auto it = settings.vertex_types.find(std::make_pair(s, v));
+  if(it != settings.vertex_types.end() && it->second != t)
+    throw SW::Input_error("contradictory hard vertex types: vertex " + std::to_string(v) + " on surface " + std::to_string(s) +
+                      " is set to both " + SW::to_string(it->second) + " and " + SW::to_string(t));
+  settings.vertex_types[std::make_pair(s, v)] = t;
+}
+
+/// Parses "CURVE=type" (the --curve-type argument) into a HARD curve type of `settings`.
+static void parse_curve_type_spec(const std::string& spec, SW::Verification_settings& settings)
+{
+  std::size_t eq = spec.find('=');
+  if(eq == std::string::npos) throw SW::Input_error("'" + spec + "': a curve type is CURVE=TYPE, e.g. 12=corner");
+  int c = parse_id(spec.substr(0, eq), spec, "curve");
+  SW::Angle_type t = parse_angle_type(spec.substr(eq + 1));
+  auto it = settings.curve_types.find(c);
+  if(it != settings.curve_types.end() && it->second != t)
+    throw SW::Input_error("contradictory hard curve types: curve " + std::to_string(c) + " is set to both " +
+                      SW::to_string(it->second) + " and " + SW::to_string(t));
+  settings.curve_types[c] = t;
+}
+
+
+/// Parses the --volume argument: one positive id.
+static int parse_volume_id(const std::string& spec)
+{
+  if(spec.find(',') != std::string::npos)
+    throw SW::Input_error("'" + spec + "': --volume takes one volume id (verification works on one volume at a time)");
+  return parse_id(spec, spec, "volume");
 }
 
 static bool is_cad(const std::string& file)
@@ -96,11 +181,11 @@ int main(int argc, char** argv)
         tolerance = std::strtod(v.c_str(), &end);
         if(*end != '\0' || !(tolerance > 0 && tolerance <= 45))
           throw SW::Input_error("--angle-tolerance needs a number of degrees in (0, 45], not '" + v + "'");
-      } else if(a == "--volume") volume = SW::parse_id_list(value()).at(0);
-      else if(a == "--source") sources = SW::parse_id_list(value());
-      else if(a == "--target") targets = SW::parse_id_list(value());
-      else if(a == "--vertex-type") SW::parse_vertex_type_spec(value(), settings);
-      else if(a == "--curve-type") SW::parse_curve_type_spec(value(), settings);
+      } else if(a == "--volume") volume = parse_volume_id(value());
+      else if(a == "--source") sources = parse_id_list(value());
+      else if(a == "--target") targets = parse_id_list(value());
+      else if(a == "--vertex-type") parse_vertex_type_spec(value(), settings);
+      else if(a == "--curve-type") parse_curve_type_spec(value(), settings);
       else if(a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
@@ -121,7 +206,7 @@ int main(int argc, char** argv)
       SW::Index v = brep.volume_index(volume);
       if(v == SW::invalid_index) throw SW::Input_error("the model has no volume " + std::to_string(volume), file);
       SW::Verification_result r = SW::verify_sweep(brep, v, sources, targets, settings, np);
-      if(json) std::cout << "{\"volumes\":[" << SW::to_json(r, brep) << "]}\n";
+      if(json) std::cout << "{\"volumes\":[" << SW::to_json(r) << "]}\n";
       else {
         std::cout << r.sweep << "\n";
         for(const auto& c : r.curve_types)
@@ -146,10 +231,18 @@ int main(int argc, char** argv)
               << std::setw(16) << "sources" << std::setw(16) << "targets" << "linking\n";
     for(const SW::Volume_detection& vd : r.volumes) {
       const SW::Sweep_scheme& s = vd.sweep;
-      std::cout << std::setw(7) << s.volume << std::setw(14) << SW::to_string(s.scheme) << std::setw(14)
+      std::cout << std::setw(7) << s.volume << std::setw(14)
+                << (std::string(SW::to_string(s.scheme)) + (s.forged ? "(forged)" : "")) << std::setw(14)
                 << SW::to_string(s.variety) << std::setw(15) << ids(s.sources) << " " << std::setw(15)
                 << ids(s.targets) << " " << ids(s.linking) << "\n";
       if(!s.reason.empty()) std::cout << "       reason: " << s.reason << "\n";
+      if(vd.suggestion.has_sweep())
+        std::cout << "       suggestion (forged, not accepted): " << SW::to_string(vd.suggestion.variety)
+                  << " sources " << ids(vd.suggestion.sources) << " targets " << ids(vd.suggestion.targets) << " linking "
+                  << ids(vd.suggestion.linking) << ", " << vd.adjusted_types.size() << " type(s) adjusted\n";
+      else if(s.forged)
+        std::cout << "       forged: " << vd.adjusted_types.size()
+                  << " type(s) adjusted by sweep verification, accepted by the geometric test\n";
     }
     if(brep.volumes.size() > 1) {
       std::cout << "\nsweep groups (meshing order; independent groups can be meshed concurrently)\n";

@@ -1,4 +1,4 @@
-// Assemblies (issue 3): shared surfaces, sweep grouping and meshing order on conformal gmsh
+// Assemblies: shared surfaces, sweep grouping and meshing order on conformal gmsh
 // assemblies (data/geo/assembly, data/cad), a non-conformal one, a cycle built on purpose, and
 // the CGAL route with one face graph per volume.
 #define BOOST_TEST_MODULE assembly
@@ -156,8 +156,17 @@ BOOST_AUTO_TEST_CASE(sweepable_and_non_sweepable_volumes)
   BOOST_TEST(m.groups() == std::vector<Ids>({{2, 1}}));
   BOOST_TEST(m.sweep(1).variety == SW::Sweep_variety::MANY_TO_ONE);
   Assembly t20 = load("cad/gmsh/msh/tutorials/t20.msh");
-  BOOST_TEST(t20.a.grouping.not_sweepable == Ids({1, 2, 3, 4, 5, 6}), boost::test_tools::per_element());
-  BOOST_TEST(t20.groups().empty());
+  // V4 and V6 are many-to-one sweeps (their cut faces are six-sided submapped linking surfaces);
+  // for V1, V2, V3 and V5 sweep verification forges a sweep that the geometric test refuses
+  // (check_forged_sweep.h): they stay not sweepable, with the forged sweep as a suggestion
+  BOOST_TEST(t20.a.grouping.not_sweepable == Ids({1, 2, 3, 5}), boost::test_tools::per_element());
+  BOOST_TEST(t20.groups() == std::vector<Ids>({{4}, {6}}));
+  BOOST_TEST(t20.a.verified.empty());
+  for(int v : {1, 2, 3, 5}) {
+    const SW::Volume_detection& d = t20.a.detection.volumes[t20.brep.volume_index(v)];
+    BOOST_TEST(d.suggestion.forged);
+    BOOST_TEST(!d.sweep.has_sweep());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(lattice_and_parallel_detection)

@@ -1,4 +1,4 @@
-// Tests of the B-rep, classification, chains and automatic sweep detection (issue 2) on gmsh
+// Tests of the B-rep, classification, chains and automatic sweep detection on gmsh
 // models built for the purpose (data/geo) and on public CAD models (data/cad, licences in
 // data/cad/LICENSES.md). The expected sources, targets and linking surfaces were derived
 // independently from the geometry (data/EXPECTED.md); where several sweeps are valid (boxes and
@@ -129,9 +129,12 @@ BOOST_AUTO_TEST_CASE(sources_targets_linking_of_every_model)
   {"cad/gmsh/msh/tutorials/t20.msh", 1, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
   {"cad/gmsh/msh/tutorials/t20.msh", 2, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
   {"cad/gmsh/msh/tutorials/t20.msh", 3, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
-  {"cad/gmsh/msh/tutorials/t20.msh", 4, "not_sweepable", "none", {}, {}, {}, "Theorem 1(b)/(c)"},
+  // V4 and V6: slices whose cut face (S17, S32) is a six-sided linking surface meeting the three
+  // source surfaces along one side (White & Tautges 2000, many-to-one: several layer curves on the
+  // same side of a submapped linking surface)
+  {"cad/gmsh/msh/tutorials/t20.msh", 4, "sweep", "many_to_one", {41,42,43,44}, {47}, {17,45,46}, ""},
   {"cad/gmsh/msh/tutorials/t20.msh", 5, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
-  {"cad/gmsh/msh/tutorials/t20.msh", 6, "not_sweepable", "none", {}, {}, {}, "Theorem 1(b)/(c)"},
+  {"cad/gmsh/msh/tutorials/t20.msh", 6, "sweep", "many_to_one", {60,61,62,63}, {65}, {32,64,66}, ""},
   {"cad/hexme/msh/i01o_m1.msh", 1, "sweep", "many_to_one", {4,8,42}, {3}, {1,2,5,6,7,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26,27,28,29,30,31,32,33,34,35,36,37,38,39,40,41}, ""},
   {"cad/hexme/msh/i15o_s8.msh", 1, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
   {"cad/hexme/msh/n04o_transition_prism.msh", 1, "sweep", "one_to_one", {3}, {5}, {1,2,4}, ""},
@@ -190,10 +193,51 @@ BOOST_AUTO_TEST_CASE(rejection_reasons_name_the_entities)
   BOOST_TEST(sweep(model("cad/hexme/msh/i15o_s8.msh"), 1).reason ==
              "Theorem 1(a): linking surface 10 (entered across curve 31) is not part of a chain: traversing it "
              "along the sweep ends on a surface that is not mappable");
-  BOOST_TEST(sweep(model("cad/gmsh/msh/tutorials/t20.msh"), 4).reason ==
-             "Theorem 1(b)/(c): traversing from the target surfaces over curve 40 (type end) enters linking "
-             "surface 17 in the direction opposite to the other source/target curves");
   BOOST_TEST(sweep(model("geo/sphere.msh"), 1).reason == "Theorem 1(a): the volume has no chain of mappable surfaces");
+}
+
+// Stepped blocks whose side faces are staircase polygons spanning every level (submapped linking
+// surfaces with several layer curves on the source side), with through holes and blind pockets on
+// different steps, in both orientations of the staircase: textbook many-to-one sweeps (White &
+// Tautges 2000, §3, the many-to-one definition and the Table I traversal). data/geo/stairs/*.geo
+// say which surface is which; the ids below were read from the .msh $Entities.
+BOOST_AUTO_TEST_CASE(staircases_many_to_one)
+{
+  const std::vector<Expected> table = {
+  // 4 steps, through hole S13 from tread S9 (z=2), square pocket (floor S18) in tread S7 (z=3)
+  {"geo/stairs/stair4_holes.msh", 8, "sweep", "many_to_one", {5,7,9,11,18}, {3}, {1,2,4,6,8,10,12,13,14,15,16,17}, ""},
+  // upside down: treads S3 (z=0), S8 (z=1), S6 (z=2) and the pocket ceiling S16 face -z; target the top S5
+  {"geo/stairs/stair3_inverted.msh", 7, "sweep", "many_to_one", {3,6,8,16}, {5}, {1,2,4,7,9,10,11,12,13,14,15}, ""},
+  // stepped on two sides (S1 x=0 and S2 y=0 are staircases), L-shaped treads, hole S16, pocket floor S21
+  {"geo/stairs/stair4_sides.msh", 8, "sweep", "many_to_one", {5,7,9,11,21}, {3}, {1,2,4,6,8,10,12,13,14,15,16,17,18,19,20}, ""},
+  // 5 steps rising towards -x, blind hole (floor S17) in the lowest tread, through hole S16 in the fourth
+  {"geo/stairs/stair5_mirrored.msh", 9, "sweep", "many_to_one", {3,7,9,11,13,17}, {5}, {1,2,4,6,8,10,12,14,15,16}, ""},
+  };
+  for(const Expected& e : table) {
+    BOOST_TEST_CONTEXT(e.file << " volume " << e.volume)
+    {
+      const SW::Sweep_scheme& s = sweep(model(e.file), e.volume);
+      BOOST_TEST(SW::to_string(s.scheme) == std::string(e.scheme));
+      BOOST_TEST(SW::to_string(s.variety) == std::string(e.variety));
+      BOOST_TEST(s.sources == e.sources, boost::test_tools::per_element());
+      BOOST_TEST(s.targets == e.targets, boost::test_tools::per_element());
+      BOOST_TEST(s.linking == e.linking, boost::test_tools::per_element());
+      BOOST_TEST(s.reason.empty(), "reason: '" << s.reason << "'");
+    }
+  }
+  // 3 steps without holes: every surface maps, so the volume is submappable; the one-to-one sweep
+  // across the staircase faces (y: S2 -> S3) comes first, the many-to-one sweep from the treads
+  // S6 (z=1), S8 (z=2), S9 (z=3) to the bottom S4 is among the alternatives
+  const Model& m = model("geo/stairs/stair3.msh");
+  const SW::Volume_detection& d = m.result.volumes[0];
+  BOOST_TEST(SW::to_string(d.sweep.scheme) == std::string("submap"));
+  BOOST_TEST(d.sweep.sources == std::vector<int>({2}), boost::test_tools::per_element());
+  BOOST_TEST(d.sweep.targets == std::vector<int>({3}), boost::test_tools::per_element());
+  bool z = false;
+  for(const SW::Sweep_scheme& a : d.alternatives)
+    z = z || (a.sources == std::vector<int>({6, 8, 9}) && a.targets == std::vector<int>({4}) &&
+              a.variety == SW::Sweep_variety::MANY_TO_ONE);
+  BOOST_TEST(z);
 }
 
 BOOST_AUTO_TEST_CASE(curve_types_on_chosen_curves)
@@ -400,7 +444,9 @@ BOOST_AUTO_TEST_CASE(cgal_route_with_sharp_edges_segmentation)
   auto patch = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
   std::size_t n = CGAL::Polygon_mesh_processing::sharp_edges_segmentation(mesh, 60, sharp, patch);
   BOOST_TEST(n == 8u);
-  SW::Faceted_brep b = SW::build_faceted_brep(mesh, patch, SW::parameters::angle_tolerance(45));
+  // build_faceted_brep() takes the mesh's named parameters (vertex_point_map, ...), not the
+  // classification's angle_tolerance
+  SW::Faceted_brep b = SW::build_faceted_brep(mesh, patch, CGAL::parameters::vertex_point_map(mesh.points()));
   SW::Detection_result r = SW::detect_sweeps(b, SW::parameters::angle_tolerance(45));
   BOOST_REQUIRE(r.volumes.size() == 1u);
   const SW::Sweep_scheme& s = r.volumes[0].sweep;

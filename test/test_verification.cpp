@@ -1,20 +1,21 @@
-// Tests of Sweep Verification (issue 4; Shepherd et al., "Methods for multisweep automation", §2
-// and §6): user-named sources and targets, forged curve and vertex types with their firmness, the
-// pigeonhole loop and the integer program, bad requests, and automatic detection that falls back
-// on verification. Models: data/geo/verify/*.geo (built for these tests) and public CAD models
+// Tests of Sweep Verification (Shepherd, Mitchell, Knupp & White 2000, "Methods for multisweep
+// automation", §2 and §6): user-named sources and targets, forged curve and vertex types with their
+// firmness, the pigeonhole loop and the integer program, bad requests, automatic detection that
+// falls back on verification, and the geometric acceptance test of forged sweeps. Models: data/geo/verify/*.geo (built for these tests) and public CAD models
 // (data/cad, licences in data/cad/LICENSES.md). Surface ids were read from the .geo construction
 // and the surfaces' centroids and mean normals.
 #define BOOST_TEST_MODULE verification
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL_sweep/IO/read_gmsh.h>
+#include <CGAL_sweep/IO/write_json.h>
 #include <CGAL_sweep/detect_sweep_with_verification.h>
 #include <CGAL_sweep/verify_sweep.h>
 
-#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 namespace SW = CGAL::Sweep;
 using SW::Angle_type;
@@ -121,14 +122,14 @@ BOOST_AUTO_TEST_CASE(rounded_block_top_layer_to_bottom_layer)
     BOOST_CHECK_EQUAL(g.sum, 2);
   }
   // the JSON entry carries the detection fields, then the types and their firmness
-  std::string j = SW::to_json(r, model(f));
+  std::string j = SW::to_json(r);
   BOOST_CHECK(contains(j, "\"scheme\":\"sweep\",\"variety\":\"many_to_many\",\"sources\":[4,7,11,12,15,19,20,23,26]"));
   BOOST_CHECK(contains(j, "\"verified\":true"));
   BOOST_CHECK(contains(j, "\"soft\""));
 }
 
 // ---------------------------------------------------------------------------------------------
-// Seed 001 Figure 16, "Sweep Verification forced a surface tangency to be treated as a 90 degree
+// Shepherd et al. 2000, Figure 16, "Sweep Verification forced a surface tangency to be treated as a 90 degree
 // angle": box with one rounded top edge (fillet S3, radius 0.6, between the top S5 and the side
 // S2 at y=0). Detection sweeps along x (S1 -> S7); the user wants z: sources {S5, S3}, target S4.
 BOOST_AUTO_TEST_CASE(tangency_forced_to_90_degrees)
@@ -168,7 +169,7 @@ BOOST_AUTO_TEST_CASE(tangency_forced_to_90_degrees)
 }
 
 // ---------------------------------------------------------------------------------------------
-// Seed 001 Figure 17, "Sweep Verification forced the corners of the curved linking surface to be
+// Shepherd et al. 2000, Figure 17, "Sweep Verification forced the corners of the curved linking surface to be
 // correct": half cylinder, bottom half disk S3, top cut by a plane tilted 50 degrees (S5). The
 // curved linking surface S1 has corners of 90, 90, 140 and 140 degrees... by angle End, End, Side,
 // Side: sum 2, so detection finds no chain. Verification sets one of the 140 degree corners to End?
@@ -206,9 +207,9 @@ BOOST_AUTO_TEST_CASE(corners_of_a_curved_linking_surface)
 BOOST_AUTO_TEST_CASE(hard_vertex_type_is_respected)
 {
   SW::Verification_settings st;
-  SW::parse_vertex_type_spec("1:1=end", st);
-  SW::parse_vertex_type_spec("7:8=Side", st);
-  SW::parse_curve_type_spec("7=end", st);
+  st.vertex_types[std::make_pair(1, 1)] = Angle_type::END;
+  st.vertex_types[std::make_pair(7, 8)] = Angle_type::SIDE;
+  st.curve_types[7] = Angle_type::END;
   SW::Verification_result r = verify("geo/verify/tangent_edge.msh", 1, {5, 3}, {4}, st);
   BOOST_REQUIRE(r.ok);
   BOOST_CHECK_EQUAL(vtypes(r, 1, 1)[0].type, Angle_type::END);
@@ -220,7 +221,7 @@ BOOST_AUTO_TEST_CASE(hard_vertex_type_is_respected)
   BOOST_CHECK_EQUAL(r.curve_type(9)->firmness, Firmness::SOFT);
   for(const auto& s : r.surfaces)
     if(s.role != SW::Sweep_role::LINKING) BOOST_CHECK_EQUAL(s.firmness, Firmness::HARD);  // named by the user
-  std::string j = SW::to_json(r, model("geo/verify/tangent_edge.msh"));
+  std::string j = SW::to_json(r);
   BOOST_CHECK(contains(j, "[1,1,\"end\",\"hard\""));
   BOOST_CHECK(contains(j, "[7,\"end\",\"hard\""));
 }
@@ -287,7 +288,7 @@ BOOST_AUTO_TEST_CASE(pigeonhole_fails_integer_program_solves)
   // each, x5 140->End 10/45, x6 130->Side 10/45, x8 180->End 90/45
   BOOST_CHECK_CLOSE(b.total_cost(), (70 + 10 + 90 + 90 + 10 + 10 + 90) / 45.0, 1e-6);
 #endif
-  // the user's way out without the integer program (seed 001 §2.2.1 step 5: "it is usually easy
+  // the user's way out without the integer program (Shepherd et al. 2000, §2.2.1 step 5: "it is usually easy
   // for him to set the correct ... types by hand"): x6 set hard to Side
   Verification_problem c = p;
   c.vars[6].hard = true;
@@ -313,8 +314,8 @@ BOOST_AUTO_TEST_CASE(impossible_request_sideways_through_hole)
   BOOST_CHECK(contains(r.sweep.reason, "surface 1 ") || contains(r.sweep.reason, "surface 7 "));
   BOOST_CHECK(!r.conflict_surfaces.empty());
   for(int s : r.conflict_surfaces) BOOST_CHECK(s == 1 || s == 7);
-  BOOST_CHECK(contains(SW::to_json(r, model(f)), "\"verified\":false"));
-  BOOST_CHECK(contains(SW::to_json(r, model(f)), "\"conflict\":{\"surfaces\":["));
+  BOOST_CHECK(contains(SW::to_json(r), "\"verified\":false"));
+  BOOST_CHECK(contains(SW::to_json(r), "\"conflict\":{\"surfaces\":["));
   // the same block swept along the hole (x) is fine
   SW::Verification_result x = verify(f, 3, {1}, {7});
   BOOST_CHECK(x.ok);
@@ -342,13 +343,13 @@ BOOST_AUTO_TEST_CASE(bad_requests)
   // contradictory hard types: P3 on S1 is where the fillet meets the top; S1 is the only linking
   // surface there (2 quadrilaterals: Side), so End is impossible
   SW::Verification_settings st;
-  SW::parse_vertex_type_spec("1:3=end", st);
+  st.vertex_types[std::make_pair(1, 3)] = Angle_type::END;
   std::string m = message({5, 3}, {4}, st);
   BOOST_TEST_MESSAGE(m);
   BOOST_CHECK(contains(m, "contradictory hard vertex types: vertex 3 on surface 1 = end"));
   // a hard curve type that the roles forbid: C9 joins the two sources S3 and S5
   SW::Verification_settings sc;
-  SW::parse_curve_type_spec("9=end", sc);
+  sc.curve_types[9] = Angle_type::END;
   BOOST_CHECK(contains(message({5, 3}, {4}, sc), "curve 9 between surfaces 3 and 5 is set hard to end"));
   // settings on entities the volume does not have
   SW::Verification_settings sv;
@@ -357,24 +358,12 @@ BOOST_AUTO_TEST_CASE(bad_requests)
   SW::Verification_settings sx;
   sx.curve_types[1234] = Angle_type::END;
   BOOST_CHECK(contains(message({5, 3}, {4}, sx), "curve 1234"));
-  // parsing: the same vertex set twice differently, malformed specs; settings stay as they were
-  SW::Verification_settings p;
-  SW::parse_vertex_type_spec("1:1=end", p);
-  BOOST_CHECK_THROW(SW::parse_vertex_type_spec("1:1=corner", p), SW::Input_error);
-  BOOST_CHECK_EQUAL(p.vertex_types.size(), 1u);
-  BOOST_CHECK_EQUAL(p.vertex_types.begin()->second, Angle_type::END);
-  BOOST_CHECK_THROW(SW::parse_vertex_type_spec("1-1=end", p), SW::Input_error);
-  BOOST_CHECK_THROW(SW::parse_vertex_type_spec("1:1=square", p), SW::Input_error);
-  BOOST_CHECK_THROW(SW::parse_curve_type_spec("x=end", p), SW::Input_error);
-  BOOST_CHECK_THROW(SW::parse_id_list("1,,2"), SW::Input_error);
-  BOOST_CHECK_THROW(SW::parse_id_list("1,-2"), SW::Input_error);
-  BOOST_CHECK(SW::parse_id_list("3,1,2") == std::vector<int>({3, 1, 2}));
-  BOOST_CHECK_EQUAL(p.vertex_types.size(), 1u);
-  BOOST_CHECK(p.curve_types.empty());
+  // the command-line specs (--vertex-type 1:1=end ...) are parsed and checked by sweep_detect
+  // (test/cli/run_cli.cmake)
 }
 
 // ---------------------------------------------------------------------------------------------
-// Step 4: detection that falls back on verification (seed 001 §6, first paragraph).
+// Detection that falls back on verification (Shepherd et al. 2000, §6, first paragraph).
 BOOST_AUTO_TEST_CASE(detection_with_verification_generated_models)
 {
   {
@@ -413,58 +402,133 @@ BOOST_AUTO_TEST_CASE(detection_with_verification_generated_models)
 }
 
 // ---------------------------------------------------------------------------------------------
-// Real models (../shared/data/cad, 34 models; licences in data/cad/LICENSES.md). The issue asks
-// for three that automatic detection refuses and detection with verification accepts. With the
-// present detector, none exists; the written argument, model by model, is asserted below. Every
-// volume that detect_sweep() refuses is refused by verification of every candidate too, for one
-// of three reasons:
+// Forged sweeps need a geometric argument (check_forged_sweep.h): a bound on how far each adjusted
+// type is from its measured angle, a bound per surface, and linking strips without a fold.
+// Models: data/geo/forging/*.geo.
+BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
+{
+  auto detect = [](const std::string& f) {
+    std::vector<SW::Verified_volume_detection> r = SW::detect_sweeps_with_verification(model(f));
+    BOOST_REQUIRE_EQUAL(r.size(), 1u);
+    BOOST_TEST_MESSAGE(f << ": " << r[0].detection.sweep << "; suggestion " << r[0].detection.suggestion);
+    return r[0];
+  };
+  {
+    // a hemisphere on a cube face: verification makes the dome and the top face one source across
+    // the 262 degree fold (curve 10) - refused, kept as a suggestion
+    SW::Verified_volume_detection r = detect("geo/forging/hemisphere_on_cube.msh");
+    BOOST_CHECK(!r.automatic.has_sweep());
+    BOOST_CHECK(!r.by_verification);
+    BOOST_CHECK(!r.detection.sweep.has_sweep());
+    BOOST_CHECK(!r.check.accepted);
+    BOOST_CHECK(contains(r.check.reason, "curve 10 (between surfaces 3 and 7) measures 262.4 degrees but was forged to side"));
+    BOOST_CHECK(r.detection.suggestion.forged);
+    BOOST_CHECK(r.detection.suggestion.sources == std::vector<int>({3, 7}));
+    BOOST_CHECK(r.detection.suggestion.targets == std::vector<int>({5}));
+    BOOST_REQUIRE_EQUAL(r.detection.adjusted_types.size(), 1u);
+    BOOST_CHECK_EQUAL(r.detection.adjusted_types[0].curve, 10);
+    BOOST_CHECK_EQUAL(r.detection.adjusted_types[0].from, Angle_type::CORNER);
+    BOOST_CHECK_EQUAL(r.detection.adjusted_types[0].to, Angle_type::SIDE);
+    BOOST_CHECK(contains(r.detection.sweep.reason, "reported as a suggestion only"));
+  }
+  {
+    // a body with wings, tailplane, fin and pylons: 94 curve types forged into one sweep along the
+    // fuselage - refused at the first 270 degree wing root forged to Side
+    SW::Verified_volume_detection r = detect("geo/forging/wing_body.msh");
+    BOOST_CHECK(!r.by_verification);
+    BOOST_CHECK(!r.detection.sweep.has_sweep());
+    BOOST_CHECK(r.detection.suggestion.has_sweep());
+    BOOST_CHECK_EQUAL(r.verification.adjusted_curve_types, 94u);
+    BOOST_CHECK(r.check.max_type_deviation > 85.0);
+  }
+  {
+    // a cube with its four top edges chamfered at 45 degrees: the bevels' 135 degree curves sit on
+    // the border of the fuzzy ranges; the forged sweep is accepted
+    SW::Verified_volume_detection r = detect("geo/forging/chamfered_cube.msh");
+    BOOST_CHECK(r.by_verification);
+    BOOST_CHECK(r.check.accepted);
+    BOOST_CHECK(r.detection.sweep.forged);
+    BOOST_CHECK(r.check.max_type_deviation <= 67.5);
+    BOOST_CHECK_EQUAL(r.detection.sweep.variety, SW::Sweep_variety::MANY_TO_MANY);
+    BOOST_CHECK(r.detection.sweep.sources == std::vector<int>({1, 3}));
+    BOOST_CHECK(r.detection.sweep.targets == std::vector<int>({6, 10}));
+  }
+  {
+    // the rounded block: 16 tangencies (158.8-166 degrees with this triangulation, within the
+    // fillets' own facet bend) forced to End by the paper's rule, nothing else: accepted
+    SW::Verified_volume_detection r = detect("geo/verify/rounded_block.msh");
+    BOOST_CHECK(r.by_verification);
+    BOOST_CHECK(r.check.accepted);
+    BOOST_CHECK_EQUAL(r.check.tangencies, 16u);
+    BOOST_CHECK_EQUAL(r.check.max_type_deviation, 0.0);
+    BOOST_CHECK_EQUAL(r.detection.adjusted_types.size(), 16u);
+  }
+  {
+    // the curved linking surface: two 140 degree corners made End (50 degrees off) and the two
+    // planar linking faces' 140 degree curves to the tilted target: accepted
+    SW::Verified_volume_detection r = detect("geo/verify/curved_link.msh");
+    BOOST_CHECK(r.by_verification);
+    BOOST_CHECK(r.check.accepted);
+    BOOST_CHECK_CLOSE(r.check.max_type_deviation, 50.1, 2.0);
+    BOOST_CHECK(r.check.max_surface_change < 1.0);
+  }
+  // the same tests with a tighter per-type bound refuse the curved link
+  {
+    const SW::Faceted_brep& b = model("geo/verify/curved_link.msh");
+    SW::Verification_settings st;
+    st.max_type_deviation = 45.0;
+    SW::Verified_volume_detection r = SW::detect_sweep_with_verification(b, 0, SW::classify_surfaces(b), st);
+    BOOST_CHECK(!r.by_verification);
+    BOOST_CHECK(contains(r.check.reason, "more than 45.0"));
+  }
+  // the JSON marks forged sweeps and suggestions
+  {
+    const SW::Faceted_brep& b = model("geo/forging/hemisphere_on_cube.msh");
+    std::ostringstream os;
+    SW::write_json(os, b, SW::detect_assembly(b));
+    BOOST_CHECK(contains(os.str(), "\"suggestion\":{\"id\":3,\"scheme\":\"sweep\",\"variety\":\"many_to_one\",\"sources\":[3,7],"
+                                   "\"targets\":[5],\"linking\":[1,2,4,6],\"reason\":\"\",\"forged\":true,\"adjusted_types\":"
+                                   "[{\"curve\":10,\"angle\":262.4,\"from\":\"corner\",\"to\":\"side\"}]}"));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Real models (data/cad, licences in data/cad/LICENSES.md). Every volume that detect_sweep()
+// refuses is refused by detection with verification too; where verification forges a sweep, the
+// geometric test refuses it and it is only a suggestion. The reasons, model by model:
 //  (a) no straight sweep exists at all: spheres, tori and quarter tori (primitives V1 V4 V19 V48
-//      V53, cube-sphere-cube V2, s16o_torus, n10o_qtorus_cyl: at best a rotational sweep, and our
-//      candidates are straight axes), crossing holes in two or three directions (threeholecube,
-//      s08o_cross_cyls_dr), BSpline slices with 4-8 faces off every direction (t20 V1-V6);
+//      V53, s16o_torus, n10o_qtorus_cyl: at best a rotational sweep, and our candidates are
+//      straight axes), crossing holes in two or three directions (threeholecube,
+//      s08o_cross_cyls_dr), BSpline slices (t20 V1 V2 V3 V5: verification forges a sweep along y
+//      by making a 111 degree curve between two sources Side, 69 degrees off: refused);
 //  (b) a feature in a second direction (i11o_s1, i14o_s7, i23o_s31, S39: "decomposable into 2+
-//      sweeps" in INDEX.md; primitives V56, a wedge cut in two directions): in every candidate
-//      direction some linking surface carries a hole loop (a hole or boss wall seen sideways, as
-//      in sideways_hole above) whose few vertices cannot make the turning sum -4, or a loop that
-//      no type assignment brings to 4 - which forging types cannot fix, only decomposition;
+//      sweeps"; primitives V56, a wedge cut in two directions): in every candidate direction some
+//      linking surface carries a hole loop (a hole or boss wall seen sideways, as in sideways_hole
+//      above) whose few vertices cannot make the turning sum -4, or a loop that no type assignment
+//      brings to 4 - which forging types cannot fix, only decomposition;
 //  (c) dice (meshkit): it is our rounded_block with spherical pips on every face; the pips on the
 //      four linking faces are one-vertex hole loops, so (b) again. Without the pips it is
 //      accepted (rounded_block_top_layer_to_bottom_layer).
-// The one model whose geometric truth is a sweep, i15o_s8 (many-to-many along x, EXPECTED.md
-// notes), needs the outer cylinder S3 as a linking surface with two flat loops AND two hole
-// loops (the footprints of the top block and the lugs): seed 001 allows "two flat loops, and any
-// number of interior loops", but assign_surface_schemes() and the chains have no periodic scheme
-// with holes, so verification cannot represent the forged surface yet (see doc/verification.md).
-// Reading models that are not shipped in data/cad is skipped when ../shared is absent.
+// i15o_s8 is swept by detection itself (doc/detection.md, "i15o_s8").
 BOOST_AUTO_TEST_CASE(real_models_refused_before_and_after_step_4)
 {
-  struct Case { const char* file; std::vector<int> volumes; const char* must_mention; };
+  struct Case { const char* file; std::vector<int> volumes; const char* must_mention; bool suggestion; };
   const std::vector<Case> cases = {
-    {"meshkit/msh/dice.msh", {1}, ""},
-    {"hexme/msh/i11o_s1.msh", {1}, "must sum to -4"},
-    {"hexme/msh/i14o_s7.msh", {1}, ""},
-    {"hexme/msh/i15o_s8.msh", {1}, "surface 3 loop"},
-    {"hexme/msh/i23o_s31.msh", {1}, ""},
-    {"mambo/msh/S39.msh", {1}, ""},
-    {"meshkit/msh/threeholecube.msh", {1}, ""},
-    {"hexme/msh/s08o_cross_cyls_dr.msh", {1}, ""},
-    {"hexme/msh/n10o_qtorus_cyl.msh", {1}, ""},
-    {"hexme/msh/s16o_torus.msh", {1}, ""},
-    {"gmsh/msh/tutorials/t20.msh", {1, 2, 3, 4, 5, 6}, ""},
-    {"gmsh/msh/examples/boolean/primitives.msh", {1, 4, 19, 48, 53, 56}, ""},
+    {"meshkit/msh/dice.msh", {1}, "", false},
+    {"hexme/msh/i11o_s1.msh", {1}, "must sum to -4", false},
+    {"hexme/msh/i14o_s7.msh", {1}, "", false},
+    {"hexme/msh/i23o_s31.msh", {1}, "", false},
+    {"mambo/msh/S39.msh", {1}, "", false},
+    {"meshkit/msh/threeholecube.msh", {1}, "", false},
+    {"hexme/msh/s08o_cross_cyls_dr.msh", {1}, "", false},
+    {"hexme/msh/n10o_qtorus_cyl.msh", {1}, "", false},
+    {"hexme/msh/s16o_torus.msh", {1}, "", false},
+    {"gmsh/msh/tutorials/t20.msh", {1, 2, 3, 5}, "forged to side", true},
+    {"gmsh/msh/examples/boolean/primitives.msh", {1, 4, 19, 48, 53, 56}, "", false},
   };
   int checked = 0;
   for(const Case& c : cases) {
-    std::string path;
-    for(const std::string& dir : {data + "../../shared/data/cad/", data + "cad/"}) {
-      std::ifstream in(dir + c.file);
-      if(in) { path = dir + c.file; break; }
-    }
-    if(path.empty()) {
-      BOOST_TEST_MESSAGE("skipped (not found): " << c.file);
-      continue;
-    }
-    SW::Faceted_brep b = SW::read_gmsh(path);
+    SW::Faceted_brep b = SW::read_gmsh(data + "cad/" + c.file);
     std::vector<SW::Surface_classification> sc = SW::classify_surfaces(b);
     for(int vid : c.volumes) {
       SW::Index v = b.volume_index(vid);
@@ -475,12 +539,16 @@ BOOST_AUTO_TEST_CASE(real_models_refused_before_and_after_step_4)
       BOOST_CHECK_MESSAGE(!r.automatic.has_sweep(), c.file << " V" << vid << " is now detected: revisit this test");
       BOOST_CHECK_MESSAGE(!r.by_verification, c.file << " V" << vid << " is now accepted by verification: "
                                                      << r.detection.sweep << " via " << r.candidate.origin);
-      BOOST_CHECK_EQUAL(r.candidates_verified, 0u);
-      // the reason quotes the first candidate's failure
+      BOOST_CHECK(!r.detection.sweep.has_sweep());
+      BOOST_CHECK_EQUAL(r.detection.suggestion.has_sweep(), c.suggestion);
+      if(!c.suggestion) BOOST_CHECK_EQUAL(r.candidates_verified, 0u);
+      // the reason quotes the first candidate's failure, or the geometric test's
       if(*c.must_mention) BOOST_CHECK(contains(r.detection.sweep.reason, c.must_mention));
-      if(r.candidates_tried > 0) BOOST_CHECK(contains(r.detection.sweep.reason, "sweep verification refused all"));
+      if(r.candidates_tried > 0)
+        BOOST_CHECK(contains(r.detection.sweep.reason,
+                             c.suggestion ? "reported as a suggestion only" : "sweep verification refused all"));
       ++checked;
     }
   }
-  BOOST_TEST_MESSAGE(checked << " volumes checked");
+  BOOST_CHECK_EQUAL(checked, 19);
 }

@@ -53,9 +53,20 @@ Assembly_detection detect_assembly(const Faceted_brep& brep, const NamedParamete
       vd[i] = detect_sweep_with_verification(brep, rejected[i], a.detection.surfaces, Verification_settings(), np);
     });
     for(std::size_t i = 0; i < rejected.size(); ++i) {
-      if(!vd[i].by_verification) continue;
       Volume_detection& d = a.detection.volumes[rejected[i]];
+      if(!vd[i].by_verification) {
+        if(!vd[i].detection.suggestion.has_sweep()) continue;
+        // a forged sweep without the geometric argument (check_forged_sweep.h): a suggestion
+        d.suggestion = vd[i].detection.suggestion;
+        d.adjusted_types = vd[i].detection.adjusted_types;
+        d.sweep.reason = vd[i].detection.sweep.reason;
+        a.warnings.push_back("volume " + std::to_string(d.sweep.volume) +
+                             " is not sweepable; sweep verification suggests a forged sweep that is not accepted: " +
+                             vd[i].check.reason);
+        continue;
+      }
       d.sweep = vd[i].detection.sweep;
+      d.adjusted_types = vd[i].detection.adjusted_types;
       d.alternatives.clear();
       const Verification_result& r = vd[i].verification;
       a.verified.push_back(d.sweep.volume);

@@ -58,12 +58,15 @@ struct Sweep_scheme
   Sweep_variety variety = Sweep_variety::NONE;
   std::vector<int> sources, targets, linking;
   std::string reason;
+  /// true when the sweep exists only with curve or vertex types adjusted by sweep verification
+  /// (Shepherd et al. 2000, §2.2.1); Volume_detection::adjusted_types lists them.
+  bool forged = false;
 
   bool has_sweep() const { return variety != Sweep_variety::NONE; }
   bool operator==(const Sweep_scheme& o) const
   {
     return volume == o.volume && scheme == o.scheme && variety == o.variety && sources == o.sources &&
-           targets == o.targets && linking == o.linking && reason == o.reason;
+           targets == o.targets && linking == o.linking && reason == o.reason && forged == o.forged;
   }
   bool operator!=(const Sweep_scheme& o) const { return !(*this == o); }
 };
@@ -75,7 +78,8 @@ inline std::ostream& operator<<(std::ostream& os, const Sweep_scheme& s)
     for(std::size_t i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
     os << "]";
   };
-  os << "volume " << s.volume << ": " << to_string(s.scheme) << " " << to_string(s.variety) << " S=";
+  os << "volume " << s.volume << ": " << to_string(s.scheme) << (s.forged ? " (forged)" : "") << " "
+     << to_string(s.variety) << " S=";
   list(s.sources);
   os << " T=";
   list(s.targets);
@@ -84,6 +88,15 @@ inline std::ostream& operator<<(std::ostream& os, const Sweep_scheme& s)
   if(!s.reason.empty()) os << " (" << s.reason << ")";
   return os;
 }
+
+/// A curve or vertex type that sweep verification set against the measured angle.
+struct Adjusted_type
+{
+  int curve = 0;                ///< curve id (0 for a vertex type)
+  int surface = 0, vertex = 0;  ///< for a vertex type: the linking surface and the vertex (ids)
+  double angle = 0;             ///< measured angle, degrees
+  Angle_type from = Angle_type::SIDE, to = Angle_type::SIDE;
+};
 
 /// Everything detection computed for one volume.
 struct Volume_detection
@@ -95,6 +108,12 @@ struct Volume_detection
   /// For a submappable volume: every distinct sweep found (by sources and targets), best first;
   /// `sweep` is the first. Assemblies choose among them (group_sweeps()).
   std::vector<Sweep_scheme> alternatives;
+  /// With the sweep verification fallback (detect_sweep_with_verification()): for a volume whose
+  /// forged sweep failed check_forged_sweep(), that sweep (`suggestion.forged`; `sweep` stays
+  /// not_sweepable). Empty (`!suggestion.has_sweep()`) otherwise.
+  Sweep_scheme suggestion;
+  /// The types adjusted for the forged `sweep`, or for the `suggestion`.
+  std::vector<Adjusted_type> adjusted_types;
 };
 
 /// Detection on a whole model: surface classifications (shared by all volumes) and one entry
@@ -119,20 +138,24 @@ public:
   Sweep_traversal(const Faceted_brep& b, Index v, const std::vector<Surface_classification>& s,
                   const std::vector<Curve_classification>& c, const Chain_set& ch, double tol)
     : brep(b), vol(v), sc(s), cc(c), chains(ch), tolerance(tol), view(b, v), role(view.size(), NONE),
-      layer(view.size(), -1)
+      layer(view.size(), -1), src_side(view.size(), -1)
   {}
 
   int role_of(Index s) const { return role[view.local(s)]; }
+  /// For a linking surface after a successful run: the parameter (0 = i, 1 = j) of its layer
+  /// curves, and the side (0 or 1, the `direction / 2` of its layer curves) that faces the sources.
+  int layer_of(Index s) const { return layer[view.local(s)]; }
+  int source_side_of(Index s) const { return src_side[view.local(s)]; }
 
   // Returns true and fills S/T/L on success; on failure `reason` says why.
   bool run(Index start)
   {
-    tasks.push_back(Task{PROP, start, invalid_index, SOURCE, Angle_type::END});
+    tasks.push_back(Task{PROP, start, invalid_index, SOURCE, 0});
     while(!tasks.empty() && reason.empty()) {
       Task t = tasks.back();
       tasks.pop_back();
       if(t.kind == PROP) prop(t.surface, t.list);
-      else link(t.surface, t.curve, t.list, t.entry);
+      else link(t.surface, t.curve, t.list, t.bit);
     }
     if(!reason.empty()) return false;
     return check();
@@ -143,12 +166,13 @@ public:
 
 private:
   enum Kind { PROP, LINK };
+  // PROP: surface and list (SOURCE or TARGET). LINK: surface, entry curve, the list of the surface
+  // the traversal came from (for messages) and the source-side bit (see link()).
   struct Task
   {
     Kind kind;
     Index surface, curve;
-    int list;
-    Angle_type entry;
+    int list, bit;
   };
   const Faceted_brep& brep;
   Index vol;
@@ -158,7 +182,7 @@ private:
   double tolerance;
   Faceted_brep::Volume_view view;
   std::vector<int> role;   // per surface of the volume (view.local())
-  std::vector<int> layer;
+  std::vector<int> layer, src_side;
   std::vector<Task> tasks;
   int& R(Index s) { return role[view.local(s)]; }
   int& Lay(Index s) { return layer[view.local(s)]; }
@@ -178,7 +202,8 @@ private:
     return false;
   }
 
-  // Table I, prop_to_next_src_tgt
+  // Table I, prop_to_next_src_tgt. A linking surface entered across an End or Corner curve gets
+  // the task's `bit` [q is a target] ^ [the curve is a Corner]; see link().
   void prop(Index r, int q)
   {
     if(R(r) != NONE) return;
@@ -188,21 +213,28 @@ private:
         Index s = view.other_surface(u.curve, r);
         if(s == invalid_index || R(s) != NONE) continue;
         Angle_type t = ctype(u.curve).type;
-        if(t == Angle_type::END || t == Angle_type::CORNER) tasks.push_back(Task{LINK, s, u.curve, q, t});
-        else if(t == Angle_type::SIDE) tasks.push_back(Task{PROP, s, invalid_index, q, t});
-        else tasks.push_back(Task{PROP, s, invalid_index, opposite(q), t});
+        if(t == Angle_type::END || t == Angle_type::CORNER)
+          tasks.push_back(Task{LINK, s, u.curve, q, (q == TARGET ? 1 : 0) ^ (t == Angle_type::CORNER ? 1 : 0)});
+        else if(t == Angle_type::SIDE) tasks.push_back(Task{PROP, s, invalid_index, q, 0});
+        else tasks.push_back(Task{PROP, s, invalid_index, opposite(q), 0});
       }
   }
 
-  // Table I, link_to_next_src_tgt; `entry` is the type of the curve by which the traversal left
-  // the source/target surfaces, carried across stacked linking surfaces (Side curves).
-  void link(Index r, Index e, int q, Angle_type entry)
+  // Table I, link_to_next_src_tgt. The linking surface r is entered across its layer curve e; its
+  // source side (the side, 0 or 1, of its layer curves that face the sources) is `bit ^ side(r, e)`.
+  // Every other layer curve f then leads to a target iff side(r, f) ^ [f is a Corner] differs from
+  // the source side (Lemma 7: a Corner flips). On a four-sided map the exit curve lies on the far
+  // side and this is the paper's next_type rule (End-Corner keeps the list, End-End switches it);
+  // on a submapped linking surface spanning several levels, several layer curves lie on the same
+  // side (the treads of a staircase) and lead to surfaces of the same list. Across a Side curve
+  // to a stacked linking surface the sweep passes on, across a Reversal it folds back.
+  void link(Index r, Index e, int q, int bit)
   {
     if(R(r) != NONE) return;
     if(!sc[r].mappable()) {
       reason = "Theorem 1(a): surface " + sid(r) + " (" + to_string(sc[r].scheme) +
-               ") is reached from a " + list_name(q) + " surface across curve " + cid(e) + " (type " +
-               type_name(ctype(e).type) + "), so it must be a linking surface, but it is not mappable";
+               ") is reached from a " + list_name(q) + " surface across curve " + cid(e) + " (type " + type_name(ctype(e).type) +
+               "), so it must be a linking surface, but it is not mappable";
       return;
     }
     int p = direction(r, e) % 2;
@@ -213,20 +245,22 @@ private:
     }
     R(r) = LINKING;
     Lay(r) = p;
+    const int source_side = bit ^ side_of(r, e);
+    src_side[view.local(r)] = source_side;
     for(Index l = 0; l < brep.surfaces[r].loops.size(); ++l) {
       const auto& loop = brep.surfaces[r].loops[l];
       for(std::size_t k = 0; k < loop.uses.size(); ++k) {
-        if(sc[r].directions[l][k] % 2 != p) continue;
+        const int d = sc[r].directions[l][k];
+        if(d % 2 != p) continue;
         Index f = loop.uses[k].curve;
         Index s = view.other_surface(f, r);
         if(s == invalid_index || R(s) != NONE) continue;
         Angle_type t = ctype(f).type;
-        if(t == Angle_type::SIDE || t == Angle_type::REVERSAL) tasks.push_back(Task{LINK, s, f, q, entry});
-        else {
-          // next_type: End-Corner or Corner-End keep the list, End-End and Corner-Corner switch it
-          int next = (t == entry) ? opposite(q) : q;
-          tasks.push_back(Task{PROP, s, invalid_index, next, t});
-        }
+        const int side = d / 2;
+        if(t == Angle_type::SIDE || t == Angle_type::REVERSAL)
+          tasks.push_back(Task{LINK, s, f, q, source_side ^ side ^ (t == Angle_type::REVERSAL ? 0 : 1)});
+        else
+          tasks.push_back(Task{PROP, s, invalid_index, (side ^ (t == Angle_type::CORNER ? 1 : 0)) != source_side ? TARGET : SOURCE, 0});
       }
     }
   }
@@ -352,6 +386,16 @@ private:
   }
 };
 
+// The convention of Sweep_scheme: the many side are the sources; for equal counts the side with
+// the lowest surface id.
+inline void put_many_side_first(Sweep_scheme& s)
+{
+  if(s.targets.size() > s.sources.size() ||
+     (s.targets.size() == s.sources.size() && !s.targets.empty() && !s.sources.empty() &&
+      s.targets.front() < s.sources.front()))
+    std::swap(s.sources, s.targets);
+}
+
 inline bool is_planar(const Faceted_brep& brep, Index s)
 {
   Faceted_brep::Vector_3 n(0, 0, 0);
@@ -428,10 +472,7 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
         }
       }
     }
-    // the many side are the sources; for equal counts the side with the lowest id
-    if(s.targets.size() > s.sources.size() ||
-       (s.targets.size() == s.sources.size() && s.targets.front() < s.sources.front()))
-      std::swap(s.sources, s.targets);
+    internal::put_many_side_first(s);
     s.variety = tr.variety;
     s.scheme = all_mappable ? Volume_scheme::SUBMAP : Volume_scheme::SWEEP;
     auto key = std::make_tuple(curved, s.sources.size() + s.targets.size(), i);

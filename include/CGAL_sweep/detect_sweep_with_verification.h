@@ -10,6 +10,7 @@
 /// sweep, candidate source/target sets are generated, each is verified, and the one needing the
 /// least adjustment is accepted.
 
+#include <CGAL_sweep/check_forged_sweep.h>
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/verify_sweep.h>
 
@@ -39,12 +40,16 @@ struct Verified_volume_detection
   Volume_detection detection;
   /// What detect_sweep() alone decided.
   Sweep_scheme automatic;
-  /// true when detect_sweep() found no sweep and verification accepted a candidate.
+  /// true when detect_sweep() found no sweep, verification accepted a candidate and the forged
+  /// sweep passed check_forged_sweep().
   bool by_verification = false;
   /// The accepted candidate's verification (adjustment counts, forged types); when none was
-  /// accepted, the verification of the first candidate (its reason says why it fails).
+  /// accepted, the best verified candidate that failed check_forged_sweep() (the suggestion), or
+  /// else the verification of the first candidate (its reason says why it fails).
   Verification_result verification;
   Sweep_candidate candidate;
+  /// check_forged_sweep() of `verification` (when a candidate was verified).
+  Forged_sweep_check check;
   std::size_t candidates_tried = 0, candidates_verified = 0;
 };
 
@@ -183,7 +188,7 @@ inline std::vector<Sweep_candidate> sweep_candidates(const Faceted_brep& brep, I
   return out;
 }
 
-/// Automatic detection of volume `v` with Sweep Verification as the fallback (seed 001 §6, first
+/// Automatic detection of volume `v` with Sweep Verification as the fallback (Shepherd et al. 2000, §6, first
 /// paragraph): runs detect_sweep(); when it finds no sweep, verifies every candidate of
 /// sweep_candidates() (sources and targets SOFT) and accepts the one with the smallest
 /// fuzziness change, then the fewest adjusted types, then without the integer program, then the
@@ -203,8 +208,16 @@ Verified_volume_detection detect_sweep_with_verification(const Faceted_brep& bre
   vs.source_target_firmness = Firmness::SOFT;
   vs.find_conflicts = false;
   std::vector<Sweep_candidate> cands = sweep_candidates(brep, v, r.detection.chains);
-  bool found = false;
-  std::tuple<double, std::size_t, int, std::size_t, std::size_t> best;
+  // the best verified candidate that passes check_forged_sweep(), and the best one overall
+  typedef std::tuple<double, std::size_t, int, std::size_t, std::size_t> Key;
+  bool found = false, suggested = false;
+  Key best, best_suggestion;
+  Verification_result suggestion;
+  Sweep_candidate suggestion_candidate;
+  Forged_sweep_check suggestion_check;
+  bool failure_kept = false;
+  Verification_result failure;
+  Sweep_candidate failure_candidate;
   for(std::size_t i = 0; i < cands.size(); ++i) {
     ++r.candidates_tried;
     Verification_result vr;
@@ -214,36 +227,83 @@ Verified_volume_detection detect_sweep_with_verification(const Faceted_brep& bre
       continue;  // a user setting that does not fit this candidate
     }
     if(!vr.ok) {
-      if(i == 0 || (!found && r.verification.sweep.reason.empty())) {
-        r.verification = vr;
-        r.candidate = cands[i];
+      if(!failure_kept) {
+        failure = vr;
+        failure_candidate = cands[i];
+        failure_kept = true;
       }
       continue;
     }
     ++r.candidates_verified;
-    auto key = std::make_tuple(std::round(vr.fuzziness_change * 1e6) / 1e6,
-                               vr.adjusted_vertex_types + vr.adjusted_curve_types, vr.used_integer_program ? 1 : 0,
-                               cands[i].sources.size() + cands[i].targets.size(), i);
-    if(!found || key < best) {
-      best = key;
-      found = true;
-      r.verification = vr;
-      r.candidate = cands[i];
+    Key key = std::make_tuple(std::round(vr.fuzziness_change * 1e6) / 1e6,
+                              vr.adjusted_vertex_types + vr.adjusted_curve_types, vr.used_integer_program ? 1 : 0,
+                              cands[i].sources.size() + cands[i].targets.size(), i);
+    Forged_sweep_check chk = check_forged_sweep(brep, v, vr, vs, np);
+    if(chk.accepted) {
+      if(!found || key < best) {
+        best = key;
+        found = true;
+        r.verification = vr;
+        r.candidate = cands[i];
+        r.check = chk;
+      }
+    } else if(!suggested || key < best_suggestion) {
+      best_suggestion = key;
+      suggested = true;
+      suggestion = vr;
+      suggestion_candidate = cands[i];
+      suggestion_check = chk;
     }
   }
+  auto adjusted = [](const Verification_result& vr) {
+    std::vector<Adjusted_type> out;
+    for(const Verified_curve_type& c : vr.curve_types)
+      if(c.adjusted()) {
+        Adjusted_type a;
+        a.curve = c.curve;
+        a.angle = c.angle;
+        a.from = c.angle_type;
+        a.to = c.type;
+        out.push_back(a);
+      }
+    for(const Verified_vertex_type& x : vr.vertex_types)
+      if(x.adjusted()) {
+        Adjusted_type a;
+        a.surface = x.surface;
+        a.vertex = x.vertex;
+        a.angle = x.angle;
+        a.from = x.angle_type;
+        a.to = x.type;
+        out.push_back(a);
+      }
+    return out;
+  };
   if(found) {
     r.by_verification = true;
     r.detection.sweep = r.verification.sweep;
-    // detection's convention: the many side are the sources
-    Sweep_scheme& s = r.detection.sweep;
-    if(s.targets.size() > s.sources.size() ||
-       (s.targets.size() == s.sources.size() && s.targets.front() < s.sources.front()))
-      std::swap(s.sources, s.targets);
+    r.detection.sweep.forged = true;
+    internal::put_many_side_first(r.detection.sweep);
+    r.detection.adjusted_types = adjusted(r.verification);
+  } else if(suggested) {
+    r.verification = suggestion;
+    r.candidate = suggestion_candidate;
+    r.check = suggestion_check;
+    r.detection.suggestion = suggestion.sweep;
+    r.detection.suggestion.forged = true;
+    internal::put_many_side_first(r.detection.suggestion);
+    r.detection.adjusted_types = adjusted(suggestion);
+    r.detection.sweep.reason += "; sweep verification forged a sweep (" + suggestion_candidate.origin + ", " +
+                                std::to_string(suggestion.adjusted_curve_types) + " curve and " +
+                                std::to_string(suggestion.adjusted_vertex_types) +
+                                " vertex type(s) adjusted), reported as a suggestion only: " + suggestion_check.reason;
   } else if(cands.empty())
     r.detection.sweep.reason += "; sweep verification: no candidate sources and targets";
-  else
+  else {
+    r.verification = failure;
+    r.candidate = failure_candidate;
     r.detection.sweep.reason += "; sweep verification refused all " + std::to_string(cands.size()) +
                                 " candidates (first: " + r.candidate.origin + ": " + r.verification.sweep.reason + ")";
+  }
   return r;
 }
 

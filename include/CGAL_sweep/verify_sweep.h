@@ -13,16 +13,14 @@
 /// volume satisfies the same Lemma 3 / Theorem 1 conditions as one found by detect_sweep().
 ///
 /// Firmness (§2.1): types named by the user are HARD and never changed; types set here are SOFT;
-/// vertex types on sources and targets are irrelevant to sweeping and stay DEFAULT (unset).
+/// vertex types on sources and targets are irrelevant to sweeping and are not set.
 
 #include <CGAL_sweep/Error.h>
-#include <CGAL_sweep/IO/internal/json.h>
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/internal/verification_ip.h>
 #include <CGAL_sweep/internal/verification_problem.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -34,14 +32,11 @@
 namespace CGAL {
 namespace Sweep {
 
-/// Who set a type or scheme (seed 001 §2.1, "Firmness"): HARD = the user (never changed by any
-/// tool), SOFT = a tool, DEFAULT = unset.
-enum class Firmness { HARD, SOFT, DEFAULT };
+/// Who set a type or scheme (Shepherd et al. 2000, §2.1, "Firmness"): HARD = the user (never
+/// changed by any tool), SOFT = a tool.
+enum class Firmness { HARD, SOFT };
 
-inline const char* to_string(Firmness f)
-{
-  return f == Firmness::HARD ? "hard" : f == Firmness::SOFT ? "soft" : "default";
-}
+inline const char* to_string(Firmness f) { return f == Firmness::HARD ? "hard" : "soft"; }
 inline std::ostream& operator<<(std::ostream& os, Firmness f) { return os << to_string(f); }
 
 /// The role of a surface in a sweep.
@@ -63,7 +58,7 @@ struct Verification_settings
   /// linking surface id -> MAP, SUBMAP or PERIODIC (PAVE is refused: a linking surface is structured).
   std::map<int, Surface_scheme> surface_schemes;
   /// Step 2: a curve between a non-linking and a linking surface whose dihedral angle is within
-  /// this many degrees of 180 is a tangency and counts as End (seed 001, Figure 16). Default 20.
+  /// this many degrees of 180 is a tangency and counts as End (Shepherd et al. 2000, Figure 16). Default 20.
   double tangent_tolerance = 20.0;
   /// Run the pigeonhole loop (step 5). false: go straight to the integer program.
   bool use_pigeonhole = true;
@@ -76,6 +71,11 @@ struct Verification_settings
   /// filter: up to `max_conflict_solves` integer programs). Off for the automatic candidates.
   bool find_conflicts = true;
   std::size_t max_conflict_solves = 200;
+  /// Acceptance of automatically forged sweeps (check_forged_sweep.h): the largest distance, in
+  /// degrees, from a measured angle to the ideal angle of its adjusted type (0: 1.5 times the
+  /// angle tolerance), and the largest fuzziness added per surface (units of the angle tolerance).
+  double max_type_deviation = 0;
+  double max_surface_change = 1.0;
 };
 
 /// One vertex occurrence on a linking surface, as verification left it.
@@ -91,7 +91,7 @@ struct Verified_vertex_type
   bool adjusted() const { return type != angle_type; }
 };
 
-/// One curve of the volume, as verification left it (seed 001 §2.2.1 step 2).
+/// One curve of the volume, as verification left it (Shepherd et al. 2000, §2.2.1 step 2).
 struct Verified_curve_type
 {
   int curve = 0;
@@ -116,6 +116,10 @@ struct Verified_surface
   Firmness firmness = Firmness::SOFT;
   /// Per loop: the turning sum required (4 outer, -4 hole, 0 flat; linking surfaces only).
   std::vector<int> loop_goals;
+  /// Linking surfaces of a verified sweep: the parameter (0 = i, 1 = j) of the layer curves in
+  /// the forged scheme, and which side of them (0 or 1, `direction / 2`) faces the sources; -1
+  /// otherwise.
+  int layer = -1, source_side = -1;
 };
 
 /// Step 4: the goal sum of one vertex, in the paper's units (number of quadrilaterals over the
@@ -153,14 +157,6 @@ struct Verification_result
   std::vector<Surface_classification> surface_classes;
   std::vector<Curve_classification> curve_classes;
 
-  /// Adjustment measure used to rank candidates (seed 001 §6, first paragraph).
-  double adjustment() const { return fuzziness_change; }
-  const Verified_vertex_type* vertex_type(int surface, int vertex) const
-  {
-    for(const auto& v : vertex_types)
-      if(v.surface == surface && v.vertex == vertex) return &v;
-    return nullptr;
-  }
   const Verified_curve_type* curve_type(int curve) const
   {
     for(const auto& c : curve_types)
@@ -198,7 +194,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
   auto cid = [&](Index c) { return brep.curves[c].id; };
   const std::string vol_name = "volume " + std::to_string(V.id);
 
-  // ---- step 1: sources and targets (seed 001 §2.2.1 step 1) ----
+  // ---- step 1: sources and targets (Shepherd et al. 2000, §2.2.1 step 1) ----
   if(source_ids.empty()) throw Input_error("sweep verification of " + vol_name + ": no source surface given");
   if(target_ids.empty()) throw Input_error("sweep verification of " + vol_name + ": no target surface given");
   std::vector<int> role(brep.surfaces.size(), -1);  // Role of internal (detect_sweep.h)
@@ -387,7 +383,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
     R.surfaces.push_back(vsurf);
   }
 
-  // ---- step 4: goal sum per vertex (seed 001 §2.2.1 step 4) ----
+  // ---- step 4: goal sum per vertex (Shepherd et al. 2000, §2.2.1 step 4) ----
   // adjoining curves and surfaces of each vertex in the volume
   std::map<Index, std::vector<Index>> vertex_curves;
   for(const Curve_classification& cc : forged_cc) {
@@ -476,10 +472,9 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
     solved = !fail.failed();
   } else
     fail.what = "pigeonhole not run";
-  std::string ip_error;
   if(!solved && settings.use_integer_program && verification_ip_available) {
     Verification_problem Q = initial;
-    if(solve_verification_ip(Q, std::vector<char>(), std::vector<char>(), &ip_error)) {
+    if(solve_verification_ip(Q, std::vector<char>(), std::vector<char>())) {
       P = Q;
       solved = true;
       R.used_integer_program = true;
@@ -516,13 +511,13 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
     if(settings.use_integer_program && verification_ip_available) {
       Vp_failure conflict;
       if(settings.find_conflicts) conflict = find_verification_conflict(initial, fail, settings.max_conflict_solves);
-      why = "Sweep verification (seed 001 §2.2.1 step 5 and the §6 integer program): no vertex types meet every "
+      why = "Sweep verification (Shepherd et al. 2000, §2.2.1 step 5 and the §6 integer program): no vertex types meet every "
             "loop and vertex sum; " +
             std::string(conflict.what == "irreducible" ? "these conflict"
                         : conflict.failed() ? "the conflict (not minimal) includes" : "the pigeonhole loop failed at") +
             ": " + describe(conflict.failed() ? conflict : fail);
     } else {
-      why = "Sweep verification (seed 001 §2.2.1 step 5): the pigeonhole loop failed at " + describe(fail);
+      why = "Sweep verification (Shepherd et al. 2000, §2.2.1 step 5): the pigeonhole loop failed at " + describe(fail);
       if(!verification_ip_available) why += "; the integer program is not available (built without GLPK)";
     }
     R.sweep.reason = why + ". Set a vertex or curve type there by hand, or name other sources and targets";
@@ -598,6 +593,12 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
                        got + " surface from source " + std::to_string(sid(start)) + ", but it was named " + role_name(s);
       return R;
     }
+  for(Verified_surface& vs : R.surfaces)
+    if(vs.role == Sweep_role::LINKING) {
+      Index s = brep.surface_index(vs.surface);
+      vs.layer = tr.layer_of(s);
+      vs.source_side = tr.source_side_of(s);
+    }
   R.ok = true;
   R.sweep.scheme = Volume_scheme::SWEEP;
   R.sweep.variety = tr.variety;
@@ -609,7 +610,7 @@ Verification_result verify_sweep_impl(const Faceted_brep& brep, Index v, const s
 } // namespace internal
 
 /// Sweep Verification of volume `v` (index into `brep.volumes`) from the surface ids the user names
-/// as `sources` and `targets` (Shepherd et al., seed 001 §2.2.1 steps 1-5, with the §6 integer
+/// as `sources` and `targets` (Shepherd et al. 2000, §2.2.1 steps 1-5, with the §6 integer
 /// program as the backup of step 5):
 /// 1. the named surfaces become sources and targets, every other surface of the volume linking;
 /// 2. curve types: Side between two sources or two targets, Reversal between a source and a target,
@@ -635,126 +636,6 @@ Verification_result verify_sweep(const Faceted_brep& brep, Index v, const std::v
   std::vector<Surface_classification> sc = classify_surfaces(brep, np);
   std::vector<Curve_classification> cc = classify_curve_types(brep, v, np);
   return internal::verify_sweep_impl(brep, v, sources, targets, settings, sc, cc, np);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Command-line specs (for sweep_detect --source/--target/--vertex-type/--curve-type)
-
-/// Parses a type name: end, side, corner, reversal (case-insensitive).
-inline Angle_type parse_angle_type(const std::string& name)
-{
-  std::string s;
-  for(char ch : name) s += char(std::tolower(static_cast<unsigned char>(ch)));
-  if(s == "end") return Angle_type::END;
-  if(s == "side") return Angle_type::SIDE;
-  if(s == "corner") return Angle_type::CORNER;
-  if(s == "reversal") return Angle_type::REVERSAL;
-  throw Input_error("unknown type '" + name + "' (expected end, side, corner or reversal)");
-}
-
-namespace internal {
-inline int parse_id(const std::string& s, const std::string& spec, const char* what)
-{
-  std::size_t pos = 0;
-  long x = 0;
-  bool ok = !s.empty();
-  try {
-    x = std::stol(s, &pos);
-  } catch(...) {
-    ok = false;
-  }
-  if(!ok || pos != s.size() || x <= 0 || x > 2147483647L)
-    throw Input_error("'" + spec + "': " + what + " '" + s + "' is not a positive integer id");
-  return int(x);
-}
-} // namespace internal
-
-/// Parses a list of ids "1,2,5" (the --source / --target argument).
-inline std::vector<int> parse_id_list(const std::string& spec)
-{
-  std::vector<int> r;
-  std::size_t b = 0;
-  for(;;) {
-    std::size_t e = spec.find(',', b);
-    r.push_back(internal::parse_id(spec.substr(b, e == std::string::npos ? std::string::npos : e - b), spec, "id"));
-    if(e == std::string::npos) break;
-    b = e + 1;
-  }
-  return r;
-}
-
-/// Parses "SURF:VERT=type" (the --vertex-type argument) into a HARD vertex type of `settings`.
-/// Setting the same vertex twice to different types is an error; `settings` is unchanged on error.
-inline void parse_vertex_type_spec(const std::string& spec, Verification_settings& settings)
-{
-  std::size_t colon = spec.find(':'), eq = spec.find('=');
-  if(colon == std::string::npos || eq == std::string::npos || eq < colon)
-    throw Input_error("'" + spec + "': a vertex type is SURFACE:VERTEX=TYPE, e.g. 3:7=end");
-  int s = internal::parse_id(spec.substr(0, colon), spec, "surface");
-  int v = internal::parse_id(spec.substr(colon + 1, eq - colon - 1), spec, "vertex");
-  Angle_type t = parse_angle_type(spec.substr(eq + 1));
-  auto it = settings.vertex_types.find(std::make_pair(s, v));
-  if(it != settings.vertex_types.end() && it->second != t)
-    throw Input_error("contradictory hard vertex types: vertex " + std::to_string(v) + " on surface " + std::to_string(s) +
-                      " is set to both " + to_string(it->second) + " and " + to_string(t));
-  settings.vertex_types[std::make_pair(s, v)] = t;
-}
-
-/// Parses "CURVE=type" (the --curve-type argument) into a HARD curve type of `settings`.
-inline void parse_curve_type_spec(const std::string& spec, Verification_settings& settings)
-{
-  std::size_t eq = spec.find('=');
-  if(eq == std::string::npos) throw Input_error("'" + spec + "': a curve type is CURVE=TYPE, e.g. 12=corner");
-  int c = internal::parse_id(spec.substr(0, eq), spec, "curve");
-  Angle_type t = parse_angle_type(spec.substr(eq + 1));
-  auto it = settings.curve_types.find(c);
-  if(it != settings.curve_types.end() && it->second != t)
-    throw Input_error("contradictory hard curve types: curve " + std::to_string(c) + " is set to both " +
-                      to_string(it->second) + " and " + to_string(t));
-  settings.curve_types[c] = t;
-}
-
-/// The JSON volume entry of a verification: the fields of to_json(const Sweep_scheme&) (id,
-/// scheme, variety, sources, targets, linking, reason), then "verified", "used_integer_program",
-/// "adjusted_vertex_types", "adjusted_curve_types", "fuzziness_change", "vertex_types"
-/// ([surface, vertex, type, firmness, angle] per linking-surface occurrence), "curve_types"
-/// ([curve, type, firmness, angle]), "surfaces" ([surface, role, scheme, firmness]) and, on
-/// failure, "conflict" ({"surfaces":[..],"vertices":[..],"curves":[..]}).
-inline std::string to_json(const Verification_result& r, const Faceted_brep& brep)
-{
-  (void)brep;
-  using namespace internal;
-  std::string s = to_json(r.sweep);
-  s.pop_back();  // '}'
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", r.fuzziness_change);
-  s += ",\"verified\":" + std::string(r.ok ? "true" : "false") +
-       ",\"used_integer_program\":" + (r.used_integer_program ? "true" : "false") +
-       ",\"adjusted_vertex_types\":" + std::to_string(r.adjusted_vertex_types) +
-       ",\"adjusted_curve_types\":" + std::to_string(r.adjusted_curve_types) + ",\"fuzziness_change\":" + buf;
-  s += ",\"vertex_types\":[";
-  for(std::size_t i = 0; i < r.vertex_types.size(); ++i) {
-    const auto& v = r.vertex_types[i];
-    s += std::string(i ? "," : "") + "[" + std::to_string(v.surface) + "," + std::to_string(v.vertex) + ",\"" +
-         to_string(v.type) + "\",\"" + to_string(v.firmness) + "\"," + json_angle(v.angle) + "]";
-  }
-  s += "],\"curve_types\":[";
-  for(std::size_t i = 0; i < r.curve_types.size(); ++i) {
-    const auto& c = r.curve_types[i];
-    s += std::string(i ? "," : "") + "[" + std::to_string(c.curve) + ",\"" + to_string(c.type) + "\",\"" +
-         to_string(c.firmness) + "\"," + json_angle(c.angle) + "]";
-  }
-  s += "],\"surfaces\":[";
-  for(std::size_t i = 0; i < r.surfaces.size(); ++i) {
-    const auto& x = r.surfaces[i];
-    s += std::string(i ? "," : "") + "[" + std::to_string(x.surface) + ",\"" + to_string(x.role) + "\",\"" +
-         to_string(x.scheme) + "\",\"" + to_string(x.firmness) + "\"]";
-  }
-  s += "]";
-  if(!r.ok)
-    s += ",\"conflict\":{\"surfaces\":" + json_ids(r.conflict_surfaces) + ",\"vertices\":" +
-         json_ids(r.conflict_vertices) + ",\"curves\":" + json_ids(r.conflict_curves) + "}";
-  return s + "}";
 }
 
 } // namespace Sweep

@@ -8,6 +8,7 @@
 
 #include <CGAL_sweep/IO/internal/json.h>
 #include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/verify_sweep.h>
 
 #include <cstdio>
 #include <map>
@@ -17,7 +18,45 @@
 
 namespace CGAL {
 namespace Sweep {
-/// Writes the whole detection result of `brep`; with `assembly`, also
+namespace internal {
+
+inline std::string json_adjusted_types(const std::vector<Adjusted_type>& v)
+{
+  std::string s = "[";
+  for(std::size_t i = 0; i < v.size(); ++i) {
+    const Adjusted_type& a = v[i];
+    s += i ? "," : "";
+    if(a.curve != 0) s += "{\"curve\":" + std::to_string(a.curve);
+    else s += "{\"surface\":" + std::to_string(a.surface) + ",\"vertex\":" + std::to_string(a.vertex);
+    s += ",\"angle\":" + json_angle(a.angle) + ",\"from\":\"" + to_string(a.from) + "\",\"to\":\"" + to_string(a.to) + "\"}";
+  }
+  return s + "]";
+}
+
+// The JSON volume entry: to_json(Sweep_scheme); for a forged sweep also "adjusted_types"; for a
+// volume whose forged sweep was not accepted, "suggestion": the forged sweep with its adjusted types.
+inline std::string json_volume(const Volume_detection& d)
+{
+  std::string s = to_json(d.sweep);
+  if(d.sweep.forged) {
+    s.pop_back();
+    s += ",\"adjusted_types\":" + json_adjusted_types(d.adjusted_types) + "}";
+  } else if(d.suggestion.has_sweep()) {
+    std::string g = to_json(d.suggestion);
+    g.pop_back();
+    s.pop_back();
+    s += ",\"suggestion\":" + g + ",\"adjusted_types\":" + json_adjusted_types(d.adjusted_types) + "}}";
+  }
+  return s;
+}
+
+} // namespace internal
+
+/// Writes the whole detection result of `brep`. A volume entry is to_json(Sweep_scheme); a sweep
+/// forged by sweep verification has `"forged":true` and `"adjusted_types":[{"curve":C,"angle":A,
+/// "from":T,"to":T} or {"surface":S,"vertex":V,...}]`; a not_sweepable volume whose forged sweep
+/// failed check_forged_sweep() has `"suggestion":{...the forged sweep...,"forged":true,
+/// "adjusted_types":[...]}`. With `grouping`, also
 /// `"groups":[{"order":[3,2,1]},...]` (meshing order of each independent group) and
 /// `"warnings":["..."]`, and the volumes' sources and targets are the aligned ones. Surfaces and curves are listed by increasing id;
 /// `vertex_types` lists each vertex occurrence of the surface's loops in loop order; a curve's
@@ -27,7 +66,7 @@ inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detecti
 {
   using namespace internal;
   os << "{\"volumes\":[";
-  for(std::size_t i = 0; i < r.volumes.size(); ++i) os << (i ? ",\n  " : "\n  ") << to_json(r.volumes[i].sweep);
+  for(std::size_t i = 0; i < r.volumes.size(); ++i) os << (i ? ",\n  " : "\n  ") << json_volume(r.volumes[i]);
   os << "],\n \"surfaces\":[";
   std::vector<Index> order(brep.surfaces.size());
   for(Index s = 0; s < order.size(); ++s) order[s] = s;
@@ -72,6 +111,48 @@ inline void write_json(std::ostream& os, const Faceted_brep& brep, const Detecti
     os << "]";
   }
   os << "}\n";
+}
+
+/// The JSON volume entry of a verification: the fields of to_json(const Sweep_scheme&) (id,
+/// scheme, variety, sources, targets, linking, reason), then "verified", "used_integer_program",
+/// "adjusted_vertex_types", "adjusted_curve_types", "fuzziness_change", "vertex_types"
+/// ([surface, vertex, type, firmness, angle] per linking-surface occurrence), "curve_types"
+/// ([curve, type, firmness, angle]), "surfaces" ([surface, role, scheme, firmness]) and, on
+/// failure, "conflict" ({"surfaces":[..],"vertices":[..],"curves":[..]}).
+inline std::string to_json(const Verification_result& r)
+{
+  using namespace internal;
+  std::string s = to_json(r.sweep);
+  s.pop_back();  // '}'
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", r.fuzziness_change);
+  s += ",\"verified\":" + std::string(r.ok ? "true" : "false") +
+       ",\"used_integer_program\":" + (r.used_integer_program ? "true" : "false") +
+       ",\"adjusted_vertex_types\":" + std::to_string(r.adjusted_vertex_types) +
+       ",\"adjusted_curve_types\":" + std::to_string(r.adjusted_curve_types) + ",\"fuzziness_change\":" + buf;
+  s += ",\"vertex_types\":[";
+  for(std::size_t i = 0; i < r.vertex_types.size(); ++i) {
+    const auto& v = r.vertex_types[i];
+    s += std::string(i ? "," : "") + "[" + std::to_string(v.surface) + "," + std::to_string(v.vertex) + ",\"" +
+         to_string(v.type) + "\",\"" + to_string(v.firmness) + "\"," + json_angle(v.angle) + "]";
+  }
+  s += "],\"curve_types\":[";
+  for(std::size_t i = 0; i < r.curve_types.size(); ++i) {
+    const auto& c = r.curve_types[i];
+    s += std::string(i ? "," : "") + "[" + std::to_string(c.curve) + ",\"" + to_string(c.type) + "\",\"" +
+         to_string(c.firmness) + "\"," + json_angle(c.angle) + "]";
+  }
+  s += "],\"surfaces\":[";
+  for(std::size_t i = 0; i < r.surfaces.size(); ++i) {
+    const auto& x = r.surfaces[i];
+    s += std::string(i ? "," : "") + "[" + std::to_string(x.surface) + ",\"" + to_string(x.role) + "\",\"" +
+         to_string(x.scheme) + "\",\"" + to_string(x.firmness) + "\"]";
+  }
+  s += "]";
+  if(!r.ok)
+    s += ",\"conflict\":{\"surfaces\":" + json_ids(r.conflict_surfaces) + ",\"vertices\":" +
+         json_ids(r.conflict_vertices) + ",\"curves\":" + json_ids(r.conflict_curves) + "}";
+  return s + "}";
 }
 
 /// Writes the result of detect_assembly(): volumes (aligned), surfaces, curves, groups, warnings.

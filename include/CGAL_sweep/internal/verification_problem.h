@@ -85,7 +85,7 @@ struct Vp_failure
   bool failed() const { return !what.empty(); }
 };
 
-// Step 3 as a subroutine (seed 001 §2.2.1, step 3, "fuzzy_up"): brings the sum of loop `l` to its
+// Step 3 as a subroutine (Shepherd et al. 2000, §2.2.1, step 3, "fuzzy_up"): brings the sum of loop `l` to its
 // goal by moving the free, unfixed variables one unit at a time, each time the one whose
 // fuzziness grows least among those whose vertex goal gains most (see `rank`; with no vertex
 // goals set yet, as in step 3 proper, this is the paper's rule). Returns false (values unchanged) when the goal cannot be reached.
@@ -160,7 +160,7 @@ inline int forced_values(const Verification_problem& p, const Vp_constraint& c, 
   return 1;
 }
 
-// Step 5 of seed 001 §2.2.1: the pigeonhole verification loop. Every loop first gets its turning
+// Step 5 of Shepherd et al. 2000, §2.2.1: the pigeonhole verification loop. Every loop first gets its turning
 // sum by step 3; then, until every type is fixed, (1) surfaces whose free types are forced are
 // fixed, (2) vertices whose free types are forced by the goal sum are fixed (and their loops
 // rebalanced by step 3), and when neither applies the unsatisfied vertex with the least freedom

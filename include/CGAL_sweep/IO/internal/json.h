@@ -48,13 +48,15 @@ inline std::string json_angle(double a)
 } // namespace internal
 
 /// JSON of one volume's sweep: `{"id":..,"scheme":..,"variety":..,"sources":[..],"targets":[..],
-/// "linking":[..],"reason":".."}`.
+/// "linking":[..],"reason":".."}`, with `"forged":true` last for a sweep that exists only with
+/// adjusted types (Sweep_scheme::forged).
 inline std::string to_json(const Sweep_scheme& s)
 {
   using namespace internal;
   return "{\"id\":" + std::to_string(s.volume) + ",\"scheme\":\"" + to_string(s.scheme) + "\",\"variety\":\"" +
          to_string(s.variety) + "\",\"sources\":" + json_ids(s.sources) + ",\"targets\":" + json_ids(s.targets) +
-         ",\"linking\":" + json_ids(s.linking) + ",\"reason\":" + json_string(s.reason) + "}";
+         ",\"linking\":" + json_ids(s.linking) + ",\"reason\":" + json_string(s.reason) +
+         (s.forged ? ",\"forged\":true}" : "}");
 }
 
 } // namespace Sweep
