@@ -38,7 +38,7 @@ const std::vector<Expected> expected = {
 {"gmsh/msh/examples/boolean/compsolid.msh", 2, 2, {}},
 {"gmsh/msh/examples/boolean/extrude.msh", 5, 5, {}},
 {"gmsh/msh/examples/boolean/transfinite.msh", 1, 1, {}},
-{"gmsh/msh/tutorials/t20.msh", 6, 0, {{1, "Theorem 1(a): the volume"}, {2, "Theorem 1(a): the volume"}, {3, "Theorem 1(a): the volume"}, {4, "Theorem 1(b)/(c): traversing from"}, {5, "Theorem 1(a): the volume"}, {6, "Theorem 1(b)/(c): traversing from"}}},
+{"gmsh/msh/tutorials/t20.msh", 6, 2, {{1, "Theorem 1(a): the volume"}, {2, "Theorem 1(a): the volume"}, {3, "Theorem 1(a): the volume"}, {5, "Theorem 1(a): the volume"}}},
 {"hexme/msh/i01o_m1.msh", 1, 1, {}},
 {"hexme/msh/i07o_m7.msh", 1, 0, {{1, "surface 6: non-manifold edge"}}},
 {"hexme/msh/i15o_s8.msh", 1, 0, {{1, "Theorem 1(a): linking surface"}}},
@@ -60,7 +60,7 @@ const std::vector<Expected> expected = {
 {"meshkit/msh/threeholecube.msh", 1, 0, {{1, "Theorem 1(a): surface 13"}}},
 // CAD files, meshed by import_cad() with sizes from the model
 {"gmsh/benchmarks/brep/cylinder2.brep", 1, 1, {}},
-{"gmsh/benchmarks/statreport/Kurbelwelle.stp", 1, 1, {}},
+{"gmsh/benchmarks/statreport/Kurbelwelle.stp", 1, 0, {{1, "Theorem 1(a): surface 6"}}},
 {"gmsh/examples/boolean/compsolid.geo", 2, 2, {}},
 {"gmsh/examples/boolean/extrude.geo", 5, 5, {}},
 {"gmsh/examples/boolean/transfinite.geo", 1, 1, {}},
