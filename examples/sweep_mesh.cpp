@@ -1,0 +1,145 @@
+// sweep_mesh MODEL -o OUT.msh|OUT.vtu [--size H] [--intervals CURVE=N]... [--surfaces-only] [--json]
+// Meshes the surfaces of every one-to-one sweepable volume of a model with quadrilaterals, ready
+// to be swept: interval assignment, curve meshes, structured linking surfaces, all-quad sources,
+// targets morphed from the sources. Writes gmsh MSH 4.1 or VTU (by the extension of OUT).
+// Exit status: 0 when the model was read (volumes that cannot be meshed are listed), 1 for bad
+// input (unreadable model, infeasible interval counts are NOT an error: they are reported), 2 for
+// a bad command line.
+#include <CGAL_sweep/IO/read_model.h>
+#include <CGAL_sweep/IO/write_gmsh_mesh.h>
+#include <CGAL_sweep/IO/write_vtu.h>
+#include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/mesh_surfaces.h>
+
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+namespace SW = CGAL::Sweep;
+
+static void usage(std::ostream& os)
+{
+  os << "usage: sweep_mesh MODEL -o OUT.msh|OUT.vtu [--size H] [--intervals CURVE=N]... [--surfaces-only] [--json]\n"
+        "  MODEL            .msh (gmsh MSH 4.1 with $Entities) or, with gmsh, .step/.stp/.brep/.igs/.iges/.geo\n"
+        "  -o FILE          output mesh: .msh (gmsh MSH 4.1 ASCII) or .vtu (ParaView)\n"
+        "  --size H         target mesh size (default: bounding-box diagonal / 20)\n"
+        "  --intervals C=N  hard interval count N on curve C (repeatable)\n"
+        "  --surfaces-only  write the quadrilaterals of the surfaces only\n"
+        "  --json           print the result as JSON (every curve's interval count)\n";
+}
+
+int main(int argc, char** argv)
+{
+  std::string file, out;
+  bool json = false, surfaces_only = false;
+  SW::Surface_meshing_options opt;
+  try {
+    for(int i = 1; i < argc; ++i) {
+      std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= argc) throw SW::Input_error("option " + a + " needs a value");
+        return argv[++i];
+      };
+      if(a == "--json") json = true;
+      else if(a == "--surfaces-only") surfaces_only = true;
+      else if(a == "-o") out = value();
+      else if(a == "--size") {
+        std::string v = value();
+        char* end = nullptr;
+        opt.intervals.size = std::strtod(v.c_str(), &end);
+        if(*end != '\0' || !(opt.intervals.size > 0)) throw SW::Input_error("--size needs a positive number, not '" + v + "'");
+      } else if(a == "--intervals") {
+        std::string v = value();
+        std::size_t eq = v.find('=');
+        char *e1 = nullptr, *e2 = nullptr;
+        long c = eq == std::string::npos ? 0 : std::strtol(v.substr(0, eq).c_str(), &e1, 10);
+        long n = eq == std::string::npos ? 0 : std::strtol(v.substr(eq + 1).c_str(), &e2, 10);
+        if(eq == std::string::npos || eq == 0 || *e1 != '\0' || *e2 != '\0' || n < 1)
+          throw SW::Input_error("--intervals needs CURVE=N with N >= 1, not '" + v + "'");
+        opt.intervals.hard_counts[int(c)] = int(n);
+      } else if(a == "-h" || a == "--help") {
+        usage(std::cout);
+        return 0;
+      } else if(!a.empty() && a[0] == '-') throw SW::Input_error("unknown option " + a);
+      else if(file.empty()) file = a;
+      else throw SW::Input_error("more than one model: '" + file + "' and '" + a + "'");
+    }
+    if(file.empty()) throw SW::Input_error("no model given");
+    if(out.empty()) throw SW::Input_error("no output file given (-o OUT.msh or OUT.vtu)");
+    const std::string e = SW::file_extension(out);
+    if(e != ".msh" && e != ".vtu") throw SW::Input_error("the output must end in .msh or .vtu, not '" + out + "'");
+  } catch(const SW::Input_error& e) {
+    std::cerr << "sweep_mesh: " << e.what() << "\n";
+    usage(std::cerr);
+    return 2;
+  }
+  try {
+    SW::Faceted_brep brep = SW::read_model(file);
+    for(const auto& h : opt.intervals.hard_counts)
+      if(brep.curve_index(h.first) == SW::invalid_index)
+        throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
+    SW::Assembly_detection a = SW::detect_assembly(brep);
+    SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
+    // Hexahedra (the sweeping stage) are added to m.mesh here unless --surfaces-only.
+    if(!surfaces_only)
+      std::cerr << "sweep_mesh: note: this build meshes surfaces only (the hexahedral sweep is the next stage)\n";
+    for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
+    for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
+    if(SW::file_extension(out) == ".vtu") SW::write_vtu(out, m.mesh);
+    else SW::write_gmsh_mesh(out, brep, m.mesh);
+    if(json) {
+      std::cout << "{\"model\":\"" << file << "\",\"size\":" << m.intervals.size
+                << ",\"intervals_feasible\":" << (m.intervals.feasible ? "true" : "false");
+      if(!m.intervals.feasible) {
+        std::string msg;
+        for(char c : m.intervals.message) msg += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+        std::cout << ",\"intervals_message\":\"" << msg << "\"";
+      }
+      std::cout << ",\"curves\":[";
+      for(std::size_t c = 0; c < brep.curves.size(); ++c)
+        std::cout << (c ? "," : "") << "{\"id\":" << brep.curves[c].id << ",\"intervals\":" << m.intervals.curve_intervals[c]
+                  << ",\"length\":" << m.intervals.curve_lengths[c] << "}";
+      std::cout << "],\"surfaces\":[";
+      for(std::size_t k = 0; k < m.surfaces.size(); ++k) {
+        const auto& s = m.surfaces[k];
+        std::cout << (k ? "," : "") << "{\"id\":" << s.surface << ",\"volume\":" << s.volume << ",\"method\":\""
+                  << SW::to_string(s.method) << "\",\"meshed\":" << (s.meshed ? "true" : "false") << ",\"quads\":" << s.quads
+                  << ",\"min_scaled_jacobian\":" << s.min_scaled_jacobian << "}";
+      }
+      std::cout << "],\"volumes\":[";
+      for(std::size_t k = 0; k < m.volumes.size(); ++k)
+        std::cout << (k ? "," : "") << "{\"id\":" << m.volumes[k].volume << ",\"source\":" << m.volumes[k].source
+                  << ",\"target\":" << m.volumes[k].target << ",\"layers\":" << m.volumes[k].layers << "}";
+      std::cout << "],\"skipped\":[";
+      for(std::size_t k = 0; k < m.skipped.size(); ++k) {
+        std::string msg;
+        for(char c : m.skipped[k].reason) msg += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+        std::cout << (k ? "," : "") << "{\"id\":" << m.skipped[k].volume << ",\"reason\":\"" << msg << "\"}";
+      }
+      std::cout << "],\"nodes\":" << m.mesh.number_of_nodes() << ",\"quads\":" << m.mesh.number_of_quads() << "}\n";
+      return 0;
+    }
+    std::cout << file << ": size " << m.intervals.size << ", " << brep.curves.size() << " curves, "
+              << m.mesh.number_of_nodes() << " nodes, " << m.mesh.number_of_quads() << " quads -> " << out << "\n";
+    if(!m.intervals.feasible) std::cout << "interval assignment: " << m.intervals.message << "\n";
+    std::cout << "\n" << std::left << std::setw(9) << "surface" << std::setw(8) << "volume" << std::setw(10) << "scheme"
+              << std::setw(9) << "quads" << "min scaled Jacobian\n";
+    for(const auto& s : m.surfaces) {
+      std::cout << std::setw(9) << s.surface << std::setw(8) << s.volume << std::setw(10) << SW::to_string(s.method);
+      if(s.meshed) std::cout << std::setw(9) << s.quads << std::fixed << std::setprecision(3) << s.min_scaled_jacobian << "\n";
+      else std::cout << "not meshed: " << s.reason << "\n";
+      std::cout.unsetf(std::ios::fixed);
+    }
+    for(const auto& v : m.volumes)
+      std::cout << "volume " << v.volume << ": source " << v.source << " -> target " << v.target << ", " << v.layers << " layers\n";
+    for(const auto& v : m.skipped) std::cout << "volume " << v.volume << " skipped: " << v.reason << "\n";
+    return 0;
+  } catch(const SW::Input_error& e) {
+    std::cerr << "sweep_mesh: error: " << e.what() << "\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "sweep_mesh: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

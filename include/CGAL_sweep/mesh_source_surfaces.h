@@ -1,0 +1,456 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_MESH_SOURCE_SURFACES_H
+#define CGAL_SWEEP_MESH_SOURCE_SURFACES_H
+
+/// \file mesh_source_surfaces.h
+/// All-quad meshes of source surfaces (paved surfaces with any number of holes) and the target
+/// meshes of one-to-one sweeps morphed from them.
+///
+/// **All-quad meshing.** The surface is charted on the pseudo-area plane of its outer loop (Cai &
+/// Tautges 2014, eqs. 3-5; exact for planar surfaces, a projection for near-planar ones; refused
+/// when the projection of the triangulation is not one-to-one). Every loop has an even number of
+/// curve nodes (the interval assignment makes it so): every other node is a corner of a coarse
+/// boundary polygon (the parity that puts the sharpest corners on it), which CGAL's constrained
+/// Delaunay triangulation meshes with Delaunay refinement that never splits a boundary edge
+/// (`Delaunay_mesher_no_edge_refinement_2`, angles >= 20.7 degrees). Each triangle is then split
+/// into three quads through its centroid and its edge midpoints; on a boundary edge the "midpoint"
+/// is the skipped curve node, so the boundary nodes are exactly the curve nodes and every quad
+/// corner angle is an angle of a triangle or of the split (scaled Jacobian >= sin 20.7 = 0.35
+/// before smoothing for a straight boundary). A guarded Laplacian smoothing in the chart follows
+/// (a move is kept only if it does not lower the worst scaled Jacobian of the quads around the
+/// node), then the nodes are mapped onto the triangulation (barycentric in the chart).
+/// Compared with matching triangle pairs (Blossom-quad, gmsh's recombination), the split needs no
+/// matching and cannot leave a triangle; its quads are smaller (3 per triangle), so the triangles
+/// are made twice as large.
+///
+/// **Targets.** The target of a one-to-one sweep gets the source mesh: its interior nodes are moved
+/// by the harmonic cage from the source loops to the target loops (Cai & Tautges 2014, §3.3,
+/// Algorithm 1 step 8), both charted on their pseudo-area planes, then mapped onto the target's
+/// triangulation and smoothed like a source.
+
+#include <CGAL_sweep/Harmonic_cage_2.h>
+#include <CGAL_sweep/internal/surface_geometry.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <cmath>
+#include <list>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// Options of the all-quad mesher.
+struct Paving_options
+{
+  /// Triangle edge bound of the refinement relative to the mean boundary edge (the split halves
+  /// the edges).
+  double triangle_size_factor = 2.2;
+  /// Shape bound of the Delaunay refinement (0.125: angles >= 20.7 degrees).
+  double shape_bound = 0.125;
+  int smoothing_iterations = 12;
+};
+
+namespace internal {
+
+// A quad mesh in a chart: local nodes (uv), fixed flags, quads (local indices, ccw in the chart).
+struct Chart_quad_mesh
+{
+  std::vector<SPoint_2> uv;
+  std::vector<char> fixed;
+  std::vector<std::array<std::size_t, 4>> quads;
+};
+
+inline double quad_sj_2(const SPoint_2* x)
+{
+  double m = 1;
+  for(int i = 0; i < 4; ++i) {
+    const SPoint_2 &p = x[i], &a = x[(i + 1) % 4], &b = x[(i + 3) % 4];
+    const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
+    const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+    m = (std::min)(m, l > 0 ? (ax * by - ay * bx) / l : 0.);
+  }
+  return m;
+}
+
+// Guarded Laplacian smoothing of the free nodes: a node moves to the mean of its edge
+// neighbours (or halfway) only when the worst scaled Jacobian of its quads does not drop.
+inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
+{
+  const std::size_t n = m.uv.size();
+  std::vector<std::vector<std::size_t>> vq(n);
+  for(std::size_t q = 0; q < m.quads.size(); ++q)
+    for(int k = 0; k < 4; ++k) vq[m.quads[q][k]].push_back(q);
+  std::vector<std::vector<std::size_t>> nb(n);
+  for(const auto& q : m.quads)
+    for(int k = 0; k < 4; ++k) {
+      std::size_t a = q[k], b = q[(k + 1) % 4];
+      nb[a].push_back(b);
+      nb[b].push_back(a);
+    }
+  for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
+  auto local_quality = [&](std::size_t v) {
+    double w = 1;
+    SPoint_2 x[4];
+    for(std::size_t q : vq[v]) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
+      w = (std::min)(w, quad_sj_2(x));
+    }
+    return w;
+  };
+  for(int it = 0; it < iterations; ++it) {
+    for(std::size_t v = 0; v < n; ++v) {
+      if(m.fixed[v] || nb[v].empty()) continue;
+      double sx = 0, sy = 0;
+      for(std::size_t u : nb[v]) { sx += m.uv[u].x(); sy += m.uv[u].y(); }
+      const SPoint_2 old = m.uv[v], target(sx / nb[v].size(), sy / nb[v].size());
+      const double q0 = local_quality(v);
+      m.uv[v] = target;
+      if(local_quality(v) >= q0) continue;
+      m.uv[v] = SPoint_2((old.x() + target.x()) / 2, (old.y() + target.y()) / 2);
+      if(local_quality(v) >= q0) continue;
+      m.uv[v] = old;
+    }
+  }
+}
+
+// The index of the loop with the largest pseudo-area (the outer loop).
+inline std::size_t outer_loop_index(const Sweep_mesh& mesh, const std::vector<std::vector<Mesh_node_index>>& loops)
+{
+  std::size_t best = 0;
+  double ba = -1;
+  for(std::size_t l = 0; l < loops.size(); ++l) {
+    std::vector<SPoint_3> p;
+    for(Mesh_node_index n : loops[l]) p.push_back(mesh.nodes[n]);
+    double a = pseudo_area_vector<SK>(p).squared_length();
+    if(a > ba) { ba = a; best = l; }
+  }
+  return best;
+}
+
+} // namespace internal
+
+/// All-quad mesh of surface `s` from the curve nodes of its loops (see the file comment). The
+/// new nodes are added to `mesh` (owner: the surface), the quads returned in `quads`, oriented
+/// like the surface. Returns false with `reason` (odd or too short loop, surface not chartable on
+/// a plane, a boundary edge split, a fold).
+inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_meshes& cm, Sweep_mesh& mesh,
+                               std::vector<Sweep_mesh::Quad>& quads, std::string& reason,
+                               const Paving_options& opt = Paving_options())
+{
+  using namespace internal;
+  typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, SK> Vbi;
+  typedef CGAL::Delaunay_mesh_vertex_base_2<SK, Vbi> Vb;
+  typedef CGAL::Delaunay_mesh_face_base_2<SK> Fb;
+  typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef CGAL::Constrained_Delaunay_triangulation_2<SK, Tds, CGAL::Exact_predicates_tag> CDT;
+  typedef CGAL::Delaunay_mesh_size_criteria_2<CDT> Criteria;
+  const std::size_t NONE = std::size_t(-1);
+
+  const auto& S = brep.surfaces[s];
+  quads.clear();
+  if(S.loops.empty()) { reason = "surface without a loop"; return false; }
+  std::vector<std::vector<Mesh_node_index>> loops;
+  for(const auto& L : S.loops) loops.push_back(cm.loop_nodes(L));
+  for(std::size_t l = 0; l < loops.size(); ++l)
+    if(loops[l].size() % 2 || loops[l].size() < 6) {
+      reason = "loop " + std::to_string(l) + " has " + std::to_string(loops[l].size()) +
+               " intervals; the all-quad mesher needs an even number, at least 6";
+      return false;
+    }
+  const std::size_t outer = outer_loop_index(mesh, loops);
+  Meshed_surface_geometry geo(brep, s);
+  Loop_plane_3<SK> plane;
+  try { plane = loop_plane(mesh, loops[outer]); }
+  catch(const Input_error& e) { reason = e.what(); return false; }
+  if(!geo.build_chart(plane)) {
+    reason = "the surface is not one-to-one on the plane of its outer loop (curved: not yet supported)";
+    return false;
+  }
+  // local nodes: boundary nodes first
+  Chart_quad_mesh cq;
+  std::unordered_map<Mesh_node_index, std::size_t> local;
+  std::vector<Mesh_node_index> global;
+  auto local_of = [&](Mesh_node_index g) {
+    auto it = local.find(g);
+    if(it != local.end()) return it->second;
+    std::size_t k = cq.uv.size();
+    local[g] = k;
+    cq.uv.push_back(geo.to_chart(mesh.nodes[g]));
+    cq.fixed.push_back(1);
+    global.push_back(g);
+    return k;
+  };
+  for(const auto& L : loops)
+    for(Mesh_node_index g : L) local_of(g);
+  double mean_edge = 0;
+  std::size_t nedges = 0;
+  CDT cdt;
+  std::unordered_map<std::uint64_t, std::size_t> fine_mid;  // coarse pair (local ids) -> skipped node
+  auto key = [](std::size_t a, std::size_t b) {
+    if(a > b) std::swap(a, b);
+    return (std::uint64_t(a) << 32) | std::uint64_t(b);
+  };
+  for(const auto& L : loops) {
+    const std::size_t n = L.size();
+    // parity: put sharp corners (and above all reflex ones) on the coarse polygon
+    double score[2] = {0, 0};
+    for(std::size_t k = 0; k < n; ++k) {
+      const SPoint_2 &p = cq.uv[local_of(L[(k + n - 1) % n])], &c = cq.uv[local_of(L[k])], &q = cq.uv[local_of(L[(k + 1) % n])];
+      const double ax = c.x() - p.x(), ay = c.y() - p.y(), bx = q.x() - c.x(), by = q.y() - c.y();
+      double turn = std::atan2(ax * by - ay * bx, ax * bx + ay * by) * 180 / CGAL_PI;  // > 0: convex (ccw loop)
+      turn *= geo.chart_orientation();
+      const double w = turn < -20 ? 3 : (turn > 30 ? 1 : 0);
+      score[k % 2] += w;
+    }
+    const std::size_t par = score[1] > score[0] ? 1 : 0;
+    std::vector<CDT::Vertex_handle> vh;
+    for(std::size_t k = par; k < n; k += 2) {
+      CDT::Vertex_handle h = cdt.insert(cq.uv[local_of(L[k])]);
+      h->info() = local_of(L[k]);
+      vh.push_back(h);
+    }
+    for(std::size_t k = 0; k < vh.size(); ++k) {
+      std::size_t a = par + 2 * k, b = (a + 2) % n;
+      fine_mid[key(local_of(L[a]), local_of(L[b]))] = local_of(L[(a + 1) % n]);
+      cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
+    }
+    for(std::size_t k = 0; k < n; ++k) {
+      mean_edge += std::sqrt(CGAL::squared_distance(cq.uv[local_of(L[k])], cq.uv[local_of(L[(k + 1) % n])]));
+      ++nedges;
+    }
+  }
+  mean_edge /= double(nedges);
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if(v->info() >= cq.uv.size()) { reason = "coincident boundary nodes in the chart"; return false; }
+  // domain: nesting level of the constrained loops (odd = inside)
+  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
+  {
+    std::vector<int> level;
+    std::unordered_map<CDT::Face_handle, int> lev;
+    std::list<CDT::Edge> border;
+    auto flood = [&](CDT::Face_handle start, int index) {
+      if(lev.count(start)) return;
+      std::list<CDT::Face_handle> queue;
+      queue.push_back(start);
+      while(!queue.empty()) {
+        CDT::Face_handle fh = queue.front();
+        queue.pop_front();
+        if(lev.count(fh)) continue;
+        lev[fh] = index;
+        for(int i = 0; i < 3; ++i) {
+          CDT::Edge e(fh, i);
+          CDT::Face_handle n = fh->neighbor(i);
+          if(!lev.count(n)) {
+            if(cdt.is_constrained(e)) border.push_back(e);
+            else queue.push_back(n);
+          }
+        }
+      }
+    };
+    flood(cdt.infinite_face(), 0);
+    while(!border.empty()) {
+      CDT::Edge e = border.front();
+      border.pop_front();
+      CDT::Face_handle n = e.first->neighbor(e.second);
+      if(!lev.count(n)) flood(n, lev[e.first] + 1);
+    }
+    for(auto& p : lev)
+      if(p.second % 2 == 1) p.first->set_in_domain(true);
+  }
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) v->info() = v->info();
+  {
+    Criteria crit(opt.shape_bound, opt.triangle_size_factor * mean_edge);
+    CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria> mesher(cdt, crit);
+    mesher.init(true);
+    mesher.refine_mesh();
+  }
+  // new vertices: mark and check that no constrained edge was split
+  const std::size_t nboundary = cq.uv.size();
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    bool original = v->info() < nboundary && local.count(global[v->info()]) && cq.uv[v->info()] == v->point();
+    if(!original) {
+      v->info() = cq.uv.size();
+      cq.uv.push_back(v->point());
+      cq.fixed.push_back(0);
+      global.push_back(Mesh_node_index(-1));
+    }
+  }
+  for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    if(!cdt.is_constrained(*e)) continue;
+    std::size_t a = e->first->vertex(cdt.cw(e->second))->info(), b = e->first->vertex(cdt.ccw(e->second))->info();
+    if(!fine_mid.count(key(a, b))) { reason = "the refinement split a boundary edge"; return false; }
+  }
+  // split each triangle into three quads
+  std::unordered_map<std::uint64_t, std::size_t> mid;
+  auto midpoint = [&](std::size_t a, std::size_t b) {
+    std::uint64_t k = key(a, b);
+    auto it = fine_mid.find(k);
+    if(it != fine_mid.end()) return it->second;
+    auto jt = mid.find(k);
+    if(jt != mid.end()) return jt->second;
+    std::size_t m = cq.uv.size();
+    cq.uv.push_back(CGAL::midpoint(cq.uv[a], cq.uv[b]));
+    cq.fixed.push_back(0);
+    global.push_back(Mesh_node_index(-1));
+    mid[k] = m;
+    return m;
+  };
+  std::size_t nfaces = 0;
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if(!f->is_in_domain()) continue;
+    ++nfaces;
+    std::size_t v[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    std::size_t m01 = midpoint(v[0], v[1]), m12 = midpoint(v[1], v[2]), m20 = midpoint(v[2], v[0]);
+    std::size_t g = cq.uv.size();
+    cq.uv.push_back(CGAL::centroid(cq.uv[v[0]], cq.uv[v[1]], cq.uv[v[2]]));
+    cq.fixed.push_back(0);
+    global.push_back(Mesh_node_index(-1));
+    cq.quads.push_back({v[0], m01, g, m20});
+    cq.quads.push_back({v[1], m12, g, m01});
+    cq.quads.push_back({v[2], m20, g, m12});
+  }
+  if(nfaces == 0) { reason = "empty domain"; return false; }
+  smooth_chart_mesh(cq, opt.smoothing_iterations);
+  // every fine boundary node must be used (else the refinement lost a boundary edge)
+  {
+    std::vector<char> used(cq.uv.size(), 0);
+    for(const auto& q : cq.quads)
+      for(std::size_t k : q) used[k] = 1;
+    for(std::size_t k = 0; k < nboundary; ++k)
+      if(!used[k]) { reason = "a boundary node is not used by the quads"; return false; }
+  }
+  // lift to the triangulation
+  for(std::size_t k = nboundary; k < cq.uv.size(); ++k) global[k] = mesh.add_node(geo.lift(cq.uv[k]), Mesh_node_owner{2, S.id});
+  for(const auto& q : cq.quads) {
+    Sweep_mesh::Quad Q = {global[q[0]], global[q[1]], global[q[2]], global[q[3]]};
+    if(geo.chart_orientation() < 0) std::swap(Q[1], Q[3]);
+    quads.push_back(Q);
+  }
+  std::size_t folded = 0;
+  min_quad_quality(mesh, quads, geo, &folded);
+  if(folded) { reason = std::to_string(folded) + " folded quad(s)"; return false; }
+  return true;
+}
+
+/// The target mesh of a one-to-one sweep: the quads of the source surface `ss` (`source_quads`)
+/// carried onto the target surface `ts`. `image` maps every boundary node of the source to its
+/// target boundary node (through the linking surfaces' columns); the interior nodes are moved by
+/// the harmonic cage of the source loops (Cai & Tautges 2014, §3.3, Algorithm 1 step 8) and
+/// mapped onto the target's triangulation. Returns false with `reason` when a node has no image,
+/// the target cannot be charted on a plane, or a quad folds.
+inline bool morph_source_mesh(const Faceted_brep& brep, Index ss, Index ts, const Curve_meshes& cm, Sweep_mesh& mesh,
+                              const std::vector<Sweep_mesh::Quad>& source_quads,
+                              const std::unordered_map<Mesh_node_index, Mesh_node_index>& image,
+                              std::vector<Sweep_mesh::Quad>& quads, std::string& reason, int smoothing_iterations = 12)
+{
+  using namespace internal;
+  quads.clear();
+  std::vector<std::vector<Mesh_node_index>> loops;
+  for(const auto& L : brep.surfaces[ss].loops) loops.push_back(cm.loop_nodes(L));
+  const std::size_t outer = outer_loop_index(mesh, loops);
+  std::swap(loops[0], loops[outer]);
+  std::vector<std::vector<Mesh_node_index>> tloops(loops.size());
+  for(std::size_t l = 0; l < loops.size(); ++l)
+    for(Mesh_node_index n : loops[l]) {
+      auto it = image.find(n);
+      if(it == image.end()) { reason = "source boundary node without a target image"; return false; }
+      tloops[l].push_back(it->second);
+    }
+  Loop_plane_3<SK> sp, tp;
+  try {
+    sp = loop_plane(mesh, loops[0]);
+    tp = loop_plane(mesh, tloops[0]);
+  } catch(const Input_error& e) { reason = e.what(); return false; }
+  std::vector<std::vector<SPoint_2>> cage(loops.size()), deformed(loops.size());
+  for(std::size_t l = 0; l < loops.size(); ++l)
+    for(std::size_t k = 0; k < loops[l].size(); ++k) {
+      cage[l].push_back(sp.to_2(mesh.nodes[loops[l][k]]));
+      deformed[l].push_back(tp.to_2(mesh.nodes[tloops[l][k]]));
+    }
+  // interior nodes of the source mesh
+  std::unordered_map<Mesh_node_index, std::size_t> interior;
+  std::vector<Mesh_node_index> inodes;
+  std::vector<SPoint_2> ipts;
+  for(const auto& q : source_quads)
+    for(Mesh_node_index n : q)
+      if(!image.count(n) && !interior.count(n)) {
+        interior[n] = inodes.size();
+        inodes.push_back(n);
+        ipts.push_back(sp.to_2(mesh.nodes[n]));
+      }
+  std::vector<SPoint_2> moved;
+  try {
+    if(!ipts.empty()) {
+      Cage_options co;
+      Harmonic_cage_2<SK> hc(cage, co);
+      moved = hc.morph(deformed, ipts);
+    }
+  } catch(const std::exception& e) {
+    reason = std::string("harmonic cage: ") + e.what();
+    return false;
+  }
+  Meshed_surface_geometry geo(brep, ts);
+  const bool chart_ok = geo.build_chart(tp);
+  // chart mesh on the target: boundary fixed, interior from the morph
+  Chart_quad_mesh cq;
+  std::unordered_map<Mesh_node_index, std::size_t> local;
+  std::vector<Mesh_node_index> global;
+  for(const auto& L : tloops)
+    for(Mesh_node_index n : L)
+      if(!local.count(n)) { local[n] = cq.uv.size(); cq.uv.push_back(tp.to_2(mesh.nodes[n])); cq.fixed.push_back(1); global.push_back(n); }
+  const std::size_t nb = cq.uv.size();
+  for(std::size_t k = 0; k < moved.size(); ++k) { cq.uv.push_back(moved[k]); cq.fixed.push_back(0); global.push_back(Mesh_node_index(-1)); }
+  auto loc = [&](Mesh_node_index n) {
+    auto it = image.find(n);
+    if(it != image.end()) return local[it->second];
+    return nb + interior[n];
+  };
+  for(const auto& q : source_quads) cq.quads.push_back({loc(q[0]), loc(q[1]), loc(q[2]), loc(q[3])});
+  // the quads are ccw in the source chart; make them ccw in the target chart for the smoother
+  bool reversed_in_chart = false;
+  {
+    double a = 0;
+    for(const auto& q : cq.quads)
+      for(int k = 0; k < 4; ++k) {
+        const SPoint_2 &p = cq.uv[q[k]], &r = cq.uv[q[(k + 1) % 4]];
+        a += p.x() * r.y() - p.y() * r.x();
+      }
+    if(a < 0) {
+      reversed_in_chart = true;
+      for(auto& q : cq.quads) std::swap(q[1], q[3]);
+    }
+  }
+  if(chart_ok) smooth_chart_mesh(cq, smoothing_iterations);
+  const int ts_id = brep.surfaces[ts].id;
+  for(std::size_t k = nb; k < cq.uv.size(); ++k) {
+    SPoint_3 p = chart_ok ? geo.lift(cq.uv[k]) : geo.project(tp.lift(cq.uv[k]));
+    global[k] = mesh.add_node(p, Mesh_node_owner{2, ts_id});
+  }
+  for(const auto& q : cq.quads) quads.push_back({global[q[0]], global[q[1]], global[q[2]], global[q[3]]});
+  // orientation of the target surface
+  double vote = 0;
+  for(const auto& f : quads) {
+    auto x = element_points(mesh, f);
+    vote += CGAL::cross_product(x[2] - x[0], x[3] - x[1]) * geo.normal_at(CGAL::centroid(x[0], x[1], x[2], x[3]));
+  }
+  if(vote < 0)
+    for(auto& f : quads) std::swap(f[1], f[3]);
+  (void)reversed_in_chart;
+  std::size_t folded = 0;
+  min_quad_quality(mesh, quads, geo, &folded);
+  if(folded) { reason = std::to_string(folded) + " folded quad(s) after the morph"; return false; }
+  return true;
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

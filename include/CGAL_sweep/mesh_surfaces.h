@@ -1,0 +1,319 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_MESH_SURFACES_H
+#define CGAL_SWEEP_MESH_SURFACES_H
+
+/// \file mesh_surfaces.h
+/// The surface meshes of a whole model or assembly, ready to be swept: interval assignment (one
+/// integer program), curve meshes, then the volumes in the meshing order of their sweep groups
+/// (White & Tautges 2000, §5; Shepherd et al. 2000, §3.2). For each one-to-one volume:
+///  1. its linking surfaces get structured meshes (map or periodic; mesh_mapped_surfaces.h);
+///  2. its source gets an all-quad mesh (structured when the source is a map or periodic surface,
+///     otherwise mesh_paved_surface()), unless an earlier volume meshed it already;
+///  3. its target gets the source mesh morphed by the harmonic cage (morph_source_mesh());
+///  4. the layers of the sweep are read off the linking meshes: `Swept_volume_surfaces::layer_loops`
+///     gives, for each layer k = 0 (source) .. L (target), the boundary loops of the layer, node m of
+///     loop l at layer k above node m at layer k - 1. This is what the hexahedral sweep needs.
+/// A surface shared by volumes is meshed once: the target mesh of an earlier volume is the source
+/// mesh of a later one. Many-to-one and many-to-many volumes are skipped (listed with the reason),
+/// as are volumes whose surfaces could not be meshed.
+
+#include <CGAL_sweep/assign_intervals.h>
+#include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/mesh_curves.h>
+#include <CGAL_sweep/mesh_mapped_surfaces.h>
+#include <CGAL_sweep/mesh_source_surfaces.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// Options of mesh_surfaces().
+struct Surface_meshing_options
+{
+  Interval_options intervals;
+  Paving_options paving;
+  int smoothing_iterations = 20;  ///< structured meshes
+};
+
+/// How a surface was meshed.
+enum class Surface_mesh_method { MAP, PERIODIC, PAVE, MORPH };
+
+inline const char* to_string(Surface_mesh_method m)
+{
+  switch(m) {
+    case Surface_mesh_method::MAP: return "map";
+    case Surface_mesh_method::PERIODIC: return "periodic";
+    case Surface_mesh_method::PAVE: return "pave";
+    default: return "morph";
+  }
+}
+
+/// One surface's mesh in the summary.
+struct Surface_mesh_report
+{
+  int surface = 0;
+  int volume = 0;  ///< the volume whose pass meshed it
+  Surface_mesh_method method = Surface_mesh_method::PAVE;
+  bool meshed = false;
+  std::size_t quads = 0;
+  double min_scaled_jacobian = 0;
+  std::string reason;  ///< why not meshed
+};
+
+/// The surface meshes of one one-to-one volume, arranged for sweeping.
+struct Swept_volume_surfaces
+{
+  int volume = 0;
+  int source = 0, target = 0;
+  std::vector<int> linking;
+  std::size_t layers = 0;  ///< intervals along the sweep
+  /// layer_loops[k][l]: loop l of layer k (k = 0 on the source, k = layers on the target); loop 0
+  /// is the source's outer loop, in the source's loop orientation; node m of every layer's loop l
+  /// lies above node m of the layer below.
+  std::vector<std::vector<std::vector<Mesh_node_index>>> layer_loops;
+};
+
+/// A volume left out, with the reason.
+struct Skipped_volume
+{
+  int volume = 0;
+  std::string reason;
+};
+
+/// Result of mesh_surfaces().
+struct Surface_meshing
+{
+  Sweep_mesh mesh;
+  Interval_assignment intervals;
+  Curve_meshes curves;
+  std::vector<Surface_mesh_report> surfaces;          ///< by increasing surface id
+  std::vector<Structured_surface_mesh> structured;    ///< by increasing surface id
+  std::vector<Swept_volume_surfaces> volumes;         ///< in meshing order
+  std::vector<Skipped_volume> skipped;                ///< by increasing volume id
+  std::vector<std::string> warnings;
+
+  const Surface_mesh_report* report(int surface_id) const
+  {
+    for(const auto& r : surfaces)
+      if(r.surface == surface_id) return &r;
+    return nullptr;
+  }
+  const Structured_surface_mesh* structured_mesh(int surface_id) const
+  {
+    for(const auto& r : structured)
+      if(r.surface == surface_id) return &r;
+    return nullptr;
+  }
+};
+
+namespace internal {
+
+// Layers of a linking grid: layers[k] = nodes across the surface at level k, k = 0 on the side
+// whose nodes all lie in `source_nodes`. Empty when no side of the grid lies on the source.
+inline std::vector<std::vector<Mesh_node_index>>
+grid_layers(const Structured_surface_mesh& g, const std::unordered_set<Mesh_node_index>& source_nodes)
+{
+  auto all_in = [&](const std::vector<Mesh_node_index>& v) {
+    for(Mesh_node_index n : v)
+      if(!source_nodes.count(n)) return false;
+    return true;
+  };
+  std::vector<std::vector<Mesh_node_index>> r;
+  if(all_in(g.row(0))) {
+    for(std::size_t j = 0; j <= g.nj; ++j) r.push_back(g.row(j));
+  } else if(all_in(g.row(g.nj))) {
+    for(std::size_t j = 0; j <= g.nj; ++j) r.push_back(g.row(g.nj - j));
+  } else if(!g.periodic) {
+    std::vector<Mesh_node_index> c0, c1;
+    for(std::size_t j = 0; j <= g.nj; ++j) { c0.push_back(g.at(0, j)); c1.push_back(g.at(g.ni, j)); }
+    if(all_in(c0))
+      for(std::size_t i = 0; i <= g.ni; ++i) r.push_back(g.column(i));
+    else if(all_in(c1))
+      for(std::size_t i = 0; i <= g.ni; ++i) r.push_back(g.column(g.ni - i));
+  }
+  return r;
+}
+
+} // namespace internal
+
+/// Meshes the surfaces of every one-to-one sweepable volume of `brep` (see the file comment).
+/// `a` is the assembly detection (detect_assembly()); the interval assignment covers the whole
+/// model. When it is infeasible, nothing is meshed and `intervals.message` names the conflict.
+inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_detection& a,
+                                     const Surface_meshing_options& opt = Surface_meshing_options())
+{
+  Surface_meshing r;
+  const Detection_result& det = a.detection;
+  r.intervals = assign_intervals(brep, det, opt.intervals);
+  if(!r.intervals.feasible && opt.intervals.sweep_constraints && !opt.intervals.one_to_one_only) {
+    // the multisweep volumes may be what conflicts: retry with the one-to-one sweeps only
+    Interval_options o = opt.intervals;
+    o.one_to_one_only = true;
+    Interval_assignment b = assign_intervals(brep, det, o);
+    if(b.feasible) {
+      r.warnings.push_back("interval assignment with every sweep is infeasible (" + r.intervals.message +
+                           "); solved with the one-to-one sweeps only");
+      r.intervals = b;
+    }
+  }
+  if(!r.intervals.feasible) {
+    for(const auto& vd : det.volumes) r.skipped.push_back(Skipped_volume{vd.sweep.volume, "interval assignment: " + r.intervals.message});
+    return r;
+  }
+  r.curves = mesh_curves(brep, r.intervals, r.mesh);
+  const std::size_t ns = brep.surfaces.size();
+  std::vector<int> state(ns, 0);  // 0 not meshed, 1 meshed, -1 failed
+  std::vector<std::vector<Sweep_mesh::Quad>> quads(ns);
+  std::vector<int> grid_of(ns, -1);
+  std::map<int, Surface_mesh_report> reports;
+  auto record = [&](Index s, int volume, Surface_mesh_method m, bool ok, const std::string& why) {
+    Surface_mesh_report rep;
+    rep.surface = brep.surfaces[s].id;
+    rep.volume = volume;
+    rep.method = m;
+    rep.meshed = ok;
+    rep.reason = why;
+    if(ok) {
+      internal::Meshed_surface_geometry geo(brep, s);
+      rep.quads = quads[s].size();
+      rep.min_scaled_jacobian = internal::min_quad_quality(r.mesh, quads[s], geo);
+    }
+    reports[rep.surface] = rep;
+    state[s] = ok ? 1 : -1;
+  };
+  // structured mesh of a map / periodic surface
+  auto mesh_structured = [&](Index s, int volume, std::string& why) {
+    const Surface_classification& sc = det.surfaces[s];
+    Structured_surface_mesh g;
+    bool ok = false;
+    Surface_mesh_method m = Surface_mesh_method::MAP;
+    if(sc.scheme == Surface_scheme::MAP)
+      ok = mesh_map_surface(brep, s, sc, r.curves, r.mesh, g, quads[s], why, opt.smoothing_iterations);
+    else if(sc.scheme == Surface_scheme::PERIODIC) {
+      m = Surface_mesh_method::PERIODIC;
+      ok = mesh_periodic_surface(brep, s, r.intervals.surface_layers[s], r.curves, r.mesh, g, quads[s], why,
+                                 opt.smoothing_iterations);
+    } else
+      why = std::string("structured meshes of ") + to_string(sc.scheme) + " surfaces are not implemented yet";
+    if(ok) {
+      grid_of[s] = int(r.structured.size());
+      r.structured.push_back(g);
+    }
+    record(s, volume, m, ok, why);
+    return ok;
+  };
+  // volume order: the sweep groups, then the other volumes by id
+  std::vector<int> order;
+  std::set<int> seen;
+  for(const Sweep_group& g : a.grouping.groups)
+    for(int v : g.order)
+      if(seen.insert(v).second) order.push_back(v);
+  for(const auto& vd : det.volumes)
+    if(seen.insert(vd.sweep.volume).second) order.push_back(vd.sweep.volume);
+  for(int vid : order) {
+    const Index vi = brep.volume_index(vid);
+    const Sweep_scheme& sw = det.volumes[vi].sweep;
+    auto skip = [&](const std::string& why) { r.skipped.push_back(Skipped_volume{vid, why}); };
+    if(!sw.has_sweep()) { skip("not sweepable" + (sw.reason.empty() ? std::string() : ": " + sw.reason)); continue; }
+    if(sw.variety != Sweep_variety::ONE_TO_ONE) {
+      skip(std::string(to_string(sw.variety)) + " sweep: left to the multisweep stage");
+      continue;
+    }
+    const Index ss = brep.surface_index(sw.sources[0]), ts = brep.surface_index(sw.targets[0]);
+    std::string why;
+    // 1. linking surfaces
+    bool ok = true;
+    for(int id : sw.linking) {
+      Index s = brep.surface_index(id);
+      if(state[s] == 1 && grid_of[s] >= 0) continue;
+      if(state[s] == 1) { why = "linking surface " + std::to_string(id) + " was meshed unstructured by an earlier volume"; ok = false; break; }
+      if(state[s] == -1 || !mesh_structured(s, vid, why)) {
+        why = "linking surface " + std::to_string(id) + ": " + (why.empty() ? reports[id].reason : why);
+        ok = false;
+        break;
+      }
+    }
+    if(!ok) { skip(why); continue; }
+    // 2. source
+    if(state[ss] == 0) {
+      const Surface_scheme sch = det.surfaces[ss].scheme;
+      if(sch == Surface_scheme::MAP || sch == Surface_scheme::PERIODIC) mesh_structured(ss, vid, why);
+      else {
+        bool done = mesh_paved_surface(brep, ss, r.curves, r.mesh, quads[ss], why, opt.paving);
+        record(ss, vid, Surface_mesh_method::PAVE, done, why);
+      }
+    }
+    if(state[ss] != 1) { skip("source surface " + std::to_string(sw.sources[0]) + ": " + reports[sw.sources[0]].reason); continue; }
+    // 4 (first). layers from the linking meshes
+    std::unordered_set<Mesh_node_index> source_nodes;
+    std::vector<std::vector<Mesh_node_index>> sloops;
+    for(const auto& L : brep.surfaces[ss].loops) sloops.push_back(r.curves.loop_nodes(L));
+    {
+      std::size_t outer = internal::outer_loop_index(r.mesh, sloops);
+      std::swap(sloops[0], sloops[outer]);
+    }
+    for(const auto& L : sloops) source_nodes.insert(L.begin(), L.end());
+    std::unordered_map<Mesh_node_index, std::vector<Mesh_node_index>> column;
+    std::size_t layers = 0;
+    for(int id : sw.linking) {
+      const Structured_surface_mesh& g = r.structured[grid_of[brep.surface_index(id)]];
+      auto lay = internal::grid_layers(g, source_nodes);
+      if(lay.empty()) { ok = false; why = "linking surface " + std::to_string(id) + " does not reach the source (stacked linking surfaces: multisweep stage)"; break; }
+      if(layers == 0) layers = lay.size() - 1;
+      if(lay.size() - 1 != layers) { ok = false; why = "linking surfaces with different layer counts"; break; }
+      for(std::size_t c = 0; c < lay[0].size(); ++c) {
+        std::vector<Mesh_node_index> col;
+        for(std::size_t k = 0; k < lay.size(); ++k) col.push_back(lay[k][c]);
+        column[lay[0][c]] = col;
+      }
+    }
+    if(ok)
+      for(Mesh_node_index n : source_nodes)
+        if(!column.count(n)) { ok = false; why = "a source boundary node is on no linking surface"; break; }
+    if(!ok) { skip(why); continue; }
+    std::unordered_map<Mesh_node_index, Mesh_node_index> image;
+    for(const auto& c : column) image[c.first] = c.second.back();
+    // 3. target
+    if(state[ts] == 0) {
+      bool done = morph_source_mesh(brep, ss, ts, r.curves, r.mesh, quads[ss], image, quads[ts], why, opt.paving.smoothing_iterations);
+      record(ts, vid, Surface_mesh_method::MORPH, done, why);
+    } else if(state[ts] == 1)
+      r.warnings.push_back("volume " + std::to_string(vid) + ": target surface " + std::to_string(sw.targets[0]) +
+                           " was meshed before (dependency cycle): the sweep must end on that mesh");
+    if(state[ts] != 1) { skip("target surface " + std::to_string(sw.targets[0]) + ": " + reports[sw.targets[0]].reason); continue; }
+    Swept_volume_surfaces sv;
+    sv.volume = vid;
+    sv.source = sw.sources[0];
+    sv.target = sw.targets[0];
+    sv.linking = sw.linking;
+    sv.layers = layers;
+    sv.layer_loops.assign(layers + 1, std::vector<std::vector<Mesh_node_index>>(sloops.size()));
+    for(std::size_t l = 0; l < sloops.size(); ++l)
+      for(Mesh_node_index n : sloops[l]) {
+        const auto& col = column[n];
+        for(std::size_t k = 0; k <= layers; ++k) sv.layer_loops[k][l].push_back(col[k]);
+      }
+    r.volumes.push_back(sv);
+  }
+  for(Index s = 0; s < ns; ++s)
+    if(state[s] == 1) r.mesh.surfaces.push_back(Sweep_mesh::Surface_patch{brep.surfaces[s].id, quads[s]});
+  std::sort(r.mesh.surfaces.begin(), r.mesh.surfaces.end(),
+            [](const Sweep_mesh::Surface_patch& x, const Sweep_mesh::Surface_patch& y) { return x.id < y.id; });
+  for(auto& p : reports) r.surfaces.push_back(p.second);
+  std::sort(r.structured.begin(), r.structured.end(),
+            [](const Structured_surface_mesh& x, const Structured_surface_mesh& y) { return x.surface < y.surface; });
+  std::sort(r.skipped.begin(), r.skipped.end(), [](const Skipped_volume& x, const Skipped_volume& y) { return x.volume < y.volume; });
+  return r;
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
