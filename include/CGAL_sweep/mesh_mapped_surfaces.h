@@ -18,7 +18,13 @@
 #include <CGAL_sweep/assign_surface_schemes.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <functional>
+#include <queue>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -206,26 +212,144 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
   }
   if(layers < 1) { reason = "no layer count across the surface"; return false; }
   const std::size_t n = A.size(), m = std::size_t(layers);
-  std::reverse(B.begin(), B.end());  // both loops have the surface on their left: they run opposite
-  std::size_t best_o = 0;
-  double best = 1e300;
-  for(std::size_t o = 0; o < n; ++o) {
-    double d = 0;
-    for(std::size_t c = 0; c < n && d < best; ++c) d += CGAL::squared_distance(mesh.nodes[A[c]], mesh.nodes[B[(c + o) % n]]);
-    if(d < best) { best = d; best_o = o; }
+  // The columns follow the gradient of the harmonic function u on the surface with u = 0 on loop
+  // 0 and u = 1 on loop 1 (cotangent Laplacian on the triangulation); its level sets give the rows.
+  // On a surface of revolution u is linear in the angle, so the columns follow the revolution where
+  // a straight chord or a geodesic would cut across the hole; on a cylinder they are generators.
+  internal::Meshed_surface_geometry geo(brep, s);
+  std::unordered_map<Node_index, std::size_t> lid;
+  std::vector<Node_index> pts;
+  for(Index t : S.triangles)
+    for(Node_index q : brep.triangles[t])
+      if(lid.emplace(q, pts.size()).second) pts.push_back(q);
+  std::vector<double> u(pts.size(), 0);
+  std::vector<int> fixed(pts.size(), -1);
+  for(int l = 0; l < 2; ++l)
+    for(const auto& cu : S.loops[l].uses)
+      for(Node_index q : brep.curves[cu.curve].nodes) { fixed[lid[q]] = l; u[lid[q]] = l; }
+  {
+    std::vector<std::size_t> unk(pts.size(), std::size_t(-1));
+    std::size_t nu = 0;
+    for(std::size_t k = 0; k < pts.size(); ++k)
+      if(fixed[k] < 0) unk[k] = nu++;
+    if(nu > 0) {
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(nu));
+      for(Index t : S.triangles) {
+        const auto& tr = brep.triangles[t];
+        for(int k = 0; k < 3; ++k) {
+          const Node_index i = tr[k], j = tr[(k + 1) % 3], o = tr[(k + 2) % 3];
+          const internal::SVector_3 e1 = brep.points[i] - brep.points[o], e2 = brep.points[j] - brep.points[o];
+          const double cr = std::sqrt(CGAL::cross_product(e1, e2).squared_length());
+          const double w = cr > 1e-300 ? 0.5 * (e1 * e2) / cr : 0;  // cot of the angle at o / 2
+          const std::size_t a = lid[i], b = lid[j];
+          for(int pass = 0; pass < 2; ++pass) {
+            const std::size_t x = pass ? b : a, y = pass ? a : b;
+            if(unk[x] == std::size_t(-1)) continue;
+            trip.emplace_back(Eigen::Index(unk[x]), Eigen::Index(unk[x]), w);
+            if(unk[y] != std::size_t(-1)) trip.emplace_back(Eigen::Index(unk[x]), Eigen::Index(unk[y]), -w);
+            else rhs[Eigen::Index(unk[x])] += w * u[y];
+          }
+        }
+      }
+      Eigen::SparseMatrix<double> L(static_cast<Eigen::Index>(nu), static_cast<Eigen::Index>(nu));
+      L.setFromTriplets(trip.begin(), trip.end());
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+      if(solver.info() != Eigen::Success) { reason = "harmonic function across the surface: factorisation failed"; return false; }
+      Eigen::VectorXd x = solver.solve(rhs);
+      for(std::size_t k = 0; k < pts.size(); ++k)
+        if(unk[k] != std::size_t(-1)) u[k] = (std::min)(1.0, (std::max)(0.0, x[Eigen::Index(unk[k])]));
+    }
   }
+  // u and its gradient at a point of the surface (closest triangle)
+  auto eval = [&](const P3& p, double& val, internal::SVector_3& grad) {
+    const Index t = S.triangles[geo.closest_triangle(p)];
+    const auto& tr = brep.triangles[t];
+    const P3 &a = brep.points[tr[0]], &b = brep.points[tr[1]], &c = brep.points[tr[2]];
+    const double ua = u[lid[tr[0]]], ub = u[lid[tr[1]]], uc = u[lid[tr[2]]];
+    const internal::SVector_3 nrm = CGAL::cross_product(b - a, c - a);
+    const double n2 = nrm.squared_length();
+    if(!(n2 > 0)) { val = (ua + ub + uc) / 3; grad = internal::SVector_3(0, 0, 0); return; }
+    grad = (ua * CGAL::cross_product(nrm, c - b) + ub * CGAL::cross_product(nrm, a - c) + uc * CGAL::cross_product(nrm, b - a)) / n2;
+    const double l1 = (CGAL::cross_product(c - b, p - b) * nrm) / n2, l2 = (CGAL::cross_product(a - c, p - c) * nrm) / n2;
+    val = l1 * ua + l2 * ub + (1 - l1 - l2) * uc;
+  };
+  // trace each column from loop 0 up the gradient
+  double hmean = 0;
+  for(std::size_t c = 0; c < n; ++c) hmean += std::sqrt(CGAL::squared_distance(mesh.nodes[A[c]], mesh.nodes[A[(c + 1) % n]]));
+  hmean /= double(n);
+  std::vector<std::vector<P3>> rows_of(n);
+  std::vector<P3> landing(n);
+  for(std::size_t c = 0; c < n; ++c) {
+    P3 p = mesh.nodes[A[c]];
+    double up = 0, uv;
+    internal::SVector_3 g;
+    std::vector<P3>& rc = rows_of[c];
+    const std::size_t max_steps = 400 * (m + 1);
+    // step: a fraction of the row spacing expected from the gradient
+    for(std::size_t it = 0; it < max_steps && rc.size() + 1 < m; ++it) {
+      eval(p, uv, g);
+      const double gl = std::sqrt(g.squared_length());
+      if(!(gl > 0)) break;
+      const double step = (std::min)(hmean, 1.0 / (gl * double(m))) / 8;
+      P3 q = geo.project(p + (step / gl) * g);
+      double uq;
+      internal::SVector_3 gq;
+      eval(q, uq, gq);
+      if(uq <= uv) { q = p + (step / gl) * g; uq = uv + step * gl; }
+      while(rc.size() + 1 < m && uq >= double(rc.size() + 1) / double(m)) {
+        const double target = double(rc.size() + 1) / double(m);
+        const double w = uq > uv ? (target - uv) / (uq - uv) : 1;
+        rc.push_back(geo.project(p + w * (q - p)));
+      }
+      p = q;
+      up = uq;
+    }
+    (void)up;
+    // continue to loop 1 for the landing point
+    for(std::size_t it = 0; it < max_steps; ++it) {
+      eval(p, uv, g);
+      const double gl = std::sqrt(g.squared_length());
+      if(!(gl > 0) || uv >= 1 - 1e-9) break;
+      const double step = (std::min)(hmean, (1 - uv) / gl) / 4 + 1e-12;
+      P3 q = geo.project(p + (step / gl) * g);
+      if(CGAL::squared_distance(q, p) < 1e-24) break;
+      p = q;
+      if((1 - uv) / gl < 1e-3 * hmean) break;
+    }
+    landing[c] = p;
+  }
+  // pairing: each column votes for the loop-1 node it lands next to
+  std::vector<std::size_t> votes(2 * n, 0);
+  for(std::size_t c = 0; c < n; ++c) {
+    std::size_t k = 0;
+    double bd = 1e300;
+    for(std::size_t i = 0; i < n; ++i) {
+      double d = CGAL::squared_distance(landing[c], mesh.nodes[B[i]]);
+      if(d < bd) { bd = d; k = i; }
+    }
+    ++votes[(k + n - c % n) % n];                      // same sense: final[c] = B[(c + o) % n]
+    ++votes[n + (2 * n - 1 - k - c % n) % n];          // reversed: final[c] = B[n - 1 - (c + o) % n]
+  }
+  std::size_t best = 0;
+  for(std::size_t v = 1; v < 2 * n; ++v)
+    if(votes[v] > votes[best]) best = v;
+  const bool best_rev = best >= n;
+  const std::size_t best_o = best % n;
+  if(best_rev) std::reverse(B.begin(), B.end());
   std::rotate(B.begin(), B.begin() + best_o, B.end());
   out.ni = n;
   out.nj = m;
   out.nodes.assign(n * (m + 1), 0);
-  internal::Meshed_surface_geometry geo(brep, s);
   for(std::size_t c = 0; c < n; ++c) { out.nodes[c] = A[c]; out.nodes[m * n + c] = B[c]; }
   for(std::size_t c = 0; c < n; ++c) {
-    P3 p = mesh.nodes[A[c]];
-    const P3 t = mesh.nodes[B[c]];
+    // spread the gap between the landing point and the paired node over the column
+    const internal::SVector_3 gap = mesh.nodes[B[c]] - landing[c];
     for(std::size_t r = 1; r < m; ++r) {
-      p = geo.project(p + (t - p) / double(m - r + 1));
-      out.nodes[r * n + c] = mesh.add_node(p, Mesh_node_owner{2, S.id});
+      P3 q = r - 1 < rows_of[c].size() ? rows_of[c][r - 1]
+                                      : mesh.nodes[A[c]] + (double(r) / double(m)) * (mesh.nodes[B[c]] - mesh.nodes[A[c]]);
+      q = geo.project(q + (double(r) / double(m)) * gap);
+      out.nodes[r * n + c] = mesh.add_node(q, Mesh_node_owner{2, S.id});
     }
   }
   quads = internal::grid_quads(mesh, out, geo);

@@ -79,6 +79,8 @@ public:
   Index surface() const { return s_; }
 
   SPoint_3 project(const SPoint_3& p) const { return proj_.closest(p).first; }
+  // position, in the surface's triangle list, of the triangle closest to p
+  std::size_t closest_triangle(const SPoint_3& p) const { return proj_.closest(p).second; }
   // unit normal of the surface (its triangles' orientation) at the point of the surface closest to p
   SVector_3 normal_at(const SPoint_3& p) const
   {
