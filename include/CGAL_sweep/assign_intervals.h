@@ -61,6 +61,10 @@ struct Interval_options
   bool sweep_constraints = true;
   /// Only the sweeps of one-to-one volumes (the ones meshed in this stage).
   bool one_to_one_only = false;
+  /// Objective cost of an odd side (the curves between two corners, angle off 180 degrees by more
+  /// than 30) on a paved or submapped surface: the all-quad mesher puts every other boundary node on
+  /// a coarse polygon, and an odd side leaves a corner off it. A soft constraint: 0 disables it.
+  double odd_side_cost = 0.5;
   /// Integer programs the deletion filter may solve per infeasible component.
   std::size_t max_conflict_solves = 300;
 };
@@ -116,16 +120,16 @@ namespace internal {
 struct Iv_program
 {
   enum Group_kind { SURFACE = 0, SWEEP = 1, HARD = 2 };
-  struct Var { double lo, hi; bool integer; double goal; };  // goal < 0: no goal
+  struct Var { double lo, hi; bool integer; double goal; double cost; };  // goal < 0: no goal; cost: linear objective
   struct Row { std::vector<std::pair<std::size_t, double>> terms; double lo, hi; std::size_t group; };
   struct Group { Group_kind kind; int a, b; };  // SURFACE: surface id; SWEEP: volume id, surface id; HARD: curve id
   std::vector<Var> vars;
   std::vector<Row> rows;
   std::vector<Group> groups;
 
-  std::size_t add_var(double lo, double hi, bool integer, double goal = -1)
+  std::size_t add_var(double lo, double hi, bool integer, double goal = -1, double cost = 0)
   {
-    vars.push_back(Var{lo, hi, integer, goal});
+    vars.push_back(Var{lo, hi, integer, goal, cost});
     return vars.size() - 1;
   }
   std::size_t add_group(Group_kind k, int a, int b = 0)
@@ -172,6 +176,7 @@ inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_
     if(hard_group_of_var[v] != std::size_t(-1) && off[hard_group_of_var[v]]) { lo = 1; hi = 1e301; }
     set_bounds(j, lo, hi);
     if(P.vars[v].integer) glp_set_col_kind(lp, j, GLP_IV);
+    if(P.vars[v].cost != 0) glp_set_obj_coef(lp, j, P.vars[v].cost);
   }
   // deviation variables d >= |x - g|, objective d / g
   std::vector<int> ia(1, 0), ja(1, 0);
@@ -296,10 +301,12 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     return cnt ? sum / cnt : 0.0;
   };
   // surface constraints
+  std::vector<std::size_t> surface_group(ns, 0);
   for(Index s = 0; s < ns; ++s) {
     const auto& S = brep.surfaces[s];
     const Surface_classification& sc = det.surfaces[s];
     const std::size_t g = P.add_group(P_t::SURFACE, S.id);
+    surface_group[s] = g;
     if(S.loops.empty()) continue;
     if(sc.scheme == Surface_scheme::MAP || sc.scheme == Surface_scheme::SUBMAP) {
       for(Index l = 0; l < S.loops.size(); ++l)
@@ -334,6 +341,30 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       }
     }
   }
+  // soft: even sides between corners on the surfaces the all-quad mesher meshes
+  if(opt.odd_side_cost > 0)
+    for(Index s = 0; s < ns; ++s) {
+      const Surface_scheme sch = det.surfaces[s].scheme;
+      if(sch != Surface_scheme::PAVE && sch != Surface_scheme::SUBMAP) continue;
+      const std::size_t g = surface_group[s];
+      for(const auto& L : brep.surfaces[s].loops) {
+        std::vector<std::size_t> corners;
+        for(std::size_t k = 0; k < L.uses.size(); ++k)
+          if(std::abs(L.uses[k].start_angle - 180) > 30) corners.push_back(k);
+        if(corners.size() < 2) continue;
+        for(std::size_t c = 0; c < corners.size(); ++c) {
+          const std::size_t b = corners[c], e = corners[(c + 1) % corners.size()];
+          P_t::Row& row = P.add_row(0, 0, g);
+          for(std::size_t k = b; k != e; k = (k + 1) % L.uses.size()) row.terms.emplace_back(L.uses[k].curve, 1.0);
+          std::size_t half = P.add_var(0, 1e301, true);
+          std::size_t odd = P.add_var(0, 1, true, -1, opt.odd_side_cost);
+          hard_group_of_var.push_back(std::size_t(-1));
+          hard_group_of_var.push_back(std::size_t(-1));
+          P.rows.back().terms.emplace_back(half, -2.0);
+          P.rows.back().terms.emplace_back(odd, -1.0);
+        }
+      }
+    }
   // sweep constraints: levels
   if(opt.sweep_constraints)
     for(const Volume_detection& vd : det.volumes) {

@@ -119,6 +119,44 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       m.uv[v] = old;
     }
   }
+  // then the worst quads: a pattern search on each free corner of a quad below 0.7 maximises the
+  // worst scaled Jacobian around the node (Laplacian smoothing alone cannot untangle or open a
+  // squeezed quad next to a short boundary edge)
+  for(int round = 0; round < 2 * iterations; ++round) {
+    std::vector<std::size_t> cand;
+    SPoint_2 x[4];
+    for(const auto& q : m.quads) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
+      if(quad_sj_2(x) < 0.7)
+        for(std::size_t v : q)
+          if(!m.fixed[v]) cand.push_back(v);
+    }
+    if(cand.empty()) break;
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    bool moved = false;
+    for(std::size_t v : cand) {
+      double len = 0;
+      for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
+      len /= double(nb[v].size());
+      double best = local_quality(v);
+      for(double d = 0.25 * len; d > 0.01 * len; d /= 2) {
+        bool improved = true;
+        while(improved) {
+          improved = false;
+          const SPoint_2 c = m.uv[v];
+          static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
+          for(const auto& dd : dir) {
+            m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
+            double q = local_quality(v);
+            if(q > best + 1e-6) { best = q; improved = true; moved = true; break; }
+            m.uv[v] = c;
+          }
+        }
+      }
+    }
+    if(!moved) break;
+  }
 }
 
 // The index of the loop with the largest pseudo-area (the outer loop).
