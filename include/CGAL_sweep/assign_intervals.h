@@ -510,17 +510,27 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       if(hard_group_of_var[v] != std::size_t(-1)) groups.push_back(hard_group_of_var[v]);
     std::sort(groups.begin(), groups.end());
     groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
-    std::vector<char> toff(P.groups.size(), 0);
+    // the filter keeps an irreducible set that depends on the order of deletion: run it forwards
+    // and backwards and keep the smaller set
     std::vector<double> tmp(nv, 0);
     std::size_t solves = 0;
-    for(std::size_t g : groups) {
-      if(solves >= opt.max_conflict_solves) break;
-      toff[g] = 1;
-      ++solves;
-      if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], toff, hard_group_of_var, tmp)) toff[g] = 0;
+    std::vector<std::size_t> best_set;
+    for(int pass = 0; pass < 2; ++pass) {
+      std::vector<char> toff(P.groups.size(), 0);
+      std::vector<std::size_t> order = groups;
+      if(pass) std::reverse(order.begin(), order.end());
+      for(std::size_t g : order) {
+        if(solves >= opt.max_conflict_solves) break;
+        toff[g] = 1;
+        ++solves;
+        if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], toff, hard_group_of_var, tmp)) toff[g] = 0;
+      }
+      std::vector<std::size_t> set;
+      for(std::size_t g : groups)
+        if(!toff[g]) set.push_back(g);
+      if(pass == 0 || set.size() < best_set.size()) best_set = set;
     }
-    for(std::size_t g : groups)
-      if(!toff[g]) conflict_groups.insert(g);
+    conflict_groups.insert(best_set.begin(), best_set.end());
 #endif
   }
   r.curve_intervals.assign(nc, 0);

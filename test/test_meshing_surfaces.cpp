@@ -1,0 +1,409 @@
+// Tests of the surface meshing stages (interval assignment, curve meshes, structured linking
+// meshes, all-quad sources, morphed targets, writers) on the repository's models: data/geo (our
+// gmsh models, data/geo/meshing for this stage) and data/cad (public CAD models, licences in
+// data/cad/LICENSES.md). Every one-to-one sweepable volume must get: every bounding surface
+// all-quad, conformal along every curve (each mesh edge of the volume boundary used exactly twice),
+// every node on the input triangulation, no folded or inverted quad (scaled Jacobian at every
+// corner against the input triangle nearest to the corner, in the surface's own orientation),
+// and a minimum scaled Jacobian of at least 0.3.
+#define BOOST_TEST_MODULE meshing_surfaces
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL_sweep/IO/read_gmsh.h>
+#include <CGAL_sweep/IO/write_gmsh_mesh.h>
+#include <CGAL_sweep/IO/write_vtu.h>
+#include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/mesh_surfaces.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+namespace SW = CGAL::Sweep;
+
+namespace {
+
+const std::string data = CGAL_SWEEP_DATA_DIR "/";
+
+struct Meshed
+{
+  SW::Faceted_brep brep;
+  SW::Assembly_detection detection;
+  SW::Surface_meshing result;
+};
+
+const Meshed& meshed(const std::string& file)
+{
+  static std::map<std::string, std::unique_ptr<Meshed>> cache;
+  auto& m = cache[file];
+  if(!m) {
+    m.reset(new Meshed);
+    m->brep = SW::read_gmsh(data + file);
+    m->detection = SW::detect_assembly(m->brep);
+    m->result = SW::mesh_surfaces(m->brep, m->detection);
+  }
+  return *m;
+}
+
+double diagonal(const SW::Faceted_brep& b)
+{
+  return SW::default_mesh_size(b) * 20;
+}
+
+// Checks one meshed volume; returns its minimum corner scaled Jacobian.
+double check_volume(const Meshed& M, const SW::Swept_volume_surfaces& v)
+{
+  const SW::Faceted_brep& b = M.brep;
+  const SW::Sweep_mesh& mesh = M.result.mesh;
+  const SW::Index vi = b.volume_index(v.volume);
+  BOOST_REQUIRE(vi != SW::invalid_index);
+  const double tol = 1e-6 * diagonal(b);
+  std::map<std::pair<SW::Mesh_node_index, SW::Mesh_node_index>, int> uses;
+  double min_sj = 1;
+  for(const auto& vs : b.volumes[vi].surfaces) {
+    const int sid = b.surfaces[vs.surface].id;
+    const SW::Sweep_mesh::Surface_patch* p = mesh.surface(sid);
+    BOOST_REQUIRE_MESSAGE(p != nullptr, "volume " << v.volume << ": surface " << sid << " has no mesh");
+    BOOST_CHECK_MESSAGE(!p->quads.empty(), "surface " << sid << " has no quad");
+    SW::internal::Meshed_surface_geometry geo(b, vs.surface);
+    for(const auto& q : p->quads) {
+      for(int k = 0; k < 4; ++k) {
+        SW::Mesh_node_index a = q[k], c = q[(k + 1) % 4];
+        BOOST_CHECK(a != c);
+        ++uses[std::make_pair((std::min)(a, c), (std::max)(a, c))];
+        // on the triangulation of this surface
+        const auto& x = mesh.nodes[a];
+        BOOST_CHECK_MESSAGE(geo.distance(x) <= tol, "surface " << sid << ": node " << a << " is " << geo.distance(x)
+                                                                 << " off the triangulation");
+        // corner scaled Jacobian against the nearest triangle's normal (surface orientation)
+        const auto e1 = mesh.nodes[q[(k + 1) % 4]] - x, e2 = mesh.nodes[q[(k + 3) % 4]] - x;
+        const double l = std::sqrt(e1.squared_length() * e2.squared_length());
+        const double j = l > 0 ? CGAL::cross_product(e1, e2) * geo.normal_at(x) / l : 0;
+        min_sj = (std::min)(min_sj, j);
+      }
+    }
+  }
+  for(const auto& u : uses)
+    BOOST_CHECK_MESSAGE(u.second == 2, "volume " << v.volume << ": mesh edge " << u.first.first << "-" << u.first.second
+                                                 << " used " << u.second << " time(s)");
+  BOOST_CHECK_MESSAGE(min_sj > 0, "volume " << v.volume << ": folded or inverted quad (scaled Jacobian " << min_sj << ")");
+  // layers: loops of equal length on every layer, layer 0 on the source, the last on the target
+  BOOST_REQUIRE_EQUAL(v.layer_loops.size(), v.layers + 1);
+  BOOST_CHECK(v.layers >= 1);
+  const SW::Index ts = b.surface_index(v.target);
+  std::set<SW::Mesh_node_index> target_nodes;
+  for(const auto& L : b.surfaces[ts].loops) {
+    auto n = M.result.curves.loop_nodes(L);
+    target_nodes.insert(n.begin(), n.end());
+  }
+  for(const auto& layer : v.layer_loops) {
+    BOOST_REQUIRE_EQUAL(layer.size(), v.layer_loops[0].size());
+    for(std::size_t l = 0; l < layer.size(); ++l) BOOST_CHECK_EQUAL(layer[l].size(), v.layer_loops[0][l].size());
+  }
+  for(const auto& L : v.layer_loops.back())
+    for(SW::Mesh_node_index n : L) BOOST_CHECK(target_nodes.count(n));
+  return min_sj;
+}
+
+// Every one-to-one volume of the model is meshed, `expected` of them, each passing check_volume
+// with a minimum scaled Jacobian of at least `min_quality`.
+void check_model(const std::string& file, std::size_t expected, double min_quality = 0.3)
+{
+  BOOST_TEST_CONTEXT(file)
+  {
+    const Meshed& M = meshed(file);
+    BOOST_REQUIRE_MESSAGE(M.result.intervals.feasible, M.result.intervals.message);
+    std::set<int> one_to_one, done;
+    for(const auto& vd : M.detection.detection.volumes)
+      if(vd.sweep.variety == SW::Sweep_variety::ONE_TO_ONE) one_to_one.insert(vd.sweep.volume);
+    for(const auto& v : M.result.volumes) done.insert(v.volume);
+    BOOST_CHECK_EQUAL(done.size(), expected);
+    for(int v : one_to_one) BOOST_CHECK_MESSAGE(done.count(v), "one-to-one volume " << v << " was not meshed");
+    for(const auto& v : M.result.volumes) {
+      double q = check_volume(M, v);
+      BOOST_CHECK_MESSAGE(q >= min_quality, "volume " << v.volume << ": min scaled Jacobian " << q << " < " << min_quality);
+    }
+    for(const auto& r : M.result.surfaces) BOOST_CHECK_MESSAGE(r.meshed, "surface " << r.surface << ": " << r.reason);
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(surface_meshes)
+
+BOOST_AUTO_TEST_CASE(generated_models)
+{
+  check_model("geo/box.msh", 1);
+  check_model("geo/cylinder.msh", 1);
+  check_model("geo/box_through_hole.msh", 1);
+  check_model("geo/extruded_profile.msh", 1);
+  check_model("geo/extruded_profile_cs025.msh", 1);
+  check_model("geo/revolved_profile.msh", 1);  // 120 degrees: the hole wall is a torus section
+}
+
+BOOST_AUTO_TEST_CASE(meshing_models)
+{
+  check_model("geo/meshing/plate_three_holes.msh", 1);
+  check_model("geo/meshing/l_profile.msh", 1);  // reflex corner, oblique sweep
+  check_model("geo/meshing/tube.msh", 1);        // annular (periodic) caps
+  check_model("geo/meshing/stacked_cylinders.msh", 2);
+}
+
+BOOST_AUTO_TEST_CASE(cad_models)
+{
+  check_model("cad/meshkit/msh/brick.msh", 1);
+  check_model("cad/meshkit/msh/brickHole.msh", 1);
+  check_model("cad/meshkit/msh/cylcube.msh", 2);
+  check_model("cad/meshkit/msh/three_bricks.msh", 3);
+  check_model("cad/meshkit/msh/assygen_default.msh", 4);
+  check_model("cad/mambo/msh/B0.msh", 1);
+  check_model("cad/hexme/msh/s01o_cube.msh", 1);
+  check_model("cad/hexme/msh/s02o_prism.msh", 1);
+  check_model("cad/hexme/msh/s03o_pentagon.msh", 1);
+  // a loft from an 80-degree to a 150-degree triangle corner: the corner quad of the morphed source
+  // mesh cannot reach 0.3 there (sin 150 = 0.5 at best at that corner, less at its others)
+  check_model("cad/hexme/msh/n04o_transition_prism.msh", 1, 0.2);
+}
+
+BOOST_AUTO_TEST_CASE(multisweep_volumes_are_skipped_with_a_reason)
+{
+  const Meshed& M = meshed("geo/box_blind_hole.msh");
+  BOOST_CHECK(M.result.volumes.empty());
+  BOOST_REQUIRE_EQUAL(M.result.skipped.size(), 1u);
+  BOOST_CHECK_EQUAL(M.result.skipped[0].volume, 3);
+  BOOST_CHECK(M.result.skipped[0].reason.find("many_to_one") != std::string::npos);
+  const Meshed& S = meshed("geo/sphere.msh");
+  BOOST_REQUIRE_EQUAL(S.result.skipped.size(), 1u);
+  BOOST_CHECK(S.result.skipped[0].reason.find("not sweepable") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(shared_surface_meshed_once)
+{
+  // stacked cylinders: the disk between them is the target of the volume meshed first and the
+  // source of the other; its nodes are the same for both volumes
+  const Meshed& M = meshed("geo/meshing/stacked_cylinders.msh");
+  BOOST_REQUIRE_EQUAL(M.result.volumes.size(), 2u);
+  const auto& first = M.result.volumes[0];
+  const auto& second = M.result.volumes[1];
+  BOOST_CHECK_EQUAL(first.target, second.source);
+  std::size_t patches = 0;
+  for(const auto& p : M.result.mesh.surfaces) patches += p.id == first.target;
+  BOOST_CHECK_EQUAL(patches, 1u);
+  BOOST_CHECK(first.layer_loops.back() == second.layer_loops.front());
+}
+
+BOOST_AUTO_TEST_CASE(structured_linking_meshes)
+{
+  // box: 6 map surfaces, every linking grid has the layer count of the sweep
+  const Meshed& M = meshed("geo/box.msh");
+  BOOST_REQUIRE_EQUAL(M.result.volumes.size(), 1u);
+  const auto& v = M.result.volumes[0];
+  for(int id : v.linking) {
+    const SW::Structured_surface_mesh* g = M.result.structured_mesh(id);
+    BOOST_REQUIRE(g != nullptr);
+    BOOST_CHECK(!g->periodic);
+    BOOST_CHECK(g->ni == v.layers || g->nj == v.layers);
+    BOOST_CHECK_EQUAL(M.result.mesh.surface(id)->quads.size(), g->ni * g->nj);
+  }
+  // cylinder side: periodic, as many columns as curve intervals on its loops
+  const Meshed& C = meshed("geo/cylinder.msh");
+  const SW::Structured_surface_mesh* g = C.result.structured_mesh(1);
+  BOOST_REQUIRE(g != nullptr);
+  BOOST_CHECK(g->periodic);
+  BOOST_CHECK_EQUAL(g->nj, C.result.volumes.at(0).layers);
+  BOOST_CHECK_EQUAL(int(g->ni), C.result.intervals.intervals(C.brep, C.brep.curves[C.brep.surfaces[C.brep.surface_index(1)].loops[0].uses[0].curve].id));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(intervals)
+
+// The solved counts satisfy every surface scheme's constraint and every sweep's chain equality.
+void check_constraints(const std::string& file)
+{
+  BOOST_TEST_CONTEXT(file)
+  {
+    const Meshed& M = meshed(file);
+    const SW::Faceted_brep& b = M.brep;
+    const SW::Interval_assignment& ia = M.result.intervals;
+    BOOST_REQUIRE(ia.feasible);
+    for(SW::Index c = 0; c < b.curves.size(); ++c) BOOST_CHECK(ia.curve_intervals[c] >= 1);
+    for(SW::Index s = 0; s < b.surfaces.size(); ++s) {
+      const auto& S = b.surfaces[s];
+      const auto& sc = M.detection.detection.surfaces[s];
+      if(sc.scheme == SW::Surface_scheme::MAP || sc.scheme == SW::Surface_scheme::SUBMAP) {
+        for(SW::Index l = 0; l < S.loops.size(); ++l) {
+          int sum[4] = {0, 0, 0, 0};
+          for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) sum[sc.directions[l][k]] += ia.curve_intervals[S.loops[l].uses[k].curve];
+          BOOST_CHECK_MESSAGE(sum[0] == sum[2] && sum[1] == sum[3], "surface " << S.id << ": +i " << sum[0] << " -i " << sum[2]
+                                                                             << " +j " << sum[1] << " -j " << sum[3]);
+        }
+      } else if(sc.scheme == SW::Surface_scheme::PERIODIC) {
+        int a = 0, c = 0;
+        for(const auto& u : S.loops[0].uses) a += ia.curve_intervals[u.curve];
+        for(const auto& u : S.loops[1].uses) c += ia.curve_intervals[u.curve];
+        BOOST_CHECK_MESSAGE(a == c, "periodic surface " << S.id << ": loops " << a << " and " << c);
+        BOOST_CHECK(ia.surface_layers[s] >= 1);
+      } else {
+        for(const auto& L : S.loops) {
+          int a = 0;
+          for(const auto& u : L.uses) a += ia.curve_intervals[u.curve];
+          BOOST_CHECK_MESSAGE(a % 2 == 0 && a >= 6, "paved surface " << S.id << ": loop with " << a << " intervals");
+        }
+      }
+    }
+    // chains: every linking surface of a meshed volume spans the same number of layers
+    for(const auto& v : M.result.volumes)
+      for(int id : v.linking) {
+        const SW::Structured_surface_mesh* g = M.result.structured_mesh(id);
+        BOOST_REQUIRE(g != nullptr);
+        BOOST_CHECK_MESSAGE(g->nj == v.layers || (!g->periodic && g->ni == v.layers),
+                            "volume " << v.volume << ": linking surface " << id << " is " << g->ni << " x " << g->nj
+                                      << ", the sweep has " << v.layers << " layers");
+      }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(solved_counts_satisfy_the_constraints)
+{
+  for(const char* f : {"geo/box.msh", "geo/box_through_hole.msh", "geo/extruded_profile.msh", "geo/revolved_profile.msh",
+                       "geo/stepped.msh", "geo/box_blind_hole.msh", "geo/meshing/plate_three_holes.msh",
+                       "cad/meshkit/msh/assygen_default.msh", "cad/mambo/msh/B0.msh", "cad/hexme/msh/i15o_s8.msh"})
+    check_constraints(f);
+}
+
+BOOST_AUTO_TEST_CASE(goals_follow_the_size)
+{
+  const Meshed& M = meshed("geo/box.msh");  // 2 x 2.5 x 3 (diagonal 4.39)
+  SW::Interval_options o;
+  o.size = 0.25;
+  SW::Interval_assignment a = SW::assign_intervals(M.brep, M.detection.detection, o);
+  BOOST_REQUIRE(a.feasible);
+  for(SW::Index c = 0; c < M.brep.curves.size(); ++c)
+    BOOST_CHECK_EQUAL(a.curve_intervals[c], int(std::lround(a.curve_lengths[c] / 0.25)));
+}
+
+BOOST_AUTO_TEST_CASE(hard_counts)
+{
+  const Meshed& M = meshed("geo/box.msh");
+  const SW::Faceted_brep& b = M.brep;
+  // two opposite curves of a map surface
+  const SW::Index s = 0;
+  const auto& L = b.surfaces[s].loops[0];
+  const auto& dir = M.detection.detection.surfaces[s].directions[0];
+  int c0 = 0, c2 = 0;
+  for(std::size_t k = 0; k < L.uses.size(); ++k) {
+    if(dir[k] == 0) c0 = b.curves[L.uses[k].curve].id;
+    if(dir[k] == 2) c2 = b.curves[L.uses[k].curve].id;
+  }
+  BOOST_REQUIRE(c0 != 0 && c2 != 0);
+  SW::Interval_options o;
+  o.hard_counts[c0] = 9;
+  SW::Interval_assignment a = SW::assign_intervals(b, M.detection.detection, o);
+  BOOST_REQUIRE(a.feasible);
+  BOOST_CHECK_EQUAL(a.intervals(b, c0), 9);
+  BOOST_CHECK_EQUAL(a.intervals(b, c2), 9);
+  // conflicting hard counts: the conflict names both curves and the surface between them
+  o.hard_counts[c2] = 4;
+  SW::Interval_assignment x = SW::assign_intervals(b, M.detection.detection, o);
+  BOOST_CHECK(!x.feasible);
+  BOOST_CHECK(std::count(x.conflict_curves.begin(), x.conflict_curves.end(), c0) == 1);
+  BOOST_CHECK(std::count(x.conflict_curves.begin(), x.conflict_curves.end(), c2) == 1);
+  BOOST_CHECK_EQUAL(x.conflict_surfaces.size() + x.conflict_sweeps.size(), 1u);
+  if(!x.conflict_surfaces.empty()) BOOST_CHECK_EQUAL(x.conflict_surfaces[0], b.surfaces[s].id);
+  BOOST_CHECK(x.message.find("curve " + std::to_string(c0)) != std::string::npos);
+  // a curve that does not exist is bad input
+  SW::Interval_options bad;
+  bad.hard_counts[9999] = 3;
+  BOOST_CHECK_THROW(SW::assign_intervals(b, M.detection.detection, bad), SW::Input_error);
+  // an infeasible assignment meshes nothing and says why
+  SW::Surface_meshing_options mo;
+  mo.intervals = o;
+  SW::Surface_meshing r = SW::mesh_surfaces(b, M.detection, mo);
+  BOOST_CHECK(r.volumes.empty());
+  BOOST_REQUIRE_EQUAL(r.skipped.size(), 1u);
+  BOOST_CHECK(r.skipped[0].reason.find("interval assignment") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(output)
+
+BOOST_AUTO_TEST_CASE(curve_nodes_by_arc_length)
+{
+  const Meshed& M = meshed("geo/cylinder.msh");
+  const SW::Faceted_brep& b = M.brep;
+  for(SW::Index c = 0; c < b.curves.size(); ++c) {
+    const auto& n = M.result.curves.curve_nodes[c];
+    BOOST_REQUIRE_EQUAL(int(n.size()), M.result.intervals.curve_intervals[c] + 1);
+    if(b.curves[c].closed()) BOOST_CHECK_EQUAL(n.front(), n.back());
+    // equal chords on a circle sampled by arc length
+    double lo = 1e300, hi = 0;
+    for(std::size_t k = 0; k + 1 < n.size(); ++k) {
+      double d = std::sqrt(CGAL::squared_distance(M.result.mesh.nodes[n[k]], M.result.mesh.nodes[n[k + 1]]));
+      lo = (std::min)(lo, d);
+      hi = (std::max)(hi, d);
+    }
+    BOOST_CHECK_LT(hi - lo, 0.02 * hi);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(deterministic)
+{
+  const Meshed& M = meshed("geo/box_through_hole.msh");
+  SW::Surface_meshing again = SW::mesh_surfaces(M.brep, M.detection);
+  BOOST_REQUIRE_EQUAL(again.mesh.nodes.size(), M.result.mesh.nodes.size());
+  for(std::size_t k = 0; k < again.mesh.nodes.size(); ++k) BOOST_CHECK(again.mesh.nodes[k] == M.result.mesh.nodes[k]);
+  BOOST_CHECK_EQUAL(again.mesh.number_of_quads(), M.result.mesh.number_of_quads());
+}
+
+BOOST_AUTO_TEST_CASE(msh_and_vtu_written_and_read_back)
+{
+  const Meshed& M = meshed("geo/extruded_profile.msh");
+  std::ostringstream os;
+  SW::write_gmsh_mesh(os, M.brep, M.result.mesh);
+  const std::string s = os.str();
+  BOOST_CHECK(s.find("$MeshFormat\n4.1 0 8\n") == 0);
+  // element blocks: one per surface, type 3 on the input surface tag
+  std::istringstream is(s.substr(s.find("$Elements")));
+  std::string line;
+  std::getline(is, line);
+  std::size_t nb, ne, lo, hi;
+  is >> nb >> ne >> lo >> hi;
+  BOOST_CHECK_EQUAL(nb, M.result.mesh.surfaces.size());
+  BOOST_CHECK_EQUAL(ne, M.result.mesh.number_of_quads());
+  for(std::size_t k = 0; k < nb; ++k) {
+    int dim, tag, type;
+    std::size_t n;
+    is >> dim >> tag >> type >> n;
+    BOOST_CHECK_EQUAL(dim, 2);
+    BOOST_CHECK_EQUAL(type, 3);
+    BOOST_REQUIRE(M.result.mesh.surface(tag) != nullptr);
+    BOOST_CHECK_EQUAL(n, M.result.mesh.surface(tag)->quads.size());
+    for(std::size_t i = 0; i < n; ++i) std::getline(is >> std::ws, line);
+  }
+  std::ostringstream vs;
+  SW::write_vtu(vs, M.result.mesh);
+  BOOST_CHECK(vs.str().find("NumberOfCells=\"" + std::to_string(M.result.mesh.number_of_quads()) + "\"") != std::string::npos);
+  // gmsh reads the file back (when gmsh is installed)
+  if(std::system("command -v gmsh > /dev/null 2>&1") == 0) {
+    const std::string file = "test_meshing_surfaces_out.msh";
+    SW::write_gmsh_mesh(file, M.brep, M.result.mesh);
+    const std::string log = "test_meshing_surfaces_out.log";
+    int rc = std::system(("gmsh " + file + " -parse_and_exit > " + log + " 2>&1").c_str());
+    BOOST_CHECK_EQUAL(rc, 0);
+    std::ifstream in(log);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    BOOST_CHECK(text.find("Error") == std::string::npos);
+    BOOST_CHECK(text.find(std::to_string(M.result.mesh.number_of_quads()) + " elements") != std::string::npos);
+    std::remove(file.c_str());
+    std::remove(log.c_str());
+  } else
+    BOOST_TEST_MESSAGE("gmsh not found: read-back skipped");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
