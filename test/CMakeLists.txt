@@ -29,6 +29,10 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_verification.cpp)
   cgal_sweep_add_test(test_verification test_verification.cpp)
 endif()
+# One-to-one sweeping into hexahedra (issue 11).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_hexahedra.cpp)
+  cgal_sweep_add_test(test_sweep_hexahedra test_sweep_hexahedra.cpp)
+endif()
 
 # libFuzzer target for the MSH reader (not in CI): cmake -DCGAL_SWEEP_BUILD_FUZZER=ON -DCMAKE_CXX_COMPILER=clang++
 if(CGAL_SWEEP_BUILD_FUZZER)

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 namespace CGAL {
@@ -101,6 +103,27 @@ double quad_scaled_jacobian(const std::array<Point_3, 4>& x)
   return quad_scaled_jacobian(x, n / l);
 }
 
+/// Volume of a hexahedron (gmsh/VTK corner order): each face split into four triangles at its
+/// centre, each triangle coned to the element's centroid (exact for planar faces; for warped
+/// faces it is the volume enclosed by the triangulated faces). Negative for an inverted element.
+template <class Point_3>
+double hex_volume(const std::array<Point_3, 8>& x)
+{
+  static const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  double cx = 0, cy = 0, cz = 0;
+  for(const auto& p : x) { cx += p.x(); cy += p.y(); cz += p.z(); }
+  const Point_3 c(cx / 8, cy / 8, cz / 8);
+  double v = 0;
+  for(const auto& face : f) {
+    double fx = 0, fy = 0, fz = 0;
+    for(int i : face) { fx += x[i].x(); fy += x[i].y(); fz += x[i].z(); }
+    const Point_3 m(fx / 4, fy / 4, fz / 4);
+    for(int i = 0; i < 4; ++i)
+      v += CGAL::determinant(x[face[i]] - m, x[face[(i + 1) % 4]] - m, m - c);
+  }
+  return v / 6;
+}
+
 /// Corner points of element `e` of a mesh.
 template <std::size_t N>
 std::array<Sweep_mesh::Point_3, N> element_points(const Sweep_mesh& m, const std::array<Mesh_node_index, N>& e)
@@ -108,6 +131,93 @@ std::array<Sweep_mesh::Point_3, N> element_points(const Sweep_mesh& m, const std
   std::array<Sweep_mesh::Point_3, N> p;
   for(std::size_t i = 0; i < N; ++i) p[i] = m.nodes[e[i]];
   return p;
+}
+
+/// Distribution of a quality measure in [-1, 1] (scaled Jacobians): one bin for the invalid values
+/// (<= 0) and ten bins of width 0.1 over (0, 1], with the count, minimum and mean.
+struct Quality_histogram
+{
+  static const int number_of_bins = 11;
+  std::array<std::size_t, number_of_bins> bins{};  ///< bins[0]: <= 0; bins[i]: ((i-1)/10, i/10]
+  std::size_t count = 0;
+  double min = (std::numeric_limits<double>::max)();
+  double max = -(std::numeric_limits<double>::max)();
+  double sum = 0;
+
+  static int bin_of(double q)
+  {
+    if(!(q > 0)) return 0;
+    const int b = int(std::ceil(q * 10 - 1e-12));
+    return (std::max)(1, (std::min)(10, b));
+  }
+  void add(double q)
+  {
+    ++bins[std::size_t(bin_of(q))];
+    ++count;
+    min = (std::min)(min, q);
+    max = (std::max)(max, q);
+    sum += q;
+  }
+  void add(const Quality_histogram& h)
+  {
+    for(int i = 0; i < number_of_bins; ++i) bins[std::size_t(i)] += h.bins[std::size_t(i)];
+    count += h.count;
+    min = (std::min)(min, h.min);
+    max = (std::max)(max, h.max);
+    sum += h.sum;
+  }
+  double mean() const { return count ? sum / double(count) : 0.; }
+  /// Lower and upper bound of bin i.
+  static double lower(int i) { return i == 0 ? -1. : (i - 1) / 10.; }
+  static double upper(int i) { return i == 0 ? 0. : i / 10.; }
+};
+
+/// Prints a histogram as a text table with bars (one line per non-empty bin, plus the extremes).
+template <class Ostream>
+Ostream& write_histogram(Ostream& os, const Quality_histogram& h, int width = 40)
+{
+  std::size_t top = 1;
+  for(std::size_t b : h.bins) top = (std::max)(top, b);
+  char line[160];
+  for(int i = 0; i < Quality_histogram::number_of_bins; ++i) {
+    const std::size_t b = h.bins[std::size_t(i)];
+    if(b == 0) continue;
+    const int bar = int((double(b) * width + double(top) - 1) / double(top));
+    if(i == 0) std::snprintf(line, sizeof line, "  [ -1.0, 0.0] %10zu  ", b);
+    else std::snprintf(line, sizeof line, "  ( %.1f, %.1f] %10zu  ", Quality_histogram::lower(i), Quality_histogram::upper(i), b);
+    os << line << std::string(std::size_t(bar), '#') << "\n";
+  }
+  if(h.count) {
+    std::snprintf(line, sizeof line, "  %zu elements, min %.4f, mean %.4f, max %.4f\n", h.count, h.min, h.mean(), h.max);
+    os << line;
+  }
+  return os;
+}
+
+/// Scaled Jacobians of the hexahedra of volume `id` of a mesh (empty histogram when it has none).
+inline Quality_histogram hex_quality(const Sweep_mesh& m, int id)
+{
+  Quality_histogram h;
+  if(const Sweep_mesh::Volume_block* v = m.volume(id))
+    for(const auto& e : v->hexahedra) h.add(hex_scaled_jacobian(element_points(m, e)));
+  return h;
+}
+
+/// Scaled Jacobians of all hexahedra of a mesh.
+inline Quality_histogram hex_quality(const Sweep_mesh& m)
+{
+  Quality_histogram h;
+  for(const auto& v : m.volumes) h.add(hex_quality(m, v.id));
+  return h;
+}
+
+/// True when every corner Jacobian of every hexahedron of the mesh is strictly positive.
+inline bool all_hexahedra_valid(const Sweep_mesh& m)
+{
+  for(const auto& v : m.volumes)
+    for(const auto& e : v.hexahedra)
+      if(!(hex_min_corner_jacobian(element_points(m, e)) > 0)) return false;
+  return true;
 }
 
 } // namespace Sweep

@@ -1,0 +1,439 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_SWEEP_HEXAHEDRA_H
+#define CGAL_SWEEP_SWEEP_HEXAHEDRA_H
+
+/// \file sweep_hexahedra.h
+/// One-to-one sweeping: the hexahedra of every one-to-one sweepable volume from the quad meshes of
+/// its surfaces (the source all-quad, the linking surfaces structured, the target the source mesh
+/// morphed onto it).
+///
+/// Per volume (Cai & Tautges 2014, §3 and Algorithm 1, line 8, "OneToOneSwept"):
+///  1. layers from topology: layer 0 is the source's boundary; walking the structured linking
+///     quads away from the source gives the boundary loops of layer k (the k-th rows), down to the
+///     target; the target's interior nodes are matched to the source's by walking both meshes;
+///  2. interior nodes of layer k: the source's interior nodes are bound once to the source loops,
+///     projected onto the plane of the outer loop's pseudo-area normal (eqs. 3-5), and morphed with
+///     layer k's projected loops by harmonic coordinates (eqs. 6-7); the same from the target; the
+///     two are blended with the weight of the layer's position between source and target (the mean
+///     arc-length fraction of the linking columns, k/n for evenly spaced layers), so that the first
+///     layers follow the source and the last ones the target. `Sweep_placement::LEAST_SQUARES` uses
+///     the least-squares affine map between the projected loops instead (Shepherd et al. 2000,
+///     §3.1.1; Roca, Sarrate & Huerta 2005);
+///  3. validity, not hope: every hexahedron is checked (all eight corner Jacobians > 0, the scaled
+///     Jacobian above the quality threshold); inverted ones are repaired by untangling the interior
+///     nodes of their layer against the neighbour layers, then checked again; a volume that stays
+///     inverted is reported with the reason and the layer, and gets no hexahedra in the mesh.
+/// Boundary nodes are the surface meshes' nodes (they lie on the input triangulation); the sweep
+/// adds interior nodes only (owner dimension 3).
+///
+/// Assemblies: volumes are swept in the order given (sweep-group order with the overload taking an
+/// `Assembly_detection`); a surface shared by two volumes has one mesh, so their hexahedra share
+/// its nodes. Volumes are swept on several threads and joined to the mesh in that order: the
+/// output does not depend on the number of threads.
+
+#include <CGAL_sweep/Error.h>
+#include <CGAL_sweep/Sweep_mesh.h>
+#include <CGAL_sweep/Sweep_parameters.h>
+#include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/internal/sweep/layer_maps.h>
+#include <CGAL_sweep/internal/sweep/sweep_layers.h>
+#include <CGAL_sweep/internal/sweep/swept_block.h>
+#include <CGAL_sweep/mesh_quality.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// How the interior nodes of a sweep layer are placed.
+enum class Sweep_placement
+{
+  HARMONIC,      ///< harmonic-coordinate cage morph (Cai & Tautges 2014, eqs. 6-7); default
+  LEAST_SQUARES  ///< least-squares affine map between the loops (Shepherd et al. 2000, §3.1.1)
+};
+
+inline const char* to_string(Sweep_placement p) { return p == Sweep_placement::HARMONIC ? "harmonic" : "least-squares"; }
+
+/// Outcome of sweeping one volume.
+enum class Hex_status
+{
+  MESHED,           ///< hexahedra added, all valid and above the quality threshold
+  NOT_SWEEPABLE,    ///< detection found no sweep
+  MULTISWEEP,       ///< many-to-one or many-to-many: left to the multisweep stage
+  NO_SURFACE_MESH,  ///< a bounding surface has no quads
+  SURFACE_MISMATCH, ///< the surface meshes do not make a sweep (not structured, target not the morphed source)
+  PLACEMENT_FAILED, ///< the interior nodes could not be placed (source not projectable onto its plane)
+  INVERTED,         ///< an inverted hexahedron remained after repair
+  LOW_QUALITY       ///< valid, but a hexahedron stays below the quality threshold after repair
+};
+
+inline const char* to_string(Hex_status s)
+{
+  switch(s) {
+    case Hex_status::MESHED: return "meshed";
+    case Hex_status::NOT_SWEEPABLE: return "not_sweepable";
+    case Hex_status::MULTISWEEP: return "multisweep";
+    case Hex_status::NO_SURFACE_MESH: return "no_surface_mesh";
+    case Hex_status::SURFACE_MISMATCH: return "surface_mismatch";
+    case Hex_status::PLACEMENT_FAILED: return "placement_failed";
+    case Hex_status::INVERTED: return "inverted";
+    default: return "low_quality";
+  }
+}
+
+inline std::ostream& operator<<(std::ostream& os, Hex_status s) { return os << to_string(s); }
+inline std::ostream& operator<<(std::ostream& os, Sweep_placement p) { return os << to_string(p); }
+
+/// Result for one volume.
+struct Volume_hexahedra
+{
+  int volume = 0;
+  Hex_status status = Hex_status::NOT_SWEEPABLE;
+  std::string reason;             ///< why not meshed (empty when meshed)
+  int layer = -1;                 ///< the hexahedron layer (0 = at the source) where it failed, or -1
+  int source = 0, target = 0;     ///< surface ids of a one-to-one sweep
+  std::size_t layers = 0;         ///< hexahedron layers
+  std::size_t hexahedra = 0;      ///< hexahedra added to the mesh (0 unless meshed)
+  std::size_t interior_nodes = 0; ///< nodes added inside the volume
+  std::size_t repaired_nodes = 0; ///< node moves made by the repair
+  std::size_t inverted_before_repair = 0; ///< hexahedra inverted or below the threshold before repair
+  Quality_histogram quality;      ///< scaled Jacobians of the volume's hexahedra (also when not meshed)
+  bool meshed() const { return status == Hex_status::MESHED; }
+  double min_scaled_jacobian() const { return quality.count ? quality.min : 0.; }
+  double mean_scaled_jacobian() const { return quality.mean(); }
+};
+
+/// Result of sweep_hexahedra(): one entry per volume in the order swept, and all hexahedra added.
+struct Sweep_hexahedra_result
+{
+  std::vector<Volume_hexahedra> volumes;
+  Quality_histogram quality;  ///< over the hexahedra added
+  std::size_t hexahedra = 0;
+  std::size_t number_meshed() const
+  {
+    std::size_t n = 0;
+    for(const auto& v : volumes) n += v.meshed();
+    return n;
+  }
+  const Volume_hexahedra* volume(int id) const
+  {
+    for(const auto& v : volumes)
+      if(v.volume == id) return &v;
+    return nullptr;
+  }
+};
+
+/// Progress report: called when a volume starts (`layer == 0`), after each layer is placed and
+/// when it is done (`layer == layers`). Called from the sweeping threads: make it thread-safe.
+typedef std::function<void(int volume, std::size_t layer, std::size_t layers)> Sweep_progress;
+
+namespace internal_np {
+enum sweep_placement_t { sweep_placement };
+enum quality_threshold_t { quality_threshold };
+enum sweep_progress_t { sweep_progress };
+} // namespace internal_np
+
+namespace parameters {
+
+#define CGAL_SWEEP_NAMED_PARAMETER(NAME, TYPE)                                                                     \
+  inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(const TYPE& v)                          \
+  {                                                                                                                \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t>(v);                                        \
+  }                                                                                                                \
+  template <class T, class Tag, class Base>                                                                        \
+  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base> > NAME( \
+      const TYPE& v, const CGAL::Named_function_parameters<T, Tag, Base>& np)                                      \
+  {                                                                                                                \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base> >( \
+        v, np);                                                                                                    \
+  }
+
+/// Placement of the interior nodes (default `Sweep_placement::HARMONIC`). Appends to other named
+/// parameters as `sweep_placement(p, number_of_threads(2))`.
+CGAL_SWEEP_NAMED_PARAMETER(sweep_placement, Sweep_placement)
+/// Smallest acceptable scaled Jacobian (default 0: every hexahedron valid). Hexahedra at or below
+/// it are repaired; a volume that keeps one is reported `LOW_QUALITY` (or `INVERTED`) and not meshed.
+CGAL_SWEEP_NAMED_PARAMETER(quality_threshold, double)
+/// Progress callback (default none), see `Sweep_progress`.
+CGAL_SWEEP_NAMED_PARAMETER(sweep_progress, Sweep_progress)
+
+#undef CGAL_SWEEP_NAMED_PARAMETER
+
+} // namespace parameters
+
+namespace internal {
+
+struct Swept_volume
+{
+  Volume_hexahedra result;
+  std::unique_ptr<Sweep_layers> layers;
+  std::unique_ptr<Swept_block> block;
+};
+
+template <class Kernel, class Map>
+void place_layers(Swept_block& B, const Sweep_mesh& mesh, const Sweep_progress& progress, int volume)
+{
+  typedef typename Kernel::Point_3 Point_3;
+  const Sweep_layers& L = *B.L;
+  const std::size_t n = L.number_of_layers, nb = L.number_of_boundary_nodes, ni = L.number_of_interior_nodes();
+  auto loops = [&](std::size_t k) {
+    std::vector<std::vector<Point_3> > r(L.number_of_loops());
+    for(std::size_t l = 0; l < r.size(); ++l)
+      for(std::size_t i = L.loop_begin[l]; i < L.loop_begin[l + 1]; ++i) r[l].push_back(mesh.nodes[L.boundary_node(k, i)]);
+    return r;
+  };
+  std::vector<Point_3> src(ni), tgt(ni);
+  for(std::size_t j = 0; j < ni; ++j) {
+    src[j] = mesh.nodes[L.source_nodes[nb + j]];
+    tgt[j] = mesh.nodes[L.target_interior[j]];
+  }
+  // Blending weight of node layer k: mean arc-length fraction along the linking columns.
+  std::vector<double> w(n + 1, 0.), total(nb, 0.);
+  std::vector<double> run(nb, 0.);
+  for(std::size_t i = 0; i < nb; ++i)
+    for(std::size_t k = 1; k <= n; ++k)
+      total[i] += std::sqrt(CGAL::squared_distance(mesh.nodes[L.boundary_node(k, i)], mesh.nodes[L.boundary_node(k - 1, i)]));
+  for(std::size_t k = 1; k <= n; ++k) {
+    double s = 0;
+    for(std::size_t i = 0; i < nb; ++i) {
+      run[i] += std::sqrt(CGAL::squared_distance(mesh.nodes[L.boundary_node(k, i)], mesh.nodes[L.boundary_node(k - 1, i)]));
+      s += total[i] > 0 ? run[i] / total[i] : double(k) / double(n);
+    }
+    w[k] = s / double(nb);
+  }
+  if(ni > 0 && n > 1) {
+    Map from_source(loops(0), src), from_target(loops(n), tgt);
+    std::vector<Point_3> a, b;
+    for(std::size_t k = 1; k < n; ++k) {
+      const auto lk = loops(k);
+      from_source.map(lk, a);
+      from_target.map(lk, b);
+      for(std::size_t j = 0; j < ni; ++j)
+        B.interior[(k - 1) * ni + j] = a[j] + w[k] * (b[j] - a[j]);
+      if(progress) progress(volume, k, n);
+    }
+  }
+}
+
+template <class Kernel>
+Swept_volume sweep_volume(const Sweep_mesh& mesh, const Sweep_scheme& s, Sweep_placement placement, double threshold,
+                          const Sweep_progress& progress)
+{
+  Swept_volume out;
+  Volume_hexahedra& r = out.result;
+  r.volume = s.volume;
+  if(!s.has_sweep()) {
+    r.status = Hex_status::NOT_SWEEPABLE;
+    r.reason = s.reason.empty() ? "no sweep" : s.reason;
+    return out;
+  }
+  if(s.variety != Sweep_variety::ONE_TO_ONE || s.sources.size() != 1 || s.targets.size() != 1) {
+    r.status = Hex_status::MULTISWEEP;
+    r.reason = std::string(to_string(s.variety)) + " sweep (" + std::to_string(s.sources.size()) + " source(s), " +
+               std::to_string(s.targets.size()) + " target(s)): left to the multisweep stage";
+    return out;
+  }
+  r.source = s.sources[0];
+  r.target = s.targets[0];
+  for(int id : {r.source, r.target}) {
+    const Sweep_mesh::Surface_patch* p = mesh.surface(id);
+    if(p == nullptr || p->quads.empty()) {
+      r.status = Hex_status::NO_SURFACE_MESH;
+      r.reason = "surface " + std::to_string(id) + " has no quads";
+      return out;
+    }
+  }
+  for(int id : s.linking) {
+    const Sweep_mesh::Surface_patch* p = mesh.surface(id);
+    if(p == nullptr || p->quads.empty()) {
+      r.status = Hex_status::NO_SURFACE_MESH;
+      r.reason = "linking surface " + std::to_string(id) + " has no quads";
+      return out;
+    }
+  }
+  try {
+    out.layers.reset(new Sweep_layers(extract_sweep_layers(mesh, r.source, r.target, s.linking)));
+  } catch(const Sweep_failure& e) {
+    r.status = Hex_status::SURFACE_MISMATCH;
+    r.reason = e.what();
+    r.layer = e.layer;
+    return out;
+  }
+  const Sweep_layers& L = *out.layers;
+  r.layers = L.number_of_layers;
+  out.block.reset(new Swept_block(mesh, L));
+  Swept_block& B = *out.block;
+  if(progress) progress(s.volume, 0, L.number_of_layers);
+  try {
+    if(placement == Sweep_placement::HARMONIC) place_layers<Kernel, Harmonic_layer_map<Kernel> >(B, mesh, progress, s.volume);
+    else place_layers<Kernel, Affine_layer_map<Kernel> >(B, mesh, progress, s.volume);
+  } catch(const Input_error& e) {
+    r.status = Hex_status::PLACEMENT_FAILED;
+    r.reason = std::string("interior nodes not placed: ") + e.what();
+    return out;
+  }
+  B.flip = B.orientation_vote() < 0;
+  // Repair what is invalid or below the threshold, and improve what is poor on the way (the
+  // acceptance stays `threshold`); a repair that leaves an inverted hexahedron is undone so that
+  // the report describes the placement itself.
+  const double repair_below = (std::max)(threshold, 0.2);
+  const auto bad = B.bad_hexahedra(repair_below);
+  std::size_t inverted = 0, low = 0;
+  int first_bad = -1;
+  auto check = [&]() {
+    r.quality = Quality_histogram();
+    inverted = low = 0;
+    first_bad = -1;
+    for(std::size_t k = 0; k < L.number_of_layers; ++k)
+      for(std::size_t q = 0; q < L.source_quads.size(); ++q) {
+        const auto x = B.hex_points(k, q);
+        const double sj = hex_scaled_jacobian(x);
+        r.quality.add(sj);
+        const bool inv = !(hex_min_corner_jacobian(x) > 0);
+        inverted += inv;
+        low += !inv && !(sj > threshold);
+        if((inv || !(sj > threshold)) && first_bad < 0) first_bad = int(k);
+      }
+  };
+  if(!bad.empty()) {
+    check();
+    r.inverted_before_repair = inverted + low;
+    const std::vector<typename Kernel::Point_3> placed = B.interior;
+    r.repaired_nodes = B.repair(repair_below);
+    check();
+    if(inverted > 0) {
+      B.interior = placed;
+      r.repaired_nodes = 0;
+      check();
+    }
+  } else {
+    check();
+  }
+  r.interior_nodes = B.interior.size();
+  if(inverted > 0) {
+    r.status = Hex_status::INVERTED;
+    r.layer = first_bad;
+    r.reason = std::to_string(inverted) + " hexahedra inverted after repair, the first in layer " + std::to_string(first_bad) +
+               " of " + std::to_string(L.number_of_layers) + " (from source surface " + std::to_string(r.source) + ")";
+  } else if(low > 0) {
+    r.status = Hex_status::LOW_QUALITY;
+    r.layer = first_bad;
+    r.reason = std::to_string(low) + " hexahedra with a scaled Jacobian at or below the threshold " +
+               std::to_string(threshold) + " after repair, the first in layer " + std::to_string(first_bad);
+  } else {
+    r.status = Hex_status::MESHED;
+    r.hexahedra = B.number_of_hexahedra();
+  }
+  if(progress) progress(s.volume, L.number_of_layers, L.number_of_layers);
+  return out;
+}
+
+// Adds a swept volume's interior nodes and hexahedra to the mesh.
+inline void join_swept_volume(Sweep_mesh& mesh, Swept_volume& v)
+{
+  const Swept_block& B = *v.block;
+  const Sweep_layers& L = *v.layers;
+  const Mesh_node_index base = Mesh_node_index(mesh.nodes.size());
+  mesh.nodes.reserve(mesh.nodes.size() + B.interior.size());
+  mesh.node_owners.reserve(mesh.nodes.size() + B.interior.size());
+  for(const auto& p : B.interior) mesh.add_node(p, Mesh_node_owner{3, v.result.volume});
+  auto node = [&](std::size_t k, std::uint32_t s) -> Mesh_node_index {
+    if(s < B.nb) return L.boundary_node(k, s);
+    if(k == 0) return L.source_nodes[s];
+    if(k == B.n) return L.target_interior[s - B.nb];
+    return base + Mesh_node_index((k - 1) * B.ni + (s - B.nb));
+  };
+  auto it = std::lower_bound(mesh.volumes.begin(), mesh.volumes.end(), v.result.volume,
+                             [](const Sweep_mesh::Volume_block& b, int id) { return b.id < id; });
+  if(it == mesh.volumes.end() || it->id != v.result.volume) {
+    Sweep_mesh::Volume_block b;
+    b.id = v.result.volume;
+    it = mesh.volumes.insert(it, b);
+  }
+  std::vector<Sweep_mesh::Hexahedron>& hex = it->hexahedra;
+  hex.reserve(hex.size() + B.number_of_hexahedra());
+  for(std::size_t k = 0; k < B.n; ++k)
+    for(std::size_t q = 0; q < L.source_quads.size(); ++q) {
+      const auto c = B.quad(q);
+      Sweep_mesh::Hexahedron h;
+      for(int i = 0; i < 4; ++i) {
+        h[std::size_t(i)] = node(k, c[std::size_t(i)]);
+        h[std::size_t(i) + 4] = node(k + 1, c[std::size_t(i)]);
+      }
+      hex.push_back(h);
+    }
+}
+
+} // namespace internal
+
+/// Sweeps every volume of `sweeps`, in that order, and adds the hexahedra of those that mesh to
+/// `mesh`, whose surfaces must carry the quad meshes of every source, target and linking surface of
+/// the one-to-one volumes (the interval assignment is read from them: a volume gets as many layers
+/// as its linking columns have quads).
+///
+/// Named parameters: `sweep_placement` (default HARMONIC), `quality_threshold` (default 0),
+/// `number_of_threads` (default: the hardware's; the result does not depend on it),
+/// `sweep_progress` (default none).
+/// \throws Input_error when a volume id of `sweeps` is not in `brep`.
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+Sweep_hexahedra_result sweep_hexahedra(const Faceted_brep& brep, const std::vector<Sweep_scheme>& sweeps, Sweep_mesh& mesh,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const Sweep_placement placement = choose_parameter(get_parameter(np, internal_np::sweep_placement), Sweep_placement::HARMONIC);
+  const double threshold = choose_parameter(get_parameter(np, internal_np::quality_threshold), 0.);
+  const Sweep_progress progress = choose_parameter(get_parameter(np, internal_np::sweep_progress), Sweep_progress());
+  const unsigned threads = get_number_of_threads(np);
+  for(const Sweep_scheme& s : sweeps)
+    if(brep.volume_index(s.volume) == invalid_index)
+      throw Input_error("sweep_hexahedra: volume " + std::to_string(s.volume) + " is not in " +
+                        (brep.source_name.empty() ? std::string("the B-rep") : brep.source_name));
+  std::vector<internal::Swept_volume> swept(sweeps.size());
+  internal::parallel_for(sweeps.size(), threads, [&](std::size_t i) {
+    swept[i] = internal::sweep_volume<Faceted_brep::Kernel>(mesh, sweeps[i], placement, threshold, progress);
+  });
+  Sweep_hexahedra_result result;
+  for(internal::Swept_volume& v : swept) {
+    if(v.result.meshed()) {
+      internal::join_swept_volume(mesh, v);
+      result.quality.add(v.result.quality);
+      result.hexahedra += v.result.hexahedra;
+    }
+    v.block.reset();
+    v.layers.reset();
+    result.volumes.push_back(std::move(v.result));
+  }
+  return result;
+}
+
+/// Same for an assembly: the volumes in sweep-group order (`grouping.groups`, each group from its
+/// uppermost sources down), then the volumes without a sweep (reported, not meshed).
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+Sweep_hexahedra_result sweep_hexahedra(const Faceted_brep& brep, const Assembly_detection& a, Sweep_mesh& mesh,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  std::vector<Sweep_scheme> order;
+  std::vector<char> seen(brep.volumes.size(), 0);
+  auto add = [&](int id) {
+    const Index v = brep.volume_index(id);
+    if(v == invalid_index || seen[v]) return;
+    seen[v] = 1;
+    order.push_back(a.detection.volumes[v].sweep);
+  };
+  for(const Sweep_group& g : a.grouping.groups)
+    for(int id : g.order) add(id);
+  for(const Faceted_brep::Volume& v : brep.volumes) add(v.id);
+  return sweep_hexahedra(brep, order, mesh, np);
+}
+
+} // namespace Sweep
+} // namespace CGAL
+
+#endif

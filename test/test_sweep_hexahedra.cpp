@@ -1,0 +1,446 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+// One-to-one sweeping into hexahedra (sweep_hexahedra.h): layers from the linking quads, interior
+// nodes by harmonic cage or least squares, validity check and repair, assemblies, threads.
+#define BOOST_TEST_MODULE test_sweep_hexahedra
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL_sweep/sweep_hexahedra.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <set>
+#include <vector>
+
+using namespace CGAL::Sweep;
+typedef Sweep_mesh::Point_3 Point_3;
+typedef Faceted_brep::Vector_3 Vector_3;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+// A planar quad mesh (x, y) with counter-clockwise quads.
+struct Quad_mesh_2
+{
+  std::vector<std::array<double, 2> > p;
+  std::vector<std::array<std::uint32_t, 4> > q;
+};
+
+// Annulus r0..r1 with nr rings of quads and nt sectors.
+Quad_mesh_2 annulus(double r0, double r1, int nr, int nt)
+{
+  Quad_mesh_2 m;
+  for(int i = 0; i <= nr; ++i)
+    for(int j = 0; j < nt; ++j) {
+      const double r = r0 + (r1 - r0) * i / nr, a = 2 * pi * j / nt;
+      m.p.push_back({{r * std::cos(a), r * std::sin(a)}});
+    }
+  for(int i = 0; i < nr; ++i)
+    for(int j = 0; j < nt; ++j) {
+      const std::uint32_t a = std::uint32_t(i * nt + j), b = std::uint32_t(i * nt + (j + 1) % nt);
+      m.q.push_back({{a, a + std::uint32_t(nt), b + std::uint32_t(nt), b}});
+    }
+  return m;
+}
+
+// O-grid disk of radius R: an m x m square block in the middle, nr rings around it (nodes of
+// valence 3 at the block's corners).
+Quad_mesh_2 o_grid_disk(double R, int m, int nr)
+{
+  Quad_mesh_2 g;
+  const double h = 0.35 * R;
+  std::map<std::pair<int, int>, std::uint32_t> grid;
+  for(int i = 0; i <= m; ++i)
+    for(int j = 0; j <= m; ++j) {
+      grid[{i, j}] = std::uint32_t(g.p.size());
+      g.p.push_back({{-h + 2 * h * i / m, -h + 2 * h * j / m}});
+    }
+  for(int i = 0; i < m; ++i)
+    for(int j = 0; j < m; ++j) g.q.push_back({{grid[{i, j}], grid[{i + 1, j}], grid[{i + 1, j + 1}], grid[{i, j + 1}]}});
+  // Boundary of the square, counter-clockwise, 4m nodes.
+  std::vector<std::uint32_t> ring;
+  for(int i = 0; i < m; ++i) ring.push_back(grid[{i, 0}]);
+  for(int j = 0; j < m; ++j) ring.push_back(grid[{m, j}]);
+  for(int i = m; i > 0; --i) ring.push_back(grid[{i, m}]);
+  for(int j = m; j > 0; --j) ring.push_back(grid[{0, j}]);
+  const int nt = int(ring.size());
+  std::vector<std::uint32_t> prev = ring;
+  for(int k = 1; k <= nr; ++k) {
+    std::vector<std::uint32_t> cur;
+    for(int j = 0; j < nt; ++j) {
+      const auto& s = g.p[ring[std::size_t(j)]];
+      const double a = std::atan2(s[1], s[0]), t = double(k) / nr;
+      cur.push_back(std::uint32_t(g.p.size()));
+      g.p.push_back({{(1 - t) * s[0] + t * R * std::cos(a), (1 - t) * s[1] + t * R * std::sin(a)}});
+    }
+    for(int j = 0; j < nt; ++j) {
+      const int jn = (j + 1) % nt;
+      g.q.push_back({{prev[std::size_t(j)], cur[std::size_t(j)], cur[std::size_t(jn)], prev[std::size_t(jn)]}});
+    }
+    prev = cur;
+  }
+  return g;
+}
+
+double area(const Quad_mesh_2& m)
+{
+  double a = 0;
+  for(const auto& q : m.q)
+    for(int i = 0; i < 4; ++i) {
+      const auto& u = m.p[q[i]];
+      const auto& v = m.p[q[(i + 1) % 4]];
+      a += 0.5 * (u[0] * v[1] - u[1] * v[0]);
+    }
+  return a;
+}
+
+typedef std::function<Point_3(double t, double x, double y)> Sweep_path;
+
+// The surface meshes of the sweep of `m` along `path` with n layers, in `mesh`: source surface
+// s0 (t = 0), target s0 + 1 (t = 1), one linking surface per boundary loop (s0 + 2, ...). Returns
+// the scheme and, in `expected`, the exact position of every (layer, 2-D node).
+Sweep_scheme make_sweep(Sweep_mesh& mesh, int volume, int s0, const Quad_mesh_2& m, const Sweep_path& path, int n,
+                        std::vector<std::vector<Point_3> >* expected = nullptr)
+{
+  // boundary edges of the 2-D mesh and their loops
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for(const auto& q : m.q)
+    for(int i = 0; i < 4; ++i) ++edges[{(std::min)(q[i], q[(i + 1) % 4]), (std::max)(q[i], q[(i + 1) % 4])}];
+  std::map<std::uint32_t, std::uint32_t> next;
+  for(const auto& q : m.q)
+    for(int i = 0; i < 4; ++i)
+      if(edges[{(std::min)(q[i], q[(i + 1) % 4]), (std::max)(q[i], q[(i + 1) % 4])}] == 1) next[q[i]] = q[(i + 1) % 4];
+  std::vector<std::vector<std::uint32_t> > loops;
+  std::set<std::uint32_t> seen;
+  for(const auto& e : next) {
+    if(seen.count(e.first)) continue;
+    loops.emplace_back();
+    std::uint32_t v = e.first;
+    do { seen.insert(v); loops.back().push_back(v); v = next[v]; } while(v != e.first);
+  }
+  const std::size_t np = m.p.size();
+  std::vector<std::vector<Mesh_node_index> > id(std::size_t(n) + 1, std::vector<Mesh_node_index>(np, Mesh_node_index(-1)));
+  if(expected) expected->assign(std::size_t(n) + 1, std::vector<Point_3>(np));
+  for(int k = 0; k <= n; ++k)
+    for(std::size_t i = 0; i < np; ++i) {
+      const Point_3 x = path(double(k) / n, m.p[i][0], m.p[i][1]);
+      if(expected) (*expected)[std::size_t(k)][i] = x;
+      const bool bnd = seen.count(std::uint32_t(i)) > 0;
+      if(k == 0 || k == n || bnd) {
+        id[std::size_t(k)][i] = mesh.add_node(x, Mesh_node_owner{bnd ? 1 : 2, k == 0 ? s0 : k == n ? s0 + 1 : s0 + 2});
+      }
+    }
+  Sweep_mesh::Surface_patch src, tgt;
+  src.id = s0;
+  tgt.id = s0 + 1;
+  for(const auto& q : m.q) {
+    src.quads.push_back({{id[0][q[0]], id[0][q[3]], id[0][q[2]], id[0][q[1]]}});  // facing out (down)
+    tgt.quads.push_back({{id[std::size_t(n)][q[0]], id[std::size_t(n)][q[1]], id[std::size_t(n)][q[2]], id[std::size_t(n)][q[3]]}});
+  }
+  mesh.surfaces.push_back(src);
+  mesh.surfaces.push_back(tgt);
+  Sweep_scheme s;
+  s.volume = volume;
+  s.scheme = Volume_scheme::SWEEP;
+  s.variety = Sweep_variety::ONE_TO_ONE;
+  s.sources = {s0};
+  s.targets = {s0 + 1};
+  for(std::size_t l = 0; l < loops.size(); ++l) {
+    Sweep_mesh::Surface_patch lp;
+    lp.id = s0 + 2 + int(l);
+    const auto& L = loops[l];
+    for(int k = 0; k < n; ++k)
+      for(std::size_t i = 0; i < L.size(); ++i) {
+        const std::uint32_t a = L[i], b = L[(i + 1) % L.size()];
+        lp.quads.push_back({{id[std::size_t(k)][a], id[std::size_t(k)][b], id[std::size_t(k) + 1][b], id[std::size_t(k) + 1][a]}});
+      }
+    mesh.surfaces.push_back(lp);
+    s.linking.push_back(lp.id);
+  }
+  return s;
+}
+
+Faceted_brep brep_with_volumes(std::vector<int> ids)
+{
+  Faceted_brep b;
+  for(int id : ids) {
+    Faceted_brep::Volume v;
+    v.id = id;
+    b.volumes.push_back(v);
+  }
+  return b;
+}
+
+double mesh_volume(const Sweep_mesh& m, int id)
+{
+  double v = 0;
+  for(const auto& h : m.volume(id)->hexahedra) v += hex_volume(element_points(m, h));
+  return v;
+}
+
+// Largest distance between the hexahedra's corners and the exact positions of the sweep
+// (hexahedron (k, q) has the nodes of quad q on layers k and k + 1, in some rotation).
+double placement_error(const Sweep_mesh& m, int id, const Quad_mesh_2& g, const std::vector<std::vector<Point_3> >& x)
+{
+  const auto& hex = m.volume(id)->hexahedra;
+  const std::size_t nq = g.q.size();
+  double err = 0;
+  for(std::size_t h = 0; h < hex.size(); ++h) {
+    const std::size_t k = h / nq, q = h % nq;
+    for(int c = 0; c < 8; ++c) {
+      const std::size_t kk = k + (c >= 4);
+      double best = 1e300;
+      for(int i = 0; i < 4; ++i) best = (std::min)(best, CGAL::squared_distance(m.nodes[hex[h][c]], x[kk][g.q[q][i]]));
+      err = (std::max)(err, std::sqrt(best));
+    }
+  }
+  return err;
+}
+
+Sweep_path twist(double angle, double height)
+{
+  return [=](double t, double x, double y) {
+    const double a = angle * t;
+    return Point_3(std::cos(a) * x - std::sin(a) * y, std::sin(a) * x + std::cos(a) * y, height * t);
+  };
+}
+
+// Revolution of the profile (x, y) placed at radius R0 + x, height y, by `angle` about the z axis.
+Sweep_path revolve(double angle, double R0)
+{
+  return [=](double t, double x, double y) {
+    const double a = angle * t, r = R0 + x;
+    return Point_3(r * std::cos(a), r * std::sin(a), y);
+  };
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(twisted_annulus_and_o_grid_are_exact_with_both_placements)
+{
+  for(Sweep_placement method : {Sweep_placement::HARMONIC, Sweep_placement::LEAST_SQUARES})
+    for(int shape = 0; shape < 2; ++shape) {
+      const Quad_mesh_2 g = shape == 0 ? annulus(1, 2, 4, 32) : o_grid_disk(1.5, 4, 3);
+      Sweep_mesh mesh;
+      std::vector<std::vector<Point_3> > x;
+      const int n = 12;
+      const Sweep_scheme s = make_sweep(mesh, 1, 1, g, twist(pi / 2, 3.0), n, &x);
+      const Faceted_brep b = brep_with_volumes({1});
+      const auto r = sweep_hexahedra(b, std::vector<Sweep_scheme>{s}, mesh,
+                                     parameters::sweep_placement(method, parameters::number_of_threads(1)));
+      BOOST_TEST_CONTEXT(to_string(method) << " shape " << shape)
+      {
+        BOOST_REQUIRE_EQUAL(r.volumes.size(), 1u);
+        BOOST_TEST(r.volumes[0].reason == "");
+        BOOST_REQUIRE(r.volumes[0].meshed());
+        BOOST_TEST(r.volumes[0].layers == std::size_t(n));
+        BOOST_TEST(r.hexahedra == g.q.size() * std::size_t(n));
+        BOOST_TEST(mesh.number_of_hexahedra() == g.q.size() * std::size_t(n));
+        BOOST_TEST(all_hexahedra_valid(mesh));
+        // rigid layers: both placements reproduce them exactly
+        BOOST_TEST(placement_error(mesh, 1, g, x) < 1e-9);
+        // a twisted prism keeps the profile's area at every height
+        const double exact = area(g) * 3.0;
+        BOOST_TEST(std::abs(mesh_volume(mesh, 1) - exact) < 0.02 * exact);
+        BOOST_TEST(r.volumes[0].min_scaled_jacobian() > 0.3);
+        BOOST_TEST(r.volumes[0].inverted_before_repair == 0u);
+        // every interior node is new and owned by the volume
+        std::size_t inside = 0;
+        for(const auto& o : mesh.node_owners) inside += o.dimension == 3 && o.id == 1;
+        BOOST_TEST(inside == r.volumes[0].interior_nodes);
+      }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(revolved_annulus_is_exact)
+{
+  const Quad_mesh_2 g = annulus(0.3, 0.8, 3, 24);
+  for(Sweep_placement method : {Sweep_placement::HARMONIC, Sweep_placement::LEAST_SQUARES}) {
+    Sweep_mesh mesh;
+    std::vector<std::vector<Point_3> > x;
+    const Sweep_scheme s = make_sweep(mesh, 7, 10, g, revolve(2 * pi / 3, 2.0), 20, &x);
+    const auto r = sweep_hexahedra(brep_with_volumes({7}), std::vector<Sweep_scheme>{s}, mesh, parameters::sweep_placement(method));
+    BOOST_REQUIRE(r.volumes[0].meshed());
+    BOOST_TEST(placement_error(mesh, 7, g, x) < 1e-9);
+    BOOST_TEST(all_hexahedra_valid(mesh));
+    // Pappus: area x path length of the centroid (the annulus' centroid is at radius R0)
+    const double exact = area(g) * 2.0 * 2 * pi / 3;
+    BOOST_TEST(std::abs(mesh_volume(mesh, 7) - exact) < 0.02 * exact);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bulged_bent_sweep_is_valid_with_both_placements)
+{
+  // Not affine from layer to layer: the outline bulges with three lobes and the axis bends.
+  const Sweep_path path = [](double t, double x, double y) {
+    const double r = std::hypot(x, y), a = std::atan2(y, x);
+    const double s = (1 + 0.5 * t) * (1 + 0.6 * t * (1 - t) * std::cos(3 * a) * r / 2);
+    return Point_3(s * x + 0.8 * t * t, s * y, 3 * t);
+  };
+  for(Sweep_placement method : {Sweep_placement::HARMONIC, Sweep_placement::LEAST_SQUARES})
+    for(int shape = 0; shape < 2; ++shape) {
+      const Quad_mesh_2 g = shape == 0 ? annulus(1, 2, 4, 32) : o_grid_disk(1.5, 4, 3);
+      Sweep_mesh mesh;
+      const Sweep_scheme s = make_sweep(mesh, 1, 1, g, path, 10);
+      const auto r = sweep_hexahedra(brep_with_volumes({1}), std::vector<Sweep_scheme>{s}, mesh, parameters::sweep_placement(method));
+      BOOST_TEST_CONTEXT(to_string(method) << " shape " << shape)
+      {
+        BOOST_TEST(r.volumes[0].meshed());
+        BOOST_TEST(all_hexahedra_valid(mesh));
+        // the affine map cannot follow the lobes (the repair has to untangle it); the cage can
+        if(method == Sweep_placement::HARMONIC) {
+          BOOST_TEST(r.volumes[0].min_scaled_jacobian() > 0.2);
+          BOOST_TEST(r.volumes[0].inverted_before_repair == 0u);
+        }
+        BOOST_TEST(r.volumes[0].min_scaled_jacobian() > 0);
+        BOOST_TEST(r.quality.count == r.hexahedra);
+      }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(inverted_nodes_are_repaired)
+{
+  const Quad_mesh_2 g = o_grid_disk(1.5, 4, 3);
+  Sweep_mesh mesh;
+  const Sweep_scheme s = make_sweep(mesh, 1, 1, g, twist(pi / 3, 3.0), 8);
+  internal::Swept_volume v = internal::sweep_volume<Faceted_brep::Kernel>(mesh, s, Sweep_placement::HARMONIC, 0., Sweep_progress());
+  BOOST_REQUIRE(v.result.meshed());
+  internal::Swept_block& B = *v.block;
+  BOOST_REQUIRE(B.bad_hexahedra(0).empty());
+  // Push three interior nodes of layer 4 past layer 5 and one sideways across its neighbours.
+  const std::uint32_t s0 = std::uint32_t(B.nb);
+  for(std::uint32_t s = s0; s < s0 + 3; ++s) B.interior_point(4, s) = B.point(6, s);
+  B.interior_point(3, s0 + 5) = B.point(3, s0 + 5) + 2.0 * (B.point(3, s0 + 7) - B.point(3, s0 + 5));
+  const std::size_t bad = B.bad_hexahedra(0).size();
+  BOOST_TEST(bad >= 6u);
+  const std::size_t moves = B.repair(0);
+  BOOST_TEST(moves > 0u);
+  BOOST_TEST(B.bad_hexahedra(0).empty());
+  double worst = 1;
+  for(std::size_t k = 0; k < B.n; ++k)
+    for(std::size_t q = 0; q < g.q.size(); ++q) worst = (std::min)(worst, hex_scaled_jacobian(B.hex_points(k, q)));
+  BOOST_TEST(worst > 0.05);
+}
+
+BOOST_AUTO_TEST_CASE(a_layer_below_its_predecessor_is_reported_inverted_with_its_layer)
+{
+  // Layer heights 0, 1, 0.8, 3: the boundary of layer 1 lies above layer 2, no interior node can help.
+  const Sweep_path path = [](double t, double x, double y) {
+    const double z = t < 0.2 ? 0 : t < 0.5 ? 1.0 : t < 0.9 ? 0.8 : 3.0;
+    return Point_3(x, y, z);
+  };
+  const Quad_mesh_2 g = annulus(1, 2, 3, 16);
+  Sweep_mesh mesh;
+  const Sweep_scheme s = make_sweep(mesh, 4, 1, g, path, 3);
+  const auto r = sweep_hexahedra(brep_with_volumes({4}), std::vector<Sweep_scheme>{s}, mesh);
+  BOOST_TEST(r.volumes[0].status == Hex_status::INVERTED);
+  BOOST_TEST(r.volumes[0].layer == 1);
+  BOOST_TEST(r.volumes[0].reason.find("layer 1 of 3") != std::string::npos);
+  BOOST_TEST(r.volumes[0].hexahedra == 0u);
+  BOOST_TEST(mesh.number_of_hexahedra() == 0u);  // never written as valid
+  BOOST_TEST(r.volumes[0].inverted_before_repair > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(statuses_of_volumes_that_are_not_swept)
+{
+  const Quad_mesh_2 g = annulus(1, 2, 2, 12);
+  Sweep_mesh mesh;
+  Sweep_scheme s = make_sweep(mesh, 1, 1, g, twist(0, 1.0), 4);
+  Sweep_scheme many = s, none;
+  many.volume = 2;
+  many.variety = Sweep_variety::MANY_TO_ONE;
+  many.sources = {1, 3};
+  none.volume = 3;
+  none.reason = "Theorem 1(b): no chain";
+  const Faceted_brep b = brep_with_volumes({1, 2, 3});
+  // high threshold: valid but too poor
+  auto r = sweep_hexahedra(b, std::vector<Sweep_scheme>{s, many, none}, mesh, parameters::quality_threshold(0.999));
+  BOOST_TEST(r.volumes[0].status == Hex_status::LOW_QUALITY);
+  BOOST_TEST(r.volumes[1].status == Hex_status::MULTISWEEP);
+  BOOST_TEST(r.volumes[1].reason.find("multisweep") != std::string::npos);
+  BOOST_TEST(r.volumes[2].status == Hex_status::NOT_SWEEPABLE);
+  BOOST_TEST(r.volumes[2].reason == "Theorem 1(b): no chain");
+  BOOST_TEST(mesh.number_of_hexahedra() == 0u);
+  // unknown volume
+  Sweep_scheme bad = s;
+  bad.volume = 99;
+  BOOST_CHECK_THROW(sweep_hexahedra(b, std::vector<Sweep_scheme>{bad}, mesh), Input_error);
+  // a linking quad missing: not structured
+  Sweep_mesh m2;
+  Sweep_scheme s2 = make_sweep(m2, 1, 1, g, twist(0.3, 1.0), 4);
+  m2.surface(s2.linking[0])->quads.erase(m2.surface(s2.linking[0])->quads.begin() + 13);
+  r = sweep_hexahedra(b, std::vector<Sweep_scheme>{s2}, m2);
+  BOOST_TEST(r.volumes[0].status == Hex_status::SURFACE_MISMATCH);
+  BOOST_TEST(r.volumes[0].reason.find("structured") != std::string::npos);
+  // a target quad missing: the target is not the source mesh morphed
+  Sweep_mesh m3;
+  Sweep_scheme s3 = make_sweep(m3, 1, 1, annulus(1, 2, 3, 12), twist(0.3, 1.0), 4);
+  auto& tq = m3.surface(s3.targets[0])->quads;
+  tq.erase(tq.begin() + 12 + 3);  // a quad of the middle ring: the target's boundary is intact
+  r = sweep_hexahedra(b, std::vector<Sweep_scheme>{s3}, m3);
+  BOOST_TEST(r.volumes[0].status == Hex_status::SURFACE_MISMATCH);
+  BOOST_TEST(r.volumes[0].reason.find("is not the mesh of source surface 1 morphed") != std::string::npos);
+  // no quads on the target
+  Sweep_mesh m4;
+  Sweep_scheme s4 = make_sweep(m4, 1, 1, g, twist(0.3, 1.0), 4);
+  m4.surface(s4.targets[0])->quads.clear();
+  r = sweep_hexahedra(b, std::vector<Sweep_scheme>{s4}, m4);
+  BOOST_TEST(r.volumes[0].status == Hex_status::NO_SURFACE_MESH);
+}
+
+BOOST_AUTO_TEST_CASE(threads_give_the_serial_mesh)
+{
+  auto build = [](unsigned threads) {
+    Sweep_mesh mesh;
+    std::vector<Sweep_scheme> s;
+    s.push_back(make_sweep(mesh, 1, 1, annulus(1, 2, 3, 24), twist(pi / 4, 2.0), 9));
+    s.push_back(make_sweep(mesh, 2, 10, o_grid_disk(1.5, 4, 3), revolve(pi / 2, 4.0), 11));
+    s.push_back(make_sweep(mesh, 3, 20, o_grid_disk(1.0, 2, 2), twist(pi, 5.0), 7));
+    std::vector<int> order;
+    sweep_hexahedra(brep_with_volumes({1, 2, 3}), s, mesh,
+                    parameters::number_of_threads(threads, parameters::sweep_progress([&](int v, std::size_t, std::size_t) {
+                      static std::mutex m;
+                      std::lock_guard<std::mutex> lock(m);
+                      order.push_back(v);
+                    })));
+    BOOST_TEST(order.size() >= 6u);
+    return mesh;
+  };
+  const Sweep_mesh a = build(1), b = build(3);
+  BOOST_TEST(a.number_of_hexahedra() == 24u * 3 * 9 + 48u * 0 + a.volume(2)->hexahedra.size() + a.volume(3)->hexahedra.size());
+  BOOST_REQUIRE(a.nodes.size() == b.nodes.size());
+  bool same = true;
+  for(std::size_t i = 0; i < a.nodes.size(); ++i) same = same && a.nodes[i] == b.nodes[i] && a.node_owners[i] == b.node_owners[i];
+  BOOST_TEST(same);
+  BOOST_REQUIRE(a.volumes.size() == 3u);
+  for(std::size_t v = 0; v < 3; ++v) BOOST_TEST(a.volumes[v].hexahedra == b.volumes[v].hexahedra);
+}
+
+BOOST_AUTO_TEST_CASE(quality_histogram_bins)
+{
+  Quality_histogram h;
+  for(double q : {-0.5, 0.0, 0.05, 0.1, 0.15, 0.95, 1.0}) h.add(q);
+  BOOST_TEST(h.count == 7u);
+  BOOST_TEST(h.bins[0] == 2u);
+  BOOST_TEST(h.bins[1] == 2u);  // (0, 0.1]
+  BOOST_TEST(h.bins[2] == 1u);
+  BOOST_TEST(h.bins[10] == 2u);
+  BOOST_TEST(h.min == -0.5);
+  std::ostringstream os;
+  write_histogram(os, h);
+  BOOST_TEST(os.str().find("[ -1.0, 0.0]          2") != std::string::npos);
+  // unit cube: scaled Jacobian 1, volume 1
+  std::array<Point_3, 8> c = {{Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(1, 1, 0), Point_3(0, 1, 0), Point_3(0, 0, 1),
+                               Point_3(1, 0, 1), Point_3(1, 1, 1), Point_3(0, 1, 1)}};
+  BOOST_TEST(std::abs(hex_scaled_jacobian(c) - 1) < 1e-12);
+  BOOST_TEST(std::abs(hex_volume(c) - 1) < 1e-12);
+  std::swap(c[0], c[4]);
+  std::swap(c[1], c[5]);
+  std::swap(c[2], c[6]);
+  std::swap(c[3], c[7]);
+  BOOST_TEST(hex_volume(c) < 0);
+  BOOST_TEST(hex_min_corner_jacobian(c) < 0);
+}
