@@ -1,7 +1,10 @@
 // sweep_mesh MODEL -o OUT.msh|OUT.vtu [--size H] [--intervals CURVE=N]... [--surfaces-only] [--json]
+//            [--method harmonic|least-squares] [--threads N] [--min-quality Q] [--quiet]
 // Meshes the surfaces of every one-to-one sweepable volume of a model with quadrilaterals, ready
 // to be swept: interval assignment, curve meshes, structured linking surfaces, all-quad sources,
-// targets morphed from the sources. Writes gmsh MSH 4.1 or VTU (by the extension of OUT).
+// targets morphed from the sources; then, unless --surfaces-only, sweeps them into hexahedra
+// (sweep_hexahedra.h): every volume it can mesh, the others listed with their reason.
+// Writes gmsh MSH 4.1 or VTU (by the extension of OUT).
 // Exit status: 0 when the model was read (volumes that cannot be meshed are listed), 1 for bad
 // input (unreadable model, infeasible interval counts are NOT an error: they are reported), 2 for
 // a bad command line.
@@ -10,10 +13,13 @@
 #include <CGAL_sweep/IO/write_vtu.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/mesh_surfaces.h>
+#include <CGAL_sweep/sweep_hexahedra.h>
 
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
+#include <thread>
 #include <string>
 
 namespace SW = CGAL::Sweep;
@@ -26,13 +32,20 @@ static void usage(std::ostream& os)
         "  --size H         target mesh size (default: bounding-box diagonal / 20)\n"
         "  --intervals C=N  hard interval count N on curve C (repeatable)\n"
         "  --surfaces-only  write the quadrilaterals of the surfaces only\n"
-        "  --json           print the result as JSON (every curve's interval count)\n";
+        "  --json           print the result as JSON (every curve's interval count)\n"
+        "  --method M       interior nodes of the sweep layers: harmonic (default) or least-squares\n"
+        "  --threads N      volumes swept on N threads (default: all cores; the output does not depend on it)\n"
+        "  --min-quality Q  smallest accepted scaled Jacobian of a hexahedron (default 0: valid)\n"
+        "  --quiet          no progress on stderr\n";
 }
 
 int main(int argc, char** argv)
 {
   std::string file, out;
-  bool json = false, surfaces_only = false;
+  bool json = false, surfaces_only = false, quiet = false;
+  SW::Sweep_placement method = SW::Sweep_placement::HARMONIC;
+  unsigned threads = 0;
+  double min_quality = 0;
   SW::Surface_meshing_options opt;
   try {
     for(int i = 1; i < argc; ++i) {
@@ -44,6 +57,25 @@ int main(int argc, char** argv)
       if(a == "--json") json = true;
       else if(a == "--surfaces-only") surfaces_only = true;
       else if(a == "-o") out = value();
+      else if(a == "--quiet") quiet = true;
+      else if(a == "--method") {
+        const std::string v = value();
+        if(v == "harmonic") method = SW::Sweep_placement::HARMONIC;
+        else if(v == "least-squares") method = SW::Sweep_placement::LEAST_SQUARES;
+        else throw SW::Input_error("--method needs harmonic or least-squares, not '" + v + "'");
+      } else if(a == "--threads") {
+        const std::string v = value();
+        char* end = nullptr;
+        const long t = std::strtol(v.c_str(), &end, 10);
+        if(*end != '\0' || t < 1 || t > 1024) throw SW::Input_error("--threads needs a count from 1 to 1024, not '" + v + "'");
+        threads = unsigned(t);
+      } else if(a == "--min-quality") {
+        const std::string v = value();
+        char* end = nullptr;
+        min_quality = std::strtod(v.c_str(), &end);
+        if(*end != '\0' || !(min_quality >= 0 && min_quality < 1))
+          throw SW::Input_error("--min-quality needs a number in [0, 1), not '" + v + "'");
+      }
       else if(a == "--size") {
         std::string v = value();
         char* end = nullptr;
@@ -81,9 +113,24 @@ int main(int argc, char** argv)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
     SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
-    // Hexahedra (the sweeping stage) are added to m.mesh here unless --surfaces-only.
-    if(!surfaces_only)
-      std::cerr << "sweep_mesh: note: this build meshes surfaces only (the hexahedral sweep is the next stage)\n";
+    // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.
+    SW::Sweep_hexahedra_result hex;
+    if(!surfaces_only) {
+      std::mutex progress_mutex;
+      const std::size_t total_quads = m.mesh.number_of_quads();
+      SW::Sweep_progress progress;
+      if(!quiet && total_quads > 20000)  // long runs only: one line per volume and every tenth layer
+        progress = [&](int v, std::size_t k, std::size_t n) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          if(k == 0) std::cerr << "sweep_mesh: volume " << v << ": sweeping " << n << " layers\n";
+          else if(k == n) std::cerr << "sweep_mesh: volume " << v << ": done\n";
+          else if(k % 10 == 0) std::cerr << "sweep_mesh: volume " << v << ": layer " << k << " of " << n << "\n";
+        };
+      const unsigned nt = threads ? threads : (std::max)(1u, std::thread::hardware_concurrency());
+      hex = SW::sweep_hexahedra(brep, a, m.mesh,
+                                SW::parameters::sweep_placement(method, SW::parameters::number_of_threads(nt,
+                                  SW::parameters::quality_threshold(min_quality, SW::parameters::sweep_progress(progress)))));
+    }
     for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     if(SW::file_extension(out) == ".vtu") SW::write_vtu(out, m.mesh);
@@ -117,7 +164,20 @@ int main(int argc, char** argv)
         for(char c : m.skipped[k].reason) msg += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
         std::cout << (k ? "," : "") << "{\"id\":" << m.skipped[k].volume << ",\"reason\":\"" << msg << "\"}";
       }
-      std::cout << "],\"nodes\":" << m.mesh.number_of_nodes() << ",\"quads\":" << m.mesh.number_of_quads() << "}\n";
+      if(!surfaces_only) {
+        std::cout << "],\"hexahedra\":[";
+        for(std::size_t k = 0; k < hex.volumes.size(); ++k) {
+          const SW::Volume_hexahedra& v = hex.volumes[k];
+          std::string msg;
+          for(char c : v.reason) msg += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+          std::cout << (k ? "," : "") << "{\"id\":" << v.volume << ",\"status\":\"" << SW::to_string(v.status)
+                    << "\",\"hexahedra\":" << v.hexahedra << ",\"layers\":" << v.layers
+                    << ",\"min_scaled_jacobian\":" << v.min_scaled_jacobian() << ",\"mean_scaled_jacobian\":"
+                    << v.mean_scaled_jacobian() << ",\"repaired_nodes\":" << v.repaired_nodes << ",\"reason\":\"" << msg << "\"}";
+        }
+      }
+      std::cout << "],\"nodes\":" << m.mesh.number_of_nodes() << ",\"quads\":" << m.mesh.number_of_quads()
+                << ",\"hexahedra_total\":" << m.mesh.number_of_hexahedra() << "}\n";
       return 0;
     }
     std::cout << file << ": size " << m.intervals.size << ", " << brep.curves.size() << " curves, "
@@ -134,6 +194,27 @@ int main(int argc, char** argv)
     for(const auto& v : m.volumes)
       std::cout << "volume " << v.volume << ": source " << v.source << " -> target " << v.target << ", " << v.layers << " layers\n";
     for(const auto& v : m.skipped) std::cout << "volume " << v.volume << " skipped: " << v.reason << "\n";
+    if(!surfaces_only) {
+      std::cout << "\n" << hex.number_meshed() << " of " << hex.volumes.size() << " volumes swept into " << hex.hexahedra
+                << " hexahedra (" << SW::to_string(method) << " placement)\n"
+                << std::setw(8) << "volume" << std::setw(18) << "status" << std::setw(11) << "hexahedra" << std::setw(8)
+                << "layers" << std::setw(9) << "min SJ" << std::setw(9) << "mean SJ" << "\n";
+      for(const SW::Volume_hexahedra& v : hex.volumes) {
+        std::cout << std::setw(8) << v.volume << std::setw(18) << SW::to_string(v.status) << std::setw(11) << v.hexahedra
+                  << std::setw(8) << v.layers;
+        if(v.quality.count)
+          std::cout << std::fixed << std::setprecision(3) << std::setw(9) << v.min_scaled_jacobian() << std::setw(9)
+                    << v.mean_scaled_jacobian();
+        std::cout.unsetf(std::ios::fixed);
+        if(!v.meshed()) std::cout << "  " << v.reason;
+        else if(v.repaired_nodes) std::cout << "  (" << v.inverted_before_repair << " hexahedra repaired)";
+        std::cout << "\n";
+      }
+      if(hex.quality.count) {
+        std::cout << "scaled Jacobian of the hexahedra:\n";
+        SW::write_histogram(std::cout, hex.quality);
+      }
+    }
     return 0;
   } catch(const SW::Input_error& e) {
     std::cerr << "sweep_mesh: error: " << e.what() << "\n";
