@@ -15,6 +15,7 @@
 #include <CGAL_sweep/mesh_surfaces.h>
 #include <CGAL_sweep/sweep_hexahedra.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -36,13 +37,14 @@ static void usage(std::ostream& os)
         "  --method M       interior nodes of the sweep layers: harmonic (default) or least-squares\n"
         "  --threads N      volumes swept on N threads (default: all cores; the output does not depend on it)\n"
         "  --min-quality Q  smallest accepted scaled Jacobian of a hexahedron (default 0: valid)\n"
-        "  --quiet          no progress on stderr\n";
+        "  --quiet          no progress on stderr\n"
+        "  --timings        seconds per stage on stderr (read, detect, surfaces, hexahedra, write)\n";
 }
 
 int main(int argc, char** argv)
 {
   std::string file, out;
-  bool json = false, surfaces_only = false, quiet = false;
+  bool json = false, surfaces_only = false, quiet = false, timings = false;
   SW::Sweep_placement method = SW::Sweep_placement::HARMONIC;
   unsigned threads = 0;
   double min_quality = 0;
@@ -58,6 +60,7 @@ int main(int argc, char** argv)
       else if(a == "--surfaces-only") surfaces_only = true;
       else if(a == "-o") out = value();
       else if(a == "--quiet") quiet = true;
+      else if(a == "--timings") timings = true;
       else if(a == "--method") {
         const std::string v = value();
         if(v == "harmonic") method = SW::Sweep_placement::HARMONIC;
@@ -107,12 +110,21 @@ int main(int argc, char** argv)
     return 2;
   }
   try {
+    auto clock = std::chrono::steady_clock::now();
+    auto stage = [&](const char* name) {
+      const auto now = std::chrono::steady_clock::now();
+      if(timings) std::cerr << "sweep_mesh: time " << name << " " << std::chrono::duration<double>(now - clock).count() << " s\n";
+      clock = now;
+    };
     SW::Faceted_brep brep = SW::read_model(file);
+    stage("read");
     for(const auto& h : opt.intervals.hard_counts)
       if(brep.curve_index(h.first) == SW::invalid_index)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
+    stage("detect");
     SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
+    stage("surfaces");
     // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.
     SW::Sweep_hexahedra_result hex;
     if(!surfaces_only) {
@@ -133,8 +145,10 @@ int main(int argc, char** argv)
     }
     for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
+    if(!surfaces_only) stage("hexahedra");
     if(SW::file_extension(out) == ".vtu") SW::write_vtu(out, m.mesh);
     else SW::write_gmsh_mesh(out, brep, m.mesh);
+    stage("write");
     if(json) {
       std::cout << "{\"model\":\"" << file << "\",\"size\":" << m.intervals.size
                 << ",\"intervals_feasible\":" << (m.intervals.feasible ? "true" : "false");

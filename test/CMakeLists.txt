@@ -32,6 +32,9 @@ endif()
 # One-to-one sweeping into hexahedra (issue 11).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_hexahedra.cpp)
   cgal_sweep_add_test(test_sweep_hexahedra test_sweep_hexahedra.cpp)
+  if(CGAL_SWEEP_HAVE_GMSH)
+    target_link_libraries(test_sweep_hexahedra PRIVATE CGAL_sweep::gmsh)  # gmsh reads the hexahedra back
+  endif()
 endif()
 
 # libFuzzer target for the MSH reader (not in CI): cmake -DCGAL_SWEEP_BUILD_FUZZER=ON -DCMAKE_CXX_COMPILER=clang++

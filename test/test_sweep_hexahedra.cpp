@@ -4,7 +4,19 @@
 #define BOOST_TEST_MODULE test_sweep_hexahedra
 #include <boost/test/unit_test.hpp>
 
+#include <CGAL_sweep/IO/read_gmsh.h>
+#include <CGAL_sweep/IO/write_gmsh_mesh.h>
+#include <CGAL_sweep/internal/surface_geometry.h>
+#include <CGAL_sweep/mesh_surfaces.h>
 #include <CGAL_sweep/sweep_hexahedra.h>
+
+#ifdef CGAL_SWEEP_USE_GMSH
+#include <gmsh.h>
+#endif
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
 
 #include <cmath>
 #include <functional>
@@ -443,4 +455,239 @@ BOOST_AUTO_TEST_CASE(quality_histogram_bins)
   std::swap(c[3], c[7]);
   BOOST_TEST(hex_volume(c) < 0);
   BOOST_TEST(hex_min_corner_jacobian(c) < 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The repository's models, end to end: detection, surface meshes, sweep.
+
+namespace {
+
+const std::string data_dir = std::string(CGAL_SWEEP_DATA_DIR) + "/";
+
+// Volume enclosed by a volume's surfaces (divergence theorem over the triangles, outward).
+double model_volume(const Faceted_brep& b, Index v)
+{
+  double vol = 0;
+  for(const auto& vs : b.volumes[v].surfaces)
+    for(Index t : b.surfaces[vs.surface].triangles) {
+      const auto& T = b.triangles[t];
+      vol += vs.orientation * CGAL::determinant(b.points[T[0]] - CGAL::ORIGIN, b.points[T[1]] - CGAL::ORIGIN,
+                                                b.points[T[2]] - CGAL::ORIGIN) / 6;
+    }
+  return vol;
+}
+
+struct Model_run
+{
+  Faceted_brep brep;
+  Assembly_detection detection;
+  Surface_meshing surfaces;
+  Sweep_hexahedra_result hex;
+};
+
+std::unique_ptr<Model_run> run_model(const std::string& file, Sweep_placement method, unsigned threads = 1)
+{
+  std::unique_ptr<Model_run> r(new Model_run);
+  r->brep = read_gmsh(data_dir + file);
+  r->detection = detect_assembly(r->brep, parameters::number_of_threads(1));
+  r->surfaces = mesh_surfaces(r->brep, r->detection);
+  r->hex = sweep_hexahedra(r->brep, r->detection, r->surfaces.mesh,
+                           parameters::sweep_placement(method, parameters::number_of_threads(threads)));
+  return r;
+}
+
+typedef std::array<Mesh_node_index, 4> Face_key;
+Face_key face_key(std::array<Mesh_node_index, 4> f)
+{
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+// The checks of a meshed volume: every corner Jacobian positive, the boundary faces of its
+// hexahedra are exactly the quads of its surfaces (conformal with the surface meshes, hence with
+// every neighbour sharing a surface), their nodes on the input triangulation, the volume of the
+// hexahedra within 2 % of the model's.
+void check_volume(const Model_run& r, const Volume_hexahedra& vr, const internal::Triangle_projector& input, double diag)
+{
+  const Sweep_mesh& m = r.surfaces.mesh;
+  const Index v = r.brep.volume_index(vr.volume);
+  const Sweep_mesh::Volume_block* blk = m.volume(vr.volume);
+  BOOST_REQUIRE(blk != nullptr);
+  BOOST_TEST(blk->hexahedra.size() == vr.hexahedra);
+  std::size_t inverted = 0;
+  double vol = 0;
+  std::map<Face_key, int> faces;
+  static const int hf[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for(const auto& h : blk->hexahedra) {
+    const auto x = element_points(m, h);
+    inverted += !(hex_min_corner_jacobian(x) > 0);
+    vol += hex_volume(x);
+    for(const auto& f : hf) ++faces[face_key({{h[std::size_t(f[0])], h[std::size_t(f[1])], h[std::size_t(f[2])], h[std::size_t(f[3])]}})];
+  }
+  BOOST_TEST(inverted == 0u);
+  std::set<Face_key> boundary, surface_quads;
+  std::size_t non_manifold = 0;
+  for(const auto& f : faces) {
+    if(f.second == 1) boundary.insert(f.first);
+    non_manifold += f.second > 2;
+  }
+  BOOST_TEST(non_manifold == 0u);
+  for(const auto& vs : r.brep.volumes[v].surfaces)
+    for(const auto& q : m.surface(r.brep.surfaces[vs.surface].id)->quads) surface_quads.insert(face_key(q));
+  BOOST_TEST(boundary.size() == surface_quads.size());
+  BOOST_TEST((boundary == surface_quads));
+  double far = 0;
+  std::set<Mesh_node_index> bnodes;
+  for(const auto& f : boundary) bnodes.insert(f.begin(), f.end());
+  for(Mesh_node_index n : bnodes) far = (std::max)(far, std::sqrt(CGAL::squared_distance(m.nodes[n], input.closest(m.nodes[n]).first)));
+  BOOST_TEST(far <= 1e-6 * diag);
+  // Volume: 2 % plus twice the chordal volume the boundary faces explain (area x distance of the
+  // face centre from the input), so a coarse mesh of a curved part is judged fairly.
+  double chordal = 0;
+  for(const auto& vs : r.brep.volumes[v].surfaces)
+    for(const auto& q : m.surface(r.brep.surfaces[vs.surface].id)->quads) {
+      const auto x = element_points(m, q);
+      const Point_3 c = CGAL::centroid(x[0], x[1], x[2], x[3]);
+      const double a = 0.5 * std::sqrt(CGAL::cross_product(x[2] - x[0], x[3] - x[1]).squared_length());
+      chordal += a * std::sqrt(CGAL::squared_distance(c, input.closest(c).first));
+    }
+  const double exact = model_volume(r.brep, v);
+  BOOST_TEST(std::abs(vol - exact) <= 0.02 * std::abs(exact) + 2 * chordal);
+  // No crack: distinct nodes of the volume's hexahedra are at distinct places.
+  std::vector<std::pair<std::array<double, 3>, Mesh_node_index> > pos;
+  std::set<Mesh_node_index> used;
+  for(const auto& h : blk->hexahedra) used.insert(h.begin(), h.end());
+  for(Mesh_node_index n : used) pos.push_back({{{m.nodes[n].x(), m.nodes[n].y(), m.nodes[n].z()}}, n});
+  std::sort(pos.begin(), pos.end());
+  std::size_t cracks = 0;
+  for(std::size_t i = 1; i < pos.size(); ++i) cracks += pos[i].first == pos[i - 1].first;
+  BOOST_TEST(cracks == 0u);
+  BOOST_TEST(vr.min_scaled_jacobian() > 0);
+}
+
+struct Expected_model
+{
+  std::string file;
+  std::vector<int> meshed;  // volumes that must be meshed
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(every_one_to_one_volume_of_the_models_is_swept_validly)
+{
+  const std::vector<Expected_model> models = {
+      {"geo/box.msh", {1}},
+      {"geo/cylinder.msh", {1}},
+      {"geo/box_through_hole.msh", {3}},
+      {"geo/extruded_profile.msh", {1}},
+      {"geo/twisted_plate.msh", {1}},
+      {"geo/twisted_plate_180.msh", {1}},
+      {"geo/revolved_frame.msh", {1}},
+      {"geo/revolved_plate.msh", {}},
+      {"geo/revolved_profile.msh", {}},
+      {"geo/assembly/four_blocks.msh", {3, 4}},
+      {"geo/assembly/cylinder_stack.msh", {3}},
+      {"cad/meshkit/msh/brick.msh", {1}},
+      {"cad/meshkit/msh/brickHole.msh", {1}},
+      {"cad/meshkit/msh/cylcube.msh", {1, 2}},
+      {"cad/meshkit/msh/three_bricks.msh", {1, 2, 3}},
+      {"cad/mambo/msh/B0.msh", {1}},
+      {"cad/hexme/msh/s01o_cube.msh", {1}},
+      {"cad/hexme/msh/s02o_prism.msh", {1}},
+      {"cad/hexme/msh/s03o_pentagon.msh", {1}},
+      {"cad/gmsh/msh/examples/boolean/extrude.msh", {1, 2, 3, 4, 5}},
+  };
+  std::size_t total = 0;
+  for(const Expected_model& em : models)
+    BOOST_TEST_CONTEXT(em.file)
+    {
+      const auto r = run_model(em.file, Sweep_placement::HARMONIC);
+      std::vector<internal::SK::Triangle_3> tris;
+      CGAL::Bbox_3 box;
+      for(const auto& t : r->brep.triangles) {
+        tris.emplace_back(r->brep.points[t[0]], r->brep.points[t[1]], r->brep.points[t[2]]);
+        box += tris.back().bbox();
+      }
+      internal::Triangle_projector input;
+      input.build(tris);
+      const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+      BOOST_TEST(r->hex.volumes.size() == r->brep.volumes.size());
+      for(int id : em.meshed) {
+        const Volume_hexahedra* v = r->hex.volume(id);
+        BOOST_REQUIRE(v != nullptr);
+        BOOST_TEST_CONTEXT("volume " << id) { BOOST_TEST(v->reason == ""); BOOST_TEST(v->meshed()); }
+      }
+      for(const Volume_hexahedra& v : r->hex.volumes) {
+        BOOST_TEST_CONTEXT("volume " << v.volume << " " << to_string(v.status) << " " << v.reason)
+        {
+          const Sweep_scheme& s = r->detection.detection.volumes[r->brep.volume_index(v.volume)].sweep;
+          // a one-to-one volume whose surfaces are meshed is swept; others say why not
+          if(s.variety == Sweep_variety::ONE_TO_ONE && v.status != Hex_status::NO_SURFACE_MESH) BOOST_TEST(v.meshed());
+          if(s.variety == Sweep_variety::MANY_TO_ONE || s.variety == Sweep_variety::MANY_TO_MANY)
+            BOOST_TEST(v.status == Hex_status::MULTISWEEP);
+          if(!s.has_sweep()) BOOST_TEST(v.status == Hex_status::NOT_SWEEPABLE);
+          if(!v.meshed()) {
+            BOOST_TEST(!v.reason.empty());
+            BOOST_TEST(r->surfaces.mesh.volume(v.volume) == nullptr);
+            continue;
+          }
+          check_volume(*r, v, input, diag);
+          total += v.hexahedra;
+        }
+      }
+    }
+  BOOST_TEST(total > 20000u);
+}
+
+BOOST_AUTO_TEST_CASE(twisted_and_revolved_models_with_least_squares_and_threads)
+{
+  for(const std::string f : {"geo/twisted_plate_180.msh", "geo/revolved_frame.msh", "cad/gmsh/msh/examples/boolean/extrude.msh"})
+    BOOST_TEST_CONTEXT(f)
+    {
+      const auto h = run_model(f, Sweep_placement::HARMONIC, 1);
+      const auto l = run_model(f, Sweep_placement::LEAST_SQUARES, 1);
+      const auto t = run_model(f, Sweep_placement::HARMONIC, 3);
+      BOOST_TEST(l->hex.number_meshed() == h->hex.number_meshed());
+      BOOST_TEST(l->hex.hexahedra == h->hex.hexahedra);
+      BOOST_TEST(all_hexahedra_valid(l->surfaces.mesh));
+      // three threads: the same mesh as one
+      BOOST_TEST(t->surfaces.mesh.nodes == h->surfaces.mesh.nodes);
+      BOOST_REQUIRE(t->surfaces.mesh.volumes.size() == h->surfaces.mesh.volumes.size());
+      for(std::size_t i = 0; i < h->surfaces.mesh.volumes.size(); ++i)
+        BOOST_TEST(t->surfaces.mesh.volumes[i].hexahedra == h->surfaces.mesh.volumes[i].hexahedra);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(gmsh_reads_the_hexahedra_back)
+{
+  for(const std::string f : {"geo/twisted_plate.msh", "cad/gmsh/msh/examples/boolean/extrude.msh"}) {
+    const auto r = run_model(f, Sweep_placement::HARMONIC);
+    BOOST_REQUIRE(r->hex.hexahedra > 0u);
+    const std::string out = "test_sweep_hexahedra_out.msh";
+    write_gmsh_mesh(out, r->brep, r->surfaces.mesh);
+#ifdef CGAL_SWEEP_USE_GMSH
+    gmsh::initialize();
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::open(out);
+    std::size_t hexes = 0;
+    for(const Sweep_mesh::Volume_block& b : r->surfaces.mesh.volumes) {
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t> > tags, nodes;
+      gmsh::model::mesh::getElements(types, tags, nodes, 3, b.id);
+      BOOST_REQUIRE(types.size() == 1u);
+      BOOST_TEST(types[0] == 5);  // 8-node hexahedron
+      BOOST_TEST(tags[0].size() == b.hexahedra.size());
+      hexes += tags[0].size();
+      // the same corners in the same order (gmsh's node tags are ours + 1)
+      BOOST_TEST(nodes[0][0] == std::size_t(b.hexahedra[0][0]) + 1);
+      BOOST_TEST(nodes[0][7] == std::size_t(b.hexahedra[0][7]) + 1);
+    }
+    BOOST_TEST(hexes == r->hex.hexahedra);
+    gmsh::finalize();
+#else
+    BOOST_TEST_MESSAGE("gmsh API not available: read-back skipped");
+#endif
+    std::remove(out.c_str());
+  }
 }
