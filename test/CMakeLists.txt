@@ -24,6 +24,11 @@ cgal_sweep_add_test(test_assembly test_assembly.cpp)
 cgal_sweep_add_test(test_harmonic_cage test_harmonic_cage.cpp)
 # Sweep verification and forging.
 cgal_sweep_add_test(test_verification test_verification.cpp)
+# One-to-one sweeping into hexahedra.
+cgal_sweep_add_test(test_sweep_hexahedra test_sweep_hexahedra.cpp)
+if(CGAL_SWEEP_HAVE_GMSH)
+  target_link_libraries(test_sweep_hexahedra PRIVATE CGAL_sweep::gmsh)  # gmsh reads the hexahedra back
+endif()
 
 # libFuzzer target for the MSH reader (not in CI): cmake -DCGAL_SWEEP_BUILD_FUZZER=ON -DCMAKE_CXX_COMPILER=clang++
 if(CGAL_SWEEP_BUILD_FUZZER)
