@@ -136,7 +136,9 @@ BOOST_AUTO_TEST_CASE(sources_targets_linking_of_every_model)
   {"cad/gmsh/msh/tutorials/t20.msh", 5, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
   {"cad/gmsh/msh/tutorials/t20.msh", 6, "sweep", "many_to_one", {60,61,62,63}, {65}, {32,64,66}, ""},
   {"cad/hexme/msh/i01o_m1.msh", 1, "sweep", "many_to_one", {4,8,42}, {3}, {1,2,5,6,7,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26,27,28,29,30,31,32,33,34,35,36,37,38,39,40,41}, ""},
-  {"cad/hexme/msh/i15o_s8.msh", 1, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
+  // the outer cylinder S3 is periodic with two holes (the footprints of the block and the lugs): see
+  // doc/detection.md, "i15o_s8"
+  {"cad/hexme/msh/i15o_s8.msh", 1, "submap", "many_to_many", {4,10,14,21,24}, {16,17,18,22,23}, {1,2,3,5,6,7,8,9,11,12,13,15,19,20,25,26,27,28,29,30,31,32,33,34}, ""},
   {"cad/hexme/msh/n04o_transition_prism.msh", 1, "sweep", "one_to_one", {3}, {5}, {1,2,4}, ""},
   {"cad/hexme/msh/s01o_cube.msh", 1, "submap", "one_to_one", {1}, {3}, {2,4,5,6}, ""},
   {"cad/hexme/msh/s02o_prism.msh", 1, "sweep", "one_to_one", {1}, {5}, {2,3,4}, ""},
@@ -190,9 +192,9 @@ BOOST_AUTO_TEST_CASE(rejection_reasons_name_the_entities)
   BOOST_TEST(sweep(model("cad/hexme/msh/s08o_cross_cyls_dr.msh"), 1).reason ==
              "Theorem 1(a): surface 2 (pave) is reached from a source surface across curve 2 (type end), so it "
              "must be a linking surface, but it is not mappable");
-  BOOST_TEST(sweep(model("cad/hexme/msh/i15o_s8.msh"), 1).reason ==
-             "Theorem 1(a): linking surface 10 (entered across curve 31) is not part of a chain: traversing it "
-             "along the sweep ends on a surface that is not mappable");
+  BOOST_TEST(sweep(model("cad/hexme/msh/n10o_qtorus_cyl.msh"), 1).reason ==
+             "Theorem 1(a): surface 2 (pave) is reached from a source surface across curve 1 (type end), so it "
+             "must be a linking surface, but it is not mappable");
   BOOST_TEST(sweep(model("geo/sphere.msh"), 1).reason == "Theorem 1(a): the volume has no chain of mappable surfaces");
 }
 
@@ -238,6 +240,26 @@ BOOST_AUTO_TEST_CASE(staircases_many_to_one)
     z = z || (a.sources == std::vector<int>({6, 8, 9}) && a.targets == std::vector<int>({4}) &&
               a.variety == SW::Sweep_variety::MANY_TO_ONE);
   BOOST_TEST(z);
+}
+
+// A periodic surface with holes (Shepherd et al. 2000, §2.2.1: "two flat loops, and any number of
+// interior loops"): i15o_s8's outer cylinder S3, flat loops C18 (x = 32) and C12 (x = -32), and the
+// footprint holes of the top block and the lugs. Its hole curves along x (the block's sides, e.g.
+// C22 and C24) are j curves, the arcs at x = +-19 and x = +-5 (e.g. C21, C23) i curves.
+BOOST_AUTO_TEST_CASE(periodic_surface_with_holes)
+{
+  const Model& m = model("cad/hexme/msh/i15o_s8.msh");
+  BOOST_TEST(scheme(m, 3) == SW::Surface_scheme::PERIODIC);
+  const SW::Index s = m.brep.surface_index(3);
+  auto dir = [&](int curve) { return SW::curve_direction(m.brep, m.result.surfaces, s, m.brep.curve_index(curve)); };
+  BOOST_TEST(dir(12) % 2 == 0);
+  BOOST_TEST(dir(18) % 2 == 0);
+  BOOST_TEST(dir(12) != dir(18));
+  for(int c : {20, 22, 24, 15, 26, 10, 29, 6}) BOOST_TEST(dir(c) % 2 == 1, "curve " << c);
+  for(int c : {21, 23, 25, 14, 16, 19, 27, 28, 30, 31}) BOOST_TEST(dir(c) % 2 == 0, "curve " << c);
+  // the block's -x arcs (C23 against S4, C31 against S10) lie on the same side as the x = -32 circle
+  // seen from the sources: the Table I check then accepts the sweep
+  BOOST_TEST(sweep(m, 1).has_sweep());
 }
 
 BOOST_AUTO_TEST_CASE(curve_types_on_chosen_curves)

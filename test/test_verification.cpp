@@ -432,13 +432,16 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK(contains(r.detection.sweep.reason, "reported as a suggestion only"));
   }
   {
-    // a body with wings, tailplane, fin and pylons: 94 curve types forged into one sweep along the
-    // fuselage - refused at the first 270 degree wing root forged to Side
+    // a body with wings, tailplane, fin, a canopy and two spherical nacelles: verification forges
+    // 68 curve types into one sweep with 30 sources and a single target (the canopy S26) - refused
+    // at the first 270 degree junction forged to Side
     SW::Verified_volume_detection r = detect("geo/forging/wing_body.msh");
     BOOST_CHECK(!r.by_verification);
     BOOST_CHECK(!r.detection.sweep.has_sweep());
     BOOST_CHECK(r.detection.suggestion.has_sweep());
-    BOOST_CHECK_EQUAL(r.verification.adjusted_curve_types, 94u);
+    BOOST_CHECK_EQUAL(r.detection.suggestion.sources.size(), 30u);
+    BOOST_CHECK(r.detection.suggestion.targets == std::vector<int>({26}));
+    BOOST_CHECK_EQUAL(r.verification.adjusted_curve_types, 68u);
     BOOST_CHECK(r.check.max_type_deviation > 85.0);
   }
   {
@@ -460,6 +463,8 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK(r.by_verification);
     BOOST_CHECK(r.check.accepted);
     BOOST_CHECK_EQUAL(r.check.tangencies, 16u);
+    // the strip test walked the two vertical curves of each of the 8 linking surfaces
+    BOOST_CHECK_EQUAL(r.check.strip_curves, 16u);
     BOOST_CHECK_EQUAL(r.check.max_type_deviation, 0.0);
     BOOST_CHECK_EQUAL(r.detection.adjusted_types.size(), 16u);
   }

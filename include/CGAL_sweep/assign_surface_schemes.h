@@ -8,6 +8,7 @@
 /// §2 "Submapped mesh", "Link" and Figure 3; §4 step 1).
 
 #include <CGAL_sweep/classify_vertex_types.h>
+#include <CGAL_sweep/internal/surface_geometry.h>
 
 #include <cmath>
 #include <vector>
@@ -43,8 +44,9 @@ struct Surface_classification
   Surface_scheme scheme = Surface_scheme::PAVE;
   Surface_vertex_types vertex_types;
   /// Per loop, per curve use: the parameter direction (0..3) on map / submap surfaces; on periodic
-  /// surfaces 0 for the uses of loop 0 and 2 for those of loop 1 (both loops bound layers of the
-  /// periodic parameter); -1 on paved surfaces.
+  /// surfaces 0 for the uses of the first loop summing to 0 and 2 for those of the second (both
+  /// bound layers of the periodic parameter i), and on holes the turning directions, oriented so
+  /// that +j runs from the first flat loop towards the second; -1 on paved surfaces.
   std::vector<std::vector<int>> directions;
   /// Index of the outer loop (the one whose type sum is 4) on submapped surfaces.
   Index outer_loop = invalid_index;
@@ -60,14 +62,8 @@ namespace internal {
 inline void orient_hole_directions(const Faceted_brep& brep, Index s, Surface_classification& sc)
 {
   const Faceted_brep::Surface& surf = brep.surfaces[s];
-  Faceted_brep::Vector_3 n(0, 0, 0);
-  for(Index t : surf.triangles) {
-    const auto& tr = brep.triangles[t];
-    n = n + CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
-  }
-  double nl = std::sqrt(n.squared_length());
-  if(!(nl > 0)) return;
-  n = n / nl;
+  const Faceted_brep::Vector_3 n = mean_normal(brep, s);
+  if(!(n.squared_length() > 0)) return;
   Faceted_brep::Vector_3 a = std::abs(n.x()) < 0.9 ? Faceted_brep::Vector_3(1, 0, 0) : Faceted_brep::Vector_3(0, 1, 0);
   Faceted_brep::Vector_3 u = CGAL::cross_product(n, a);
   u = u / std::sqrt(u.squared_length());
@@ -107,13 +103,86 @@ inline void orient_hole_directions(const Faceted_brep& brep, Index s, Surface_cl
   }
 }
 
+// Orientation of the hole loops of a periodic surface (two flat loops and holes). There the
+// parameter i runs along the flat loops (the first walks +i, the second -i) and j across them,
+// from the first towards the second: j follows the axis A between the centres of the flat loops
+// (a cylinder side or a cone). A use walks +j or -j when its chord runs along +A or -A, and +i when
+// the surface lies on its +A side (the surface is on the left of every use), -i otherwise. The
+// rotation of each hole's turning directions that best matches this is kept. Returns false when
+// the loops' centres coincide (an annulus: no axis).
+inline bool orient_periodic_hole_directions(const Faceted_brep& brep, Index s, Index flat0, Index flat1,
+                                            Surface_classification& sc)
+{
+  typedef Faceted_brep::Vector_3 Vector_3;
+  const Faceted_brep::Surface& surf = brep.surfaces[s];
+  auto centre = [&](Index l) {
+    Vector_3 c(0, 0, 0);
+    std::size_t n = 0;
+    for(const auto& u : surf.loops[l].uses)
+      for(Node_index q : brep.curves[u.curve].nodes) {
+        c = c + (brep.points[q] - CGAL::ORIGIN);
+        ++n;
+      }
+    return n ? c / double(n) : c;
+  };
+  Vector_3 axis = centre(flat1) - centre(flat0);
+  double al = std::sqrt(axis.squared_length());
+  double size = 0;
+  for(const auto& u : surf.loops[flat0].uses) {
+    const auto& c = brep.curves[u.curve];
+    for(std::size_t k = 1; k < c.nodes.size(); ++k)
+      size += std::sqrt((brep.points[c.nodes[k]] - brep.points[c.nodes[k - 1]]).squared_length());
+  }
+  if(!(al > 1e-3 * size)) return false;
+  axis = axis / al;
+  // per use: chord (walk direction, length-weighted) and the surface's normal at the curve's middle
+  auto measure = [&](const Faceted_brep::Curve_use& cu, double& along, double& left, double& weight) {
+    const Faceted_brep::Curve& c = brep.curves[cu.curve];
+    Vector_3 d = brep.points[c.nodes.back()] - brep.points[c.nodes.front()];
+    if(c.closed()) d = brep.points[c.nodes[1]] - brep.points[c.nodes.front()];
+    if(cu.reversed) d = -d;
+    weight = std::sqrt(d.squared_length());
+    along = left = 0;
+    if(!(weight > 0)) return;
+    d = d / weight;
+    Vector_3 n(0, 0, 0);
+    const std::size_t mid = c.nodes.size() / 2;
+    for(std::size_t k = 0; k < c.surfaces.size(); ++k)
+      if(c.surfaces[k] == s && mid < c.node_normals.size()) n = c.node_normals[mid][k];
+    along = d * axis;
+    left = CGAL::cross_product(n, d) * axis;
+  };
+  for(Index l = 0; l < surf.loops.size(); ++l) {
+    if(l == flat0 || l == flat1) continue;
+    int best = 0;
+    double best_cost = 1e300;
+    for(int k = 0; k < 4; ++k) {
+      double cost = 0;
+      for(std::size_t j = 0; j < surf.loops[l].uses.size(); ++j) {
+        double along, left, wt;
+        measure(surf.loops[l].uses[j], along, left, wt);
+        const int d = (sc.directions[l][j] + k) % 4;
+        // +i: left along +A; -i: left along -A; +j: chord along +A; -j: chord along -A
+        const double m = d % 2 == 0 ? left : along;
+        cost += wt * (1 - (d / 2 == 0 ? m : -m));
+      }
+      if(cost < best_cost - 1e-12) { best_cost = cost; best = k; }
+    }
+    for(int& d : sc.directions[l]) d = (d + best) % 4;
+  }
+  return true;
+}
+
 } // namespace internal
 
 /// Assigns a scheme to surface `s` from its vertex types (White & Tautges 2000, §4 step 1):
 /// - **map**: one loop, four End vertices, all others Side;
 /// - **submap**: one loop whose type sum is 4, or one loop summing to 4 and every other loop
 ///   summing to -4 (holes turn the other way);
-/// - **periodic**: two loops that each sum to 0 (a cylinder side, an annulus);
+/// - **periodic**: two loops that each sum to 0 (a cylinder side, an annulus), and any number of
+///   holes summing to -4 (Shepherd et al. 2000, §2.2.1: "two flat loops, and any number of interior
+///   loops"); with holes, the centres of the two flat loops must differ (the holes' directions are
+///   oriented along the axis between them);
 /// - **pave** otherwise, and whenever a vertex angle lies outside every fuzzy range.
 /// On map and submap surfaces each curve use gets a parameter direction by walking its loop and
 /// turning by the type value at each vertex (Figure 3).
@@ -130,10 +199,30 @@ inline Surface_classification assign_surface_scheme(const Faceted_brep& brep, In
   const auto& sums = vt.loop_sums;
   sc.scheme = Surface_scheme::PAVE;
   if(!all_within || loops.empty()) return sc;
-  if(loops.size() == 2 && sums[0] == 0 && sums[1] == 0) {
+  // periodic: two flat loops (sum 0), and any number of holes (sum -4)
+  std::vector<Index> flat;
+  bool holes_only = true;
+  for(Index l = 0; l < loops.size(); ++l) {
+    if(sums[l] == 0) flat.push_back(l);
+    else holes_only = holes_only && sums[l] == -4;
+  }
+  if(flat.size() == 2 && holes_only) {
     sc.scheme = Surface_scheme::PERIODIC;
-    sc.directions[0].assign(loops[0].uses.size(), 0);
-    sc.directions[1].assign(loops[1].uses.size(), 2);
+    sc.directions[flat[0]].assign(loops[flat[0]].uses.size(), 0);
+    sc.directions[flat[1]].assign(loops[flat[1]].uses.size(), 2);
+    if(loops.size() == 2) return sc;
+    for(Index l = 0; l < loops.size(); ++l) {
+      if(sums[l] == 0) continue;
+      int d = 0;
+      for(std::size_t k = 0; k < loops[l].uses.size(); ++k) {
+        if(k > 0) d = ((d + type_value(vt.loops[l][k].type)) % 4 + 4) % 4;
+        sc.directions[l][k] = d;
+      }
+    }
+    if(!internal::orient_periodic_hole_directions(brep, s, flat[0], flat[1], sc)) {
+      sc.scheme = Surface_scheme::PAVE;
+      for(auto& d : sc.directions) d.assign(d.size(), -1);
+    }
     return sc;
   }
   Index outer = invalid_index;

@@ -51,6 +51,8 @@ struct Forged_sweep_check
   int max_surface = 0;
   /// Adjusted types exempt as tangencies.
   std::size_t tangencies = 0;
+  /// Uses of curves along the sweep on linking surfaces that the strip test walked.
+  std::size_t strip_curves = 0;
 };
 
 namespace internal {
@@ -231,6 +233,7 @@ Forged_sweep_check check_forged_sweep(const Faceted_brep& brep, Index v, const V
         break;
       }
     }
+    out.strip_curves = chords.size();
     Vector_3 mean(0, 0, 0);
     for(const auto& c : chords) mean = mean + c.second;
     if(out.reason.empty() && mean.squared_length() > 0)

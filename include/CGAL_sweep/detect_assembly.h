@@ -44,13 +44,15 @@ Assembly_detection detect_assembly(const Faceted_brep& brep, const NamedParamete
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   if(choose_parameter(get_parameter(np, internal_np::use_sweep_verification), true)) {
-    // Shepherd et al. 2000, §6: verify candidate sources and targets of the rejected volumes
+    // Shepherd et al. 2000, §6: verify candidate sources and targets of the rejected volumes,
+    // reusing their chains and curve types
     std::vector<Index> rejected;
     for(Index v = 0; v < brep.volumes.size(); ++v)
       if(!a.detection.volumes[v].sweep.has_sweep()) rejected.push_back(v);
     std::vector<Verified_volume_detection> vd(rejected.size());
     internal::parallel_for(rejected.size(), get_number_of_threads(np), [&](std::size_t i) {
-      vd[i] = detect_sweep_with_verification(brep, rejected[i], a.detection.surfaces, Verification_settings(), np);
+      vd[i] = detect_sweep_with_verification(brep, rejected[i], a.detection.surfaces, a.detection.volumes[rejected[i]],
+                                             Verification_settings(), np);
     });
     for(std::size_t i = 0; i < rejected.size(); ++i) {
       Volume_detection& d = a.detection.volumes[rejected[i]];

@@ -11,13 +11,11 @@
 #include <CGAL_sweep/assign_surface_schemes.h>
 #include <CGAL_sweep/classify_curve_types.h>
 #include <CGAL_sweep/find_chains.h>
+#include <CGAL_sweep/internal/parallel.h>
+#include <CGAL_sweep/internal/surface_geometry.h>
+#include <CGAL_sweep/internal/union_find.h>
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -46,6 +44,14 @@ inline const char* to_string(Sweep_variety v)
 
 inline std::ostream& operator<<(std::ostream& os, Volume_scheme s) { return os << to_string(s); }
 inline std::ostream& operator<<(std::ostream& os, Sweep_variety v) { return os << to_string(v); }
+
+/// The role of a surface in a sweep; NONE for a surface not (yet) given one.
+enum class Sweep_role { NONE, SOURCE, TARGET, LINKING };
+inline const char* to_string(Sweep_role r)
+{
+  return r == Sweep_role::SOURCE ? "source" : r == Sweep_role::TARGET ? "target" : r == Sweep_role::LINKING ? "linking" : "none";
+}
+inline std::ostream& operator<<(std::ostream& os, Sweep_role r) { return os << to_string(r); }
 
 /// The sweep found for one volume: scheme, variety and the surface ids of sources, targets and
 /// linking surfaces (sorted). A submappable volume still carries a sweep when one exists (then
@@ -126,8 +132,7 @@ struct Detection_result
 
 namespace internal {
 
-enum Role { NONE = 0, SOURCE = 1, TARGET = 2, LINKING = 3 };
-inline int opposite(int q) { return q == SOURCE ? TARGET : SOURCE; }
+inline Sweep_role opposite(Sweep_role q) { return q == Sweep_role::SOURCE ? Sweep_role::TARGET : Sweep_role::SOURCE; }
 
 inline std::string type_name(Angle_type t) { return to_string(t); }
 
@@ -137,11 +142,11 @@ class Sweep_traversal
 public:
   Sweep_traversal(const Faceted_brep& b, Index v, const std::vector<Surface_classification>& s,
                   const std::vector<Curve_classification>& c, const Chain_set& ch, double tol)
-    : brep(b), vol(v), sc(s), cc(c), chains(ch), tolerance(tol), view(b, v), role(view.size(), NONE),
+    : brep(b), vol(v), sc(s), cc(c), chains(ch), tolerance(tol), view(b, v), role(view.size(), Sweep_role::NONE),
       layer(view.size(), -1), src_side(view.size(), -1)
   {}
 
-  int role_of(Index s) const { return role[view.local(s)]; }
+  Sweep_role role_of(Index s) const { return role[view.local(s)]; }
   /// For a linking surface after a successful run: the parameter (0 = i, 1 = j) of its layer
   /// curves, and the side (0 or 1, the `direction / 2` of its layer curves) that faces the sources.
   int layer_of(Index s) const { return layer[view.local(s)]; }
@@ -150,7 +155,7 @@ public:
   // Returns true and fills S/T/L on success; on failure `reason` says why.
   bool run(Index start)
   {
-    tasks.push_back(Task{PROP, start, invalid_index, SOURCE, 0});
+    tasks.push_back(Task{PROP, start, invalid_index, Sweep_role::SOURCE, 0});
     while(!tasks.empty() && reason.empty()) {
       Task t = tasks.back();
       tasks.pop_back();
@@ -172,7 +177,8 @@ private:
   {
     Kind kind;
     Index surface, curve;
-    int list, bit;
+    Sweep_role list;
+    int bit;
   };
   const Faceted_brep& brep;
   Index vol;
@@ -181,16 +187,16 @@ private:
   const Chain_set& chains;
   double tolerance;
   Faceted_brep::Volume_view view;
-  std::vector<int> role;   // per surface of the volume (view.local())
+  std::vector<Sweep_role> role;  // per surface of the volume (view.local())
   std::vector<int> layer, src_side;
   std::vector<Task> tasks;
-  int& R(Index s) { return role[view.local(s)]; }
+  Sweep_role& R(Index s) { return role[view.local(s)]; }
   int& Lay(Index s) { return layer[view.local(s)]; }
 
   std::string sid(Index s) const { return std::to_string(brep.surfaces[s].id); }
   std::string cid(Index c) const { return std::to_string(brep.curves[c].id); }
   const Curve_classification& ctype(Index c) const { return *find_curve(cc, c); }
-  static const char* list_name(int q) { return q == SOURCE ? "source" : q == TARGET ? "target" : "linking"; }
+  static const char* list_name(Sweep_role q) { return to_string(q); }
 
   int direction(Index s, Index c) const { return curve_direction(brep, sc, s, c); }
 
@@ -204,17 +210,17 @@ private:
 
   // Table I, prop_to_next_src_tgt. A linking surface entered across an End or Corner curve gets
   // the task's `bit` [q is a target] ^ [the curve is a Corner]; see link().
-  void prop(Index r, int q)
+  void prop(Index r, Sweep_role q)
   {
-    if(R(r) != NONE) return;
+    if(R(r) != Sweep_role::NONE) return;
     R(r) = q;
     for(const auto& loop : brep.surfaces[r].loops)
       for(const auto& u : loop.uses) {
         Index s = view.other_surface(u.curve, r);
-        if(s == invalid_index || R(s) != NONE) continue;
+        if(s == invalid_index || R(s) != Sweep_role::NONE) continue;
         Angle_type t = ctype(u.curve).type;
         if(t == Angle_type::END || t == Angle_type::CORNER)
-          tasks.push_back(Task{LINK, s, u.curve, q, (q == TARGET ? 1 : 0) ^ (t == Angle_type::CORNER ? 1 : 0)});
+          tasks.push_back(Task{LINK, s, u.curve, q, (q == Sweep_role::TARGET ? 1 : 0) ^ (t == Angle_type::CORNER ? 1 : 0)});
         else if(t == Angle_type::SIDE) tasks.push_back(Task{PROP, s, invalid_index, q, 0});
         else tasks.push_back(Task{PROP, s, invalid_index, opposite(q), 0});
       }
@@ -228,9 +234,9 @@ private:
   // on a submapped linking surface spanning several levels, several layer curves lie on the same
   // side (the treads of a staircase) and lead to surfaces of the same list. Across a Side curve
   // to a stacked linking surface the sweep passes on, across a Reversal it folds back.
-  void link(Index r, Index e, int q, int bit)
+  void link(Index r, Index e, Sweep_role q, int bit)
   {
-    if(R(r) != NONE) return;
+    if(R(r) != Sweep_role::NONE) return;
     if(!sc[r].mappable()) {
       reason = "Theorem 1(a): surface " + sid(r) + " (" + to_string(sc[r].scheme) +
                ") is reached from a " + list_name(q) + " surface across curve " + cid(e) + " (type " + type_name(ctype(e).type) +
@@ -243,7 +249,7 @@ private:
                ") is not part of a chain: traversing it along the sweep ends on a surface that is not mappable";
       return;
     }
-    R(r) = LINKING;
+    R(r) = Sweep_role::LINKING;
     Lay(r) = p;
     const int source_side = bit ^ side_of(r, e);
     src_side[view.local(r)] = source_side;
@@ -254,13 +260,13 @@ private:
         if(d % 2 != p) continue;
         Index f = loop.uses[k].curve;
         Index s = view.other_surface(f, r);
-        if(s == invalid_index || R(s) != NONE) continue;
+        if(s == invalid_index || R(s) != Sweep_role::NONE) continue;
         Angle_type t = ctype(f).type;
         const int side = d / 2;
         if(t == Angle_type::SIDE || t == Angle_type::REVERSAL)
           tasks.push_back(Task{LINK, s, f, q, source_side ^ side ^ (t == Angle_type::REVERSAL ? 0 : 1)});
         else
-          tasks.push_back(Task{PROP, s, invalid_index, (side ^ (t == Angle_type::CORNER ? 1 : 0)) != source_side ? TARGET : SOURCE, 0});
+          tasks.push_back(Task{PROP, s, invalid_index, (side ^ (t == Angle_type::CORNER ? 1 : 0)) != source_side ? Sweep_role::TARGET : Sweep_role::SOURCE, 0});
       }
     }
   }
@@ -268,25 +274,10 @@ private:
   // layer side (0 or 1) of curve c on linking surface s
   int side_of(Index s, Index c) const { return direction(s, c) / 2; }
 
-  // union-find with parity for the global orientation of the linking surfaces (Theorem 1(b)/(c))
-  std::vector<Index> uf_parent;
-  std::vector<int> uf_parity;
-  std::pair<Index, int> find(Index x)
-  {
-    int par = 0;
-    Index r = x;
-    while(uf_parent[r] != r) { par ^= uf_parity[r]; r = uf_parent[r]; }
-    return {r, par};
-  }
-  // constrain bit(a) xor bit(b) == p; false on conflict
-  bool unite(Index a, Index b, int p)
-  {
-    auto fa = find(a), fb = find(b);
-    if(fa.first == fb.first) return (fa.second ^ fb.second) == p;
-    uf_parent[fa.first] = fb.first;
-    uf_parity[fa.first] = fa.second ^ fb.second ^ p;
-    return true;
-  }
+  // the sweep direction of the linking surfaces as a parity problem (Theorem 1(b)/(c)); element
+  // surfaces.size() is the ground (the orientation of the sources and targets)
+  Parity_union_find uf;
+  bool unite(Index a, Index b, int p) { return uf.unite(a, b, p); }
 
   bool fail(const std::string& r)
   {
@@ -299,24 +290,22 @@ private:
     const Faceted_brep::Volume& V = brep.volumes[vol];
     int ns = 0, nt = 0, nl = 0;
     for(const auto& vs : V.surfaces) {
-      int r = R(vs.surface);
-      if(r == NONE)
+      Sweep_role r = R(vs.surface);
+      if(r == Sweep_role::NONE)
         return fail("Table I: surface " + sid(vs.surface) + " is not reached by the traversal");
-      ns += r == SOURCE;
-      nt += r == TARGET;
-      nl += r == LINKING;
+      ns += r == Sweep_role::SOURCE;
+      nt += r == Sweep_role::TARGET;
+      nl += r == Sweep_role::LINKING;
     }
     if(nt == 0 || nl == 0)
       return fail("Theorem 1(a): no linking surfaces lead from the source surfaces to a target");
     // ground node = index surfaces.size()
     const Index ground = brep.surfaces.size();
-    uf_parent.resize(ground + 1);
-    std::iota(uf_parent.begin(), uf_parent.end(), 0);
-    uf_parity.assign(ground + 1, 0);
+    uf.reset(ground + 1);
     bool corner_st_l = false, reversal_st = false, reversal_ll = false;
     for(const Curve_classification& c : cc) {
       Index a = c.surfaces[0], b = c.surfaces[1];
-      int ra = R(a), rb = R(b);
+      Sweep_role ra = R(a), rb = R(b);
       const std::string cname = cid(c.curve);
       if(!c.within_tolerance)
         return fail("curve " + cname + ": interior dihedral angle " + std::to_string(int(std::lround(c.angle))) +
@@ -325,18 +314,18 @@ private:
       if(c.min_angle <= 0.0 || c.max_angle >= 360.0 || (c.type == Angle_type::END && c.max_angle >= 180.0))
         return fail("Theorem 2: curve " + cname + " (type " + type_name(c.type) + ") has dihedral angles from " +
                     std::to_string(c.min_angle) + " to " + std::to_string(c.max_angle) + " deg");
-      if(ra != LINKING && rb != LINKING) {
+      if(ra != Sweep_role::LINKING && rb != Sweep_role::LINKING) {
         if(ra == rb && c.type != Angle_type::SIDE)
           return fail("Lemma 3(b) / Theorem 1(b): " + std::string(list_name(ra)) + " surfaces " + sid(a) + " and " +
                       sid(b) + " meet at curve " + cname + " of type " + type_name(c.type) + " (must be side)");
         if(ra != rb && c.type != Angle_type::REVERSAL)
-          return fail("Lemma 3(b) / Theorem 1(c): surface " + sid(ra == SOURCE ? a : b) + " is a source and " +
-                      sid(ra == SOURCE ? b : a) + " a target, but they meet at curve " + cname + " of type " +
+          return fail("Lemma 3(b) / Theorem 1(c): surface " + sid(ra == Sweep_role::SOURCE ? a : b) + " is a source and " +
+                      sid(ra == Sweep_role::SOURCE ? b : a) + " a target, but they meet at curve " + cname + " of type " +
                       type_name(c.type) + " (must be reversal)");
         if(ra != rb) reversal_st = true;
         continue;
       }
-      if(ra == LINKING && rb == LINKING) {
+      if(ra == Sweep_role::LINKING && rb == Sweep_role::LINKING) {
         bool la = direction(a, c.curve) % 2 == Lay(a), lb = direction(b, c.curve) % 2 == Lay(b);
         if(la != lb)
           return fail("Theorem 1(b): curve " + cname + " bounds a layer on linking surface " + sid(la ? a : b) +
@@ -362,7 +351,7 @@ private:
         continue;
       }
       // a source or target surface against a linking surface
-      Index l = ra == LINKING ? a : b, o = ra == LINKING ? b : a;
+      Index l = ra == Sweep_role::LINKING ? a : b, o = ra == Sweep_role::LINKING ? b : a;
       if(c.type != Angle_type::END && c.type != Angle_type::CORNER)
         return fail("Lemma 3(a): curve " + cname + " between " + list_name(R(o)) + " surface " + sid(o) +
                     " and linking surface " + sid(l) + " has type " + type_name(c.type) + " (must be end or corner)");
@@ -372,7 +361,7 @@ private:
       if(c.type == Angle_type::CORNER) corner_st_l = true;
       // the source side of l: its side at c for a source across an End curve; flipped for a target
       // and for a Corner curve (Lemma 7)
-      int src = side_of(l, c.curve) ^ (R(o) == TARGET ? 1 : 0) ^ (c.type == Angle_type::CORNER ? 1 : 0);
+      int src = side_of(l, c.curve) ^ (R(o) == Sweep_role::TARGET ? 1 : 0) ^ (c.type == Angle_type::CORNER ? 1 : 0);
       if(!unite(l, ground, src))
         return fail("Theorem 1(b)/(c): traversing from the " + std::string(list_name(R(o))) + " surfaces over curve " +
                     cname + " (type " + type_name(c.type) + ") enters linking surface " + sid(l) +
@@ -394,22 +383,6 @@ inline void put_many_side_first(Sweep_scheme& s)
      (s.targets.size() == s.sources.size() && !s.targets.empty() && !s.sources.empty() &&
       s.targets.front() < s.sources.front()))
     std::swap(s.sources, s.targets);
-}
-
-inline bool is_planar(const Faceted_brep& brep, Index s)
-{
-  Faceted_brep::Vector_3 n(0, 0, 0);
-  for(Index t : brep.surfaces[s].triangles) {
-    const auto& tr = brep.triangles[t];
-    n = n + CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
-  }
-  double l = std::sqrt(n.squared_length());
-  if(!(l > 0)) return false;
-  n = n / l;
-  const double cos_limit = std::cos(1.0 * CGAL_PI / 180.0);
-  for(Index t : brep.surfaces[s].triangles)
-    if(brep.triangle_normal(t) * n < cos_limit) return false;
-  return true;
 }
 
 } // namespace internal
@@ -461,11 +434,11 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
     s.volume = V.id;
     int curved = 0;
     for(std::size_t k = 0; k < order.size(); ++k) {
-      int r = tr.role_of(order[k]);
+      Sweep_role r = tr.role_of(order[k]);
       int id = brep.surfaces[order[k]].id;
-      if(r == internal::LINKING) s.linking.push_back(id);
+      if(r == Sweep_role::LINKING) s.linking.push_back(id);
       else {
-        (r == internal::SOURCE ? s.sources : s.targets).push_back(id);
+        (r == Sweep_role::SOURCE ? s.sources : s.targets).push_back(id);
         if(all_mappable) {  // only compared between candidates
           if(planar[k] < 0) planar[k] = internal::is_planar(brep, order[k]) ? 1 : 0;
           curved += planar[k] ? 0 : 1;
@@ -498,65 +471,6 @@ Volume_detection detect_sweep(const Faceted_brep& brep, Index v, const std::vect
   return d;
 }
 
-namespace internal {
-
-// Runs f1(i) for i in [0, n1), then f2(j) for j in [0, n2), on `threads` threads started once
-// (dynamic distribution in chunks; every call writes only its own output slot). The second
-// phase starts when the first is complete. Exceptions are passed to the caller.
-template <class F1, class F2>
-void parallel_two_phases(unsigned threads, std::size_t n1, const F1& f1, std::size_t n2, const F2& f2)
-{
-  if(threads <= 1 || (n1 < 2 && n2 < 2)) {
-    for(std::size_t i = 0; i < n1; ++i) f1(i);
-    for(std::size_t i = 0; i < n2; ++i) f2(i);
-    return;
-  }
-  const unsigned nt = unsigned((std::min)(std::size_t(threads), (std::max)(n1, n2)));
-  auto chunk_of = [nt](std::size_t n) { return n / (std::size_t(nt) * 32) == 0 ? std::size_t(1) : n / (std::size_t(nt) * 32); };
-  const std::size_t c1 = chunk_of(n1), c2 = chunk_of(n2);
-  std::atomic<std::size_t> next1(0), next2(0);
-  std::atomic<unsigned> done1(0);
-  std::atomic<bool> failed(false);
-  std::exception_ptr error;
-  std::mutex m;
-  std::condition_variable cv;
-  auto run = [&](std::atomic<std::size_t>& next, std::size_t n, std::size_t c, const auto& f) {
-    for(;;) {
-      std::size_t b = next.fetch_add(c);
-      if(b >= n || failed) return;
-      try {
-        for(std::size_t i = b; i < (std::min)(n, b + c); ++i) f(i);
-      } catch(...) {
-        std::lock_guard<std::mutex> lock(m);
-        if(!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  auto work = [&]() {
-    run(next1, n1, c1, f1);
-    {
-      std::unique_lock<std::mutex> lock(m);
-      if(++done1 == nt) cv.notify_all();
-      else cv.wait(lock, [&] { return done1 == nt; });
-    }
-    run(next2, n2, c2, f2);
-  };
-  std::vector<std::thread> pool;
-  for(unsigned t = 1; t < nt; ++t) pool.emplace_back(work);
-  work();
-  for(auto& t : pool) t.join();
-  if(error) std::rethrow_exception(error);
-}
-
-// Runs f(i) for i in [0, n) on `threads` threads (see parallel_two_phases()).
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, const F& f)
-{
-  parallel_two_phases(threads, n, f, 0, [](std::size_t) {});
-}
-
-} // namespace internal
 
 /// Detection on every volume of `brep`: surface classification once, then detect_sweep() per
 /// volume, on several threads for assemblies (the result is the same as the serial run's).

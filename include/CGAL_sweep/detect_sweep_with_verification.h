@@ -65,18 +65,8 @@ struct Surface_geometry
 inline Surface_geometry surface_geometry(const Faceted_brep& brep, Index s, int orientation)
 {
   Surface_geometry g;
-  Faceted_brep::Vector_3 n(0, 0, 0);
-  for(Index t : brep.surfaces[s].triangles) {
-    const auto& tr = brep.triangles[t];
-    n = n + CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]) / 2;
-  }
-  double l = std::sqrt(n.squared_length());
-  for(Index t : brep.surfaces[s].triangles) {
-    const auto& tr = brep.triangles[t];
-    g.area += std::sqrt(CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]],
-                                            brep.points[tr[2]] - brep.points[tr[0]]).squared_length()) / 2;
-  }
-  if(l > 0) g.normal = n / l * double(orientation);
+  g.normal = mean_normal(brep, s) * double(orientation);
+  g.area = surface_area(brep, s);
   g.planar = is_planar(brep, s);
   return g;
 }
@@ -200,8 +190,20 @@ Verified_volume_detection detect_sweep_with_verification(const Faceted_brep& bre
                                                          const Verification_settings& settings = Verification_settings(),
                                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
+  return detect_sweep_with_verification(brep, v, sc, detect_sweep(brep, v, sc, np), settings, np);
+}
+
+/// The same, for a volume that detect_sweep() has already processed (`detected`, e.g. an entry of
+/// detect_sweeps()): its chains and curve types are reused.
+template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+Verified_volume_detection detect_sweep_with_verification(const Faceted_brep& brep, Index v,
+                                                         const std::vector<Surface_classification>& sc,
+                                                         const Volume_detection& detected,
+                                                         const Verification_settings& settings = Verification_settings(),
+                                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
   Verified_volume_detection r;
-  r.detection = detect_sweep(brep, v, sc, np);
+  r.detection = detected;
   r.automatic = r.detection.sweep;
   if(r.detection.sweep.has_sweep()) return r;
   Verification_settings vs = settings;

@@ -4,8 +4,9 @@
 
 /// \file find_chains.h
 /// Chains of mappable surfaces around a volume (White & Tautges 2000, §2 "Chain", §4 step 2):
-/// a breadth-first traversal across mapped, submapped and periodic surfaces, from one side to the
-/// opposite side(s), branching through submapped surfaces.
+/// the connected sets of surface sides joined across mapped, submapped and periodic surfaces (a
+/// breadth-first traversal from one side to the opposite side(s), branching through submapped
+/// surfaces).
 
 #include <CGAL_sweep/assign_surface_schemes.h>
 
@@ -56,6 +57,7 @@ struct Chain_set
 
 namespace internal {
 
+// Records the vertices (surface sides) a breadth-first visit discovers: one connected component.
 struct Chain_bfs_visitor : boost::default_bfs_visitor
 {
   std::vector<std::size_t>* component;
@@ -68,8 +70,10 @@ struct Chain_bfs_visitor : boost::default_bfs_visitor
 
 /// Finds the chains of volume `v`: builds the graph whose nodes are the sides of the volume's
 /// mappable surfaces and whose edges join two sides through a curve that both traverse, then
-/// runs `boost::breadth_first_search` from every undiscovered side. A connected set of sides is a
-/// chain when none of its traversed curves leads to a non-mappable surface.
+/// runs `boost::breadth_first_visit` from every side not yet discovered (with one colour map for
+/// all runs), collecting the sides its visitor discovers: these are the connected components of
+/// the graph. A connected set of sides is a chain when none of its traversed curves leads to a
+/// non-mappable surface.
 inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vector<Surface_classification>& sc)
 {
   typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
@@ -106,8 +110,9 @@ inline Chain_set find_chains(const Faceted_brep& brep, Index v, const std::vecto
         Index t = view.other_surface(c, sd.surface);
         if(t == invalid_index || !sc[t].mappable()) { dead[i] = 1; continue; }
         int dt = curve_direction(brep, sc, t, c);
-        if(dt < 0 || sc[t].scheme == Surface_scheme::PERIODIC) { dead[i] = 1; continue; }
-        // the curve is traversed on t too: t's layer parameter is the other one
+        if(dt < 0) { dead[i] = 1; continue; }
+        // the curve is traversed on t too: t's layer parameter is the other one (a periodic surface
+        // has only layer 0: its flat loops are layer curves, its holes' j curves are traversed)
         std::int64_t j = node_of(t, 1 - dt % 2);
         if(j < 0) { dead[i] = 1; continue; }
         if(std::size_t(j) > i) boost::add_edge(i, std::size_t(j), g);

@@ -9,6 +9,7 @@
 /// one whose target it is is meshed first. Groups are ordered with `boost::topological_sort`.
 
 #include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/union_find.h>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -61,32 +62,6 @@ struct Sweep_grouping
   std::vector<std::string> conflicts;
 };
 
-namespace internal {
-
-struct Parity_union_find
-{
-  std::vector<std::size_t> parent;
-  std::vector<int> parity;
-  explicit Parity_union_find(std::size_t n) : parent(n), parity(n, 0) { std::iota(parent.begin(), parent.end(), 0); }
-  std::pair<std::size_t, int> find(std::size_t x) const
-  {
-    int p = 0;
-    while(parent[x] != x) { p ^= parity[x]; x = parent[x]; }
-    return {x, p};
-  }
-  // bit(a) ^ bit(b) == p; false on contradiction. The smaller root stays the root.
-  bool unite(std::size_t a, std::size_t b, int p)
-  {
-    auto fa = find(a), fb = find(b);
-    if(fa.first == fb.first) return (fa.second ^ fb.second) == p;
-    if(fa.first < fb.first) std::swap(fa, fb);
-    parent[fa.first] = fb.first;
-    parity[fa.first] = fa.second ^ fb.second ^ p;
-    return true;
-  }
-};
-
-} // namespace internal
 
 /// For every submappable volume with several possible sweeps, picks the one that agrees best with
 /// its neighbours across their shared surfaces: a shared surface that is a source or target of
@@ -109,20 +84,19 @@ inline void choose_sweep_alternatives(Detection_result& result)
       for(int id : *l) bounded.emplace_back(id, v);
   }
   std::sort(bounded.begin(), bounded.end());
-  enum { NONE_R = 0, SRC = 1, TGT = 2, LINK = 3 };
   auto role = [](const Sweep_scheme& s, int id) {
-    if(std::find(s.sources.begin(), s.sources.end(), id) != s.sources.end()) return int(SRC);
-    if(std::find(s.targets.begin(), s.targets.end(), id) != s.targets.end()) return int(TGT);
-    if(std::find(s.linking.begin(), s.linking.end(), id) != s.linking.end()) return int(LINK);
-    return int(NONE_R);
+    if(std::find(s.sources.begin(), s.sources.end(), id) != s.sources.end()) return Sweep_role::SOURCE;
+    if(std::find(s.targets.begin(), s.targets.end(), id) != s.targets.end()) return Sweep_role::TARGET;
+    if(std::find(s.linking.begin(), s.linking.end(), id) != s.linking.end()) return Sweep_role::LINKING;
+    return Sweep_role::NONE;
   };
   auto fixed = [](const Sweep_scheme& s) { return s.variety == Sweep_variety::MANY_TO_ONE; };
   // agreement of `a` and `b` on shared surface `id`
   auto agree = [&](const Sweep_scheme& a, const Sweep_scheme& b, int id) {
-    int ra = role(a, id), rb = role(b, id);
-    if(ra == NONE_R || rb == NONE_R) return 0;
-    if(ra == LINK && rb == LINK) return 1;
-    if(ra == LINK || rb == LINK) return -1;
+    Sweep_role ra = role(a, id), rb = role(b, id);
+    if(ra == Sweep_role::NONE || rb == Sweep_role::NONE) return 0;
+    if(ra == Sweep_role::LINKING && rb == Sweep_role::LINKING) return 1;
+    if(ra == Sweep_role::LINKING || rb == Sweep_role::LINKING) return -1;
     if(ra == rb && fixed(a) && fixed(b)) return -2;  // both keep it as a source (or target)
     return 2;
   };
@@ -248,19 +222,14 @@ inline Sweep_grouping group_sweeps(const Faceted_brep& brep, Detection_result& r
     }
   };
   std::vector<Dependency> deps;
-  std::vector<std::size_t> comp(nv);
-  std::iota(comp.begin(), comp.end(), 0);
-  auto find = [&](std::size_t x) {
-    while(comp[x] != x) x = comp[x] = comp[comp[x]];
-    return x;
-  };
+  internal::Union_find comp(nv);  // the groups: volumes joined by a dependency
+  auto find = [&](std::size_t x) { return comp.find(x); };
   auto has = [](const std::vector<int>& l, int id) { return std::find(l.begin(), l.end(), id) != l.end(); };
   for(const Shared& sh : shared) {
     if(has(sw[sh.a]->targets, sh.surface) && has(sw[sh.b]->sources, sh.surface)) deps.push_back(Dependency{sh.a, sh.b, sh.surface});
     else if(has(sw[sh.b]->targets, sh.surface) && has(sw[sh.a]->sources, sh.surface)) deps.push_back(Dependency{sh.b, sh.a, sh.surface});
     else continue;  // reported as a conflict
-    std::size_t ra = find(sh.a), rb = find(sh.b);
-    if(ra != rb) comp[(std::max)(ra, rb)] = (std::min)(ra, rb);
+    comp.unite(sh.a, sh.b);
   }
   std::sort(deps.begin(), deps.end());
   typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS> Graph;
