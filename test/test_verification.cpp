@@ -477,6 +477,19 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK_CLOSE(r.check.max_type_deviation, 50.1, 2.0);
     BOOST_CHECK(r.check.max_surface_change < 1.0);
   }
+  // the strip test: the curved link's verified sweep with one linking surface turned round (its
+  // source side flipped) runs against the others and is refused as a fold
+  {
+    const SW::Faceted_brep& b = model("geo/verify/curved_link.msh");
+    SW::Verification_result r = SW::verify_sweep(b, 0, {3}, {5});
+    BOOST_REQUIRE(r.ok);
+    BOOST_CHECK(SW::check_forged_sweep(b, 0, r).accepted);
+    for(auto& s : r.surfaces)
+      if(s.surface == 2) s.source_side = 1 - s.source_side;
+    SW::Forged_sweep_check c = SW::check_forged_sweep(b, 0, r);
+    BOOST_CHECK(!c.accepted);
+    BOOST_CHECK(contains(c.reason, "against the mean sweep direction of the volume (a fold)"));
+  }
   // the same tests with a tighter per-type bound refuse the curved link
   {
     const SW::Faceted_brep& b = model("geo/verify/curved_link.msh");
