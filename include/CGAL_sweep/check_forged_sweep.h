@@ -26,7 +26,7 @@
 /// A forged sweep that fails is not a sweep: detection reports the volume `not_sweepable` and keeps
 /// the forged sweep as a suggestion (detect_sweep_with_verification.h).
 
-#include <CGAL_sweep/verify_sweep.h>
+#include <CGAL_sweep/Verification_result.h>
 
 #include <algorithm>
 #include <cmath>
