@@ -432,13 +432,16 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK(contains(r.detection.sweep.reason, "reported as a suggestion only"));
   }
   {
-    // a body with wings, tailplane, fin and pylons: 94 curve types forged into one sweep along the
-    // fuselage - refused at the first 270 degree wing root forged to Side
+    // a body with wings, tailplane, fin, a canopy and two spherical nacelles: verification forges
+    // 68 curve types into one sweep with 30 sources and a single target (the canopy S26) - refused
+    // at the first 270 degree junction forged to Side
     SW::Verified_volume_detection r = detect("geo/forging/wing_body.msh");
     BOOST_CHECK(!r.by_verification);
     BOOST_CHECK(!r.detection.sweep.has_sweep());
     BOOST_CHECK(r.detection.suggestion.has_sweep());
-    BOOST_CHECK_EQUAL(r.verification.adjusted_curve_types, 94u);
+    BOOST_CHECK_EQUAL(r.detection.suggestion.sources.size(), 30u);
+    BOOST_CHECK(r.detection.suggestion.targets == std::vector<int>({26}));
+    BOOST_CHECK_EQUAL(r.verification.adjusted_curve_types, 68u);
     BOOST_CHECK(r.check.max_type_deviation > 85.0);
   }
   {
@@ -460,6 +463,8 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK(r.by_verification);
     BOOST_CHECK(r.check.accepted);
     BOOST_CHECK_EQUAL(r.check.tangencies, 16u);
+    // the strip test walked the two vertical curves of each of the 8 linking surfaces
+    BOOST_CHECK_EQUAL(r.check.strip_curves, 16u);
     BOOST_CHECK_EQUAL(r.check.max_type_deviation, 0.0);
     BOOST_CHECK_EQUAL(r.detection.adjusted_types.size(), 16u);
   }
@@ -471,6 +476,19 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK(r.check.accepted);
     BOOST_CHECK_CLOSE(r.check.max_type_deviation, 50.1, 2.0);
     BOOST_CHECK(r.check.max_surface_change < 1.0);
+  }
+  // the strip test: the curved link's verified sweep with one linking surface turned round (its
+  // source side flipped) runs against the others and is refused as a fold
+  {
+    const SW::Faceted_brep& b = model("geo/verify/curved_link.msh");
+    SW::Verification_result r = SW::verify_sweep(b, 0, {3}, {5});
+    BOOST_REQUIRE(r.ok);
+    BOOST_CHECK(SW::check_forged_sweep(b, 0, r).accepted);
+    for(auto& s : r.surfaces)
+      if(s.surface == 2) s.source_side = 1 - s.source_side;
+    SW::Forged_sweep_check c = SW::check_forged_sweep(b, 0, r);
+    BOOST_CHECK(!c.accepted);
+    BOOST_CHECK(contains(c.reason, "against the mean sweep direction of the volume (a fold)"));
   }
   // the same tests with a tighter per-type bound refuse the curved link
   {
