@@ -10,7 +10,7 @@ endfunction()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_detection.cpp)
   cgal_sweep_add_test(test_detection test_detection.cpp)
 endif()
-# Readers and bad input (issue 2).
+# Readers, bad input, local defects and repairs of the triangulation.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_io.cpp)
   cgal_sweep_add_test(test_io test_io.cpp)
   if(CGAL_SWEEP_HAVE_GMSH)
