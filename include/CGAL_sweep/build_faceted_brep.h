@@ -158,9 +158,7 @@ Faceted_brep build_faceted_brep(const std::vector<FaceListGraph>& meshes, const 
       if(o == owner.end() || o->second.first == m) {
         owner[sid].first = m;
         owner[sid].second.push_back(key);
-        soup.triangles.push_back(tr);
-        soup.triangle_surface_id.push_back(sid);
-        soup.triangle_tag.push_back(tag);
+        soup.add_triangle(tr[0], tr[1], tr[2], sid, tag);
       } else {
         second[sid].push_back(key);
         second_mesh[sid] = m;

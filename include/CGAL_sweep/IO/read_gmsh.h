@@ -79,8 +79,12 @@ private:
   std::size_t pos = 0;
   bool binary = false;
   std::vector<std::pair<int, std::vector<int>>> volume_surfaces;
-  // node tag -> index: dense when tags are compact
-  std::vector<std::int64_t> dense;
+  // node tag -> index: none while the tags are 1, 2, 3, ... in file order (gmsh writes them so),
+  // then dense when the tags are compact, else a hash map
+  bool identity = true;
+  std::size_t identity_nodes = 0;
+  static constexpr Node_index no_node = (std::numeric_limits<Node_index>::max)();
+  std::vector<Node_index> dense;
   std::unordered_map<long, Node_index> sparse;
   long min_tag = 0;
 
@@ -112,6 +116,17 @@ private:
     if(binary) return binary_value<T>(what);
     skip_space();
     need_more(what);
+    {
+      // fast path: a plain decimal of up to 18 digits followed by a space
+      const char *p = s.data() + pos, *e = s.data() + s.size(), *q = p;
+      std::uint64_t u = 0;
+      while(q < e && q - p < 18 && static_cast<unsigned>(*q - '0') < 10u) u = 10 * u + std::uint64_t(*q++ - '0');
+      if(q > p && (q == e || *q == ' ' || *q == '\n' || *q == '\r' || *q == '\t') &&
+         u <= std::uint64_t((std::numeric_limits<T>::max)())) {
+        pos = std::size_t(q - s.data());
+        return T(u);
+      }
+    }
     T v{};
     auto r = std::from_chars(s.data() + pos, s.data() + s.size(), v);
     if(r.ec != std::errc() || (r.ptr < s.data() + s.size() && !std::isspace(static_cast<unsigned char>(*r.ptr))))
@@ -235,9 +250,11 @@ private:
 
   Node_index node(long t, const char* what)
   {
-    if(!dense.empty()) {
+    if(identity) {
+      if(t >= 1 && std::size_t(t) <= identity_nodes) return Node_index(t - 1);
+    } else if(!dense.empty()) {
       long k = t - min_tag;
-      if(k >= 0 && std::size_t(k) < dense.size() && dense[std::size_t(k)] >= 0) return Node_index(dense[std::size_t(k)]);
+      if(k >= 0 && std::size_t(k) < dense.size() && dense[std::size_t(k)] != no_node) return dense[std::size_t(k)];
     } else {
       auto it = sparse.find(t);
       if(it != sparse.end()) return it->second;
@@ -254,11 +271,27 @@ private:
     long tmin = binary ? long(binary_value<std::uint64_t>("min node tag")) : integer<long>("min node tag");
     long tmax = binary ? long(binary_value<std::uint64_t>("max node tag")) : integer<long>("max node tag");
     soup.points.reserve(nnodes);
-    soup.node_tag.reserve(nnodes);
     soup.node_vertex_id.reserve(nnodes);
     min_tag = tmin;
-    if(tmin >= 0 && tmax >= tmin && std::size_t(tmax) - std::size_t(tmin) < 4 * nnodes + 16)
-      dense.assign(std::size_t(tmax) - std::size_t(tmin) + 1, -1);
+    const bool compact = tmin >= 0 && tmax >= tmin && std::size_t(tmax) - std::size_t(tmin) < 4 * nnodes + 16;
+    identity = soup.points.empty();
+    // leaves the identity numbering: the tags so far were 1..n
+    auto leave_identity = [&]() {
+      identity = false;
+      const std::size_t n = soup.points.size();
+      soup.node_tag.reserve(nnodes);
+      for(std::size_t i = 0; i < n; ++i) soup.node_tag.push_back(long(i + 1));
+      if(compact) {
+        dense.assign(std::size_t(tmax) - std::size_t(tmin) + 1, no_node);
+        for(std::size_t i = 0; i < n; ++i) {
+          long k = long(i + 1) - min_tag;
+          if(k < 0 || std::size_t(k) >= dense.size()) fail_here("node tag " + std::to_string(i + 1) + " outside the announced range");
+          dense[std::size_t(k)] = Node_index(i);
+        }
+      } else
+        for(std::size_t i = 0; i < n; ++i) sparse.emplace(long(i + 1), Node_index(i));
+    };
+    if(!identity) leave_identity();
     std::vector<long> tags;
     for(std::size_t b = 0; b < nblocks; ++b) {
       int dim = tag("entity dimension");
@@ -275,18 +308,22 @@ private:
           for(int k = 0; k < dim && k < 2; ++k) real("parametric coordinate");
         Node_index idx = Node_index(soup.points.size());
         long t = tags[i];
-        if(!dense.empty()) {
+        if(identity && t != long(idx) + 1) leave_identity();
+        if(identity) {
+          if(!(t >= tmin && t <= tmax)) fail_here("node tag " + std::to_string(t) + " outside the announced range");
+        } else if(!dense.empty()) {
           long k = t - min_tag;
           if(k < 0 || std::size_t(k) >= dense.size()) fail_here("node tag " + std::to_string(t) + " outside the announced range");
-          if(dense[std::size_t(k)] >= 0) fail_here("node " + std::to_string(t) + " is defined twice");
+          if(dense[std::size_t(k)] != no_node) fail_here("node " + std::to_string(t) + " is defined twice");
           dense[std::size_t(k)] = idx;
         } else if(!sparse.emplace(t, idx).second)
           fail_here("node " + std::to_string(t) + " is defined twice");
         soup.points.emplace_back(x, y, z);
-        soup.node_tag.push_back(t);
+        if(!identity) soup.node_tag.push_back(t);
         soup.node_vertex_id.push_back(dim == 0 ? etag : 0);
       }
     }
+    identity_nodes = soup.points.size();
     if(soup.points.size() != nnodes)
       fail_here("$Nodes announces " + std::to_string(nnodes) + " nodes but holds " + std::to_string(soup.points.size()));
     skip_binary_newline();
@@ -316,7 +353,6 @@ private:
     else { integer<long>("min element tag"); integer<long>("max element tag"); }
     soup.triangles.reserve(nelems);
     soup.triangle_surface_id.reserve(nelems);
-    soup.triangle_tag.reserve(nelems);
     long nodes[32];
     std::size_t seen = 0;
     for(std::size_t b = 0; b < nblocks; ++b) {

@@ -10,8 +10,10 @@
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Faceted_brep.h>
 #include <CGAL_sweep/Triangle_soup.h>
+#include <CGAL_sweep/internal/large_buffer_allocator.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -39,7 +41,7 @@ class Brep_topology
   typedef Faceted_brep::Defect_kind Defect_kind;
 
 public:
-  Brep_topology(Triangle_soup& soup, Faceted_brep& result) : in(soup), out(result) {}
+  Brep_topology(Triangle_soup& soup, Faceted_brep& result) : in(soup), out(result), tri_surface(result.triangle_surface) {}
 
   /// Fills `out` except its volumes; moves the points and triangles of the soup into it (the
   /// triangles of re-oriented surfaces flipped).
@@ -59,6 +61,7 @@ public:
       make_curves();
       if(make_loops()) break;
     }
+    Buffer<std::array<float, 3>>().swap(unit_normal);
     out.points = std::move(in.points);
     out.triangles = std::move(in.triangles);
   }
@@ -68,10 +71,23 @@ private:
   Faceted_brep& out;
   // node -> outgoing half-edges (CSR), with their heads stored alongside for cache-friendly scans;
   // every triangle at a node has exactly one half-edge leaving it
-  std::vector<std::uint32_t> out_offset, out_he, out_head;
+  template <class T>
+  using Buffer = std::vector<T, Large_buffer_allocator<T>>;
+  Buffer<std::uint32_t> out_offset, out_he;
+  struct Star_entry
+  {
+    Node_index head;        // head of the half-edge
+    std::uint32_t surface;  // surface of its triangle
+  };
+  Buffer<Star_entry> out_star;  // parallel to out_he: an edge is matched without touching the triangles
   static constexpr std::uint32_t no_twin = 0xffffffffu;
-  std::vector<std::uint32_t> twin;        // half-edge -> opposite half-edge in the same surface, no_twin on features
-  std::vector<std::uint32_t> he_feature;  // half-edge -> feature edge + 1, 0 if interior
+  // half-edge -> the opposite half-edge in the same surface, or feature_bit | its feature edge;
+  // no_twin while unmatched (and for the triangles of defective surfaces)
+  static constexpr std::uint32_t feature_bit = 0x80000000u;
+  Buffer<std::uint32_t> link;
+  bool has_twin(Index h) const { return (link[h] & feature_bit) == 0; }
+  bool is_feature(Index h) const { return link[h] != no_twin && (link[h] & feature_bit) != 0; }
+  Index feature_of(Index h) const { return link[h] & ~feature_bit; }
   struct Feature_edge
   {
     Node_index a, b;
@@ -80,7 +96,7 @@ private:
     Index curve = invalid_index, position = 0;
   };
   std::vector<Feature_edge> features;
-  std::vector<Index> tri_surface;
+  const std::vector<Index>& tri_surface;  // = out.triangle_surface
   std::vector<char> needs_orientation;  // per surface: found two of its triangles listed in the same direction
   std::vector<char> reoriented;         // per surface: orient_surface() ran
 
@@ -116,7 +132,8 @@ private:
 
   std::string tri_name(Index t) const
   {
-    return in.element_word + " " + std::to_string(in.triangle_tag.empty() ? long(t + 1) : in.triangle_tag[t]);
+    return in.element_word + " " +
+           std::to_string(in.triangle_tag.empty() ? long(t + 1) + in.triangle_tag_offset : in.triangle_tag[t]);
   }
   std::string node_name(Node_index n) const
   {
@@ -145,9 +162,12 @@ private:
         if(in.triangles[t][k] >= n) fail(tri_name(t) + " refers to a node that does not exist");
   }
 
-  // A repeated node or a zero area rejects the triangle's surface.
+  // A repeated node or a zero area rejects the triangle's surface. Also stores the unit normals
+  // (single precision is plenty for the fold test).
+  Buffer<std::array<float, 3>> unit_normal;
   void find_degenerate_triangles()
   {
+    unit_normal.assign(in.triangles.size(), {0.f, 0.f, 0.f});
     for(std::size_t t = 0; t < in.triangles.size(); ++t) {
       const Index s = tri_surface[t];
       if(out.surfaces[s].defective) continue;
@@ -158,8 +178,13 @@ private:
         continue;
       }
       const Point_3 &a = in.points[tr[0]], &b = in.points[tr[1]], &c = in.points[tr[2]];
-      double area2 = CGAL::cross_product(b - a, c - a).squared_length();
+      const Faceted_brep::Vector_3 n = CGAL::cross_product(b - a, c - a);
+      double area2 = n.squared_length();
       double scale = (std::max)({(b - a).squared_length(), (c - a).squared_length(), (c - b).squared_length()});
+      if(area2 > 0) {
+        const double l = std::sqrt(area2);
+        unit_normal[t] = {float(n.x() / l), float(n.y() / l), float(n.z() / l)};
+      }
       if(!(area2 > 1e-24 * scale * scale))
         surface_defect(s, Defect_kind::ZERO_AREA_TRIANGLE, {tr[0], tr[1], tr[2]},
                        "degenerate " + tri_name(t) + " (zero area, nodes " + node_name(tr[0]) + ", " +
@@ -169,45 +194,64 @@ private:
 
   void make_surfaces()
   {
-    std::vector<int> ids = in.triangle_surface_id;
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    // the distinct ids, found in runs (readers list a surface's triangles together), sorted
+    std::vector<int> ids;
+    {
+      std::unordered_map<int, char> seen;
+      int last = 0;
+      for(std::size_t t = 0; t < in.triangle_surface_id.size(); ++t) {
+        const int id = in.triangle_surface_id[t];
+        if((t > 0 && id == last) || !seen.emplace(id, 1).second) {
+          last = id;
+          continue;
+        }
+        last = id;
+        ids.push_back(id);
+      }
+      std::sort(ids.begin(), ids.end());
+    }
     out.surfaces.resize(ids.size());
     std::unordered_map<int, Index> index_of;
     for(Index i = 0; i < ids.size(); ++i) {
       out.surfaces[i].id = ids[i];
       index_of[ids[i]] = i;
     }
-    tri_surface.resize(in.triangles.size());
+    std::vector<Index>& ts = out.triangle_surface;  // filled in place: the builder reads it as tri_surface
+    ts.resize(in.triangles.size());
     std::vector<std::size_t> count(ids.size(), 0);
+    int last_id = ids.front();
+    Index last_s = 0;
     for(std::size_t t = 0; t < in.triangles.size(); ++t) {
-      Index s = (ids.size() == 1) ? 0 : index_of[in.triangle_surface_id[t]];
-      tri_surface[t] = s;
-      ++count[s];
+      const int id = in.triangle_surface_id[t];
+      if(id != last_id) {
+        last_id = id;
+        last_s = index_of[id];
+      }
+      ts[t] = last_s;
+      ++count[last_s];
     }
     for(Index s = 0; s < ids.size(); ++s) out.surfaces[s].triangles.reserve(count[s]);
-    for(std::size_t t = 0; t < in.triangles.size(); ++t) out.surfaces[tri_surface[t]].triangles.push_back(t);
-    out.triangle_surface = tri_surface;
+    for(std::size_t t = 0; t < in.triangles.size(); ++t) out.surfaces[ts[t]].triangles.push_back(t);
     reoriented.assign(ids.size(), 0);
   }
 
   void build_stars()
   {
     const std::size_t n = in.points.size();
-    if(3 * in.triangles.size() >= no_twin) fail("too many triangles");
+    if(3 * in.triangles.size() >= feature_bit) fail("too many triangles");
     out_offset.assign(n + 1, 0);
     for(Index t = 0; t < in.triangles.size(); ++t)
       if(!excluded(t))
         for(int k = 0; k < 3; ++k) ++out_offset[in.triangles[t][k] + 1];
     for(std::size_t i = 0; i < n; ++i) out_offset[i + 1] += out_offset[i];
     out_he.resize(out_offset[n]);
-    out_head.resize(out_offset[n]);
-    std::vector<std::uint32_t> fill(out_offset.begin(), out_offset.end() - 1);
+    out_star.resize(out_offset[n]);
+    Buffer<std::uint32_t> fill(out_offset.begin(), out_offset.end() - 1);
     for(Index t = 0; t < in.triangles.size(); ++t)
       for(int k = 0; k < 3 && !excluded(t); ++k) {
         std::uint32_t at = fill[in.triangles[t][k]]++;
         out_he[at] = std::uint32_t(3 * t + k);
-        out_head[at] = in.triangles[t][(k + 1) % 3];
+        out_star[at] = Star_entry{in.triangles[t][(k + 1) % 3], std::uint32_t(tri_surface[t])};
       }
   }
 
@@ -221,34 +265,45 @@ private:
   bool match_edges()
   {
     const Index nh = 3 * in.triangles.size();
-    twin.assign(nh, no_twin);
-    he_feature.assign(nh, 0);
+    link.assign(nh, no_twin);
     const std::size_t defects_before = out.defects.size();
     std::vector<Index> group;
     for(Index h = 0; h < nh; ++h) {
-      if(twin[h] != no_twin || excluded(h / 3)) continue;  // matched from its twin, or left out
+      if(link[h] != no_twin || excluded(h / 3)) continue;  // matched from its twin, or left out
       Node_index a = tail(h), b = head(h);
       // half-edges a->b (same direction) and b->a (opposite) on this edge
-      group.clear();
-      group.push_back(h);
-      bool first = true;
+      const std::uint32_t sh = std::uint32_t(tri_surface[h / 3]);
+      std::uint32_t other = no_twin, n_other = 0, other_surface = 0;
+      bool first = true, other_same_direction = false;
       for(std::uint32_t i = out_offset[a]; i < out_offset[a + 1]; ++i)
-        if(out_head[i] == b && out_he[i] != h) {
-          group.push_back(out_he[i]);
-          first = first && out_he[i] > h;
+        if(out_star[i].head == b && out_he[i] != h) {
+          other = out_he[i];
+          other_surface = out_star[i].surface;
+          other_same_direction = true;
+          ++n_other;
+          first = first && other > h;
         }
       for(std::uint32_t i = out_offset[b]; i < out_offset[b + 1]; ++i)
-        if(out_head[i] == a) {
-          group.push_back(out_he[i]);
-          first = first && out_he[i] > h;
+        if(out_star[i].head == a) {
+          other = out_he[i];
+          other_surface = out_star[i].surface;
+          other_same_direction = false;
+          ++n_other;
+          first = first && other > h;
         }
       if(!first) continue;  // handled from the smallest half-edge of the edge
-      if(group.size() == 2 && tri_surface[group[0] / 3] == tri_surface[group[1] / 3]) {
-        if(tail(group[1]) != b) needs_orientation[tri_surface[h / 3]] = 1;
-        twin[group[0]] = std::uint32_t(group[1]);
-        twin[group[1]] = std::uint32_t(group[0]);
+      if(n_other == 1 && other_surface == sh) {  // an interior edge of the surface
+        if(other_same_direction) needs_orientation[sh] = 1;
+        link[h] = other;
+        link[other] = std::uint32_t(h);
         continue;
       }
+      group.clear();
+      group.push_back(h);
+      for(std::uint32_t i = out_offset[a]; i < out_offset[a + 1]; ++i)
+        if(out_star[i].head == b && out_he[i] != h) group.push_back(out_he[i]);
+      for(std::uint32_t i = out_offset[b]; i < out_offset[b + 1]; ++i)
+        if(out_star[i].head == a) group.push_back(out_he[i]);
       Feature_edge fe;
       fe.a = (std::min)(a, b);
       fe.b = (std::max)(a, b);
@@ -273,7 +328,7 @@ private:
         fe.half_edges.push_back(group[i]);
       }
       if(bad) continue;
-      for(Index g : group) he_feature[g] = std::uint32_t(features.size() + 1);
+      for(Index g : group) link[g] = feature_bit | std::uint32_t(features.size());
       features.push_back(std::move(fe));
     }
     if(out.defects.size() != defects_before) return true;
@@ -317,9 +372,9 @@ private:
         part.push_back(t);
         for(int k = 0; k < 3; ++k) {
           const Index h = 3 * t + k;
-          if(twin[h] == no_twin) continue;
-          const Index u = twin[h] / 3;
-          const int rel = (tail(twin[h]) == tail(h)) ? 1 : 0;  // listed in the same direction
+          if(!has_twin(h)) continue;
+          const Index u = link[h] / 3;
+          const int rel = (tail(link[h]) == tail(h)) ? 1 : 0;  // listed in the same direction
           auto it = flip.find(u);
           if(it == flip.end()) {
             flip[u] = static_cast<signed char>(flip[t] ^ rel);
@@ -338,6 +393,7 @@ private:
       for(Index t : part)
         if(flip[t] == flip_value) {
           std::swap(in.triangles[t][1], in.triangles[t][2]);
+          for(float& x : unit_normal[t]) x = -x;
           ++flipped;
         }
     }
@@ -350,17 +406,15 @@ private:
   bool find_folds()
   {
     const std::size_t defects_before = out.defects.size();
-    const double c2 = 0.75;  // cos^2(150 degrees)
-    for(Index h = 0; h < twin.size(); ++h) {
-      if(twin[h] == no_twin || twin[h] < h) continue;
-      const Index t = h / 3, u = twin[h] / 3;
-      if(out.surfaces[tri_surface[t]].defective) continue;
-      const Faceted_brep::Vector_3 n1 = triangle_cross(t), n2 = triangle_cross(u);
-      const double d = n1 * n2;
-      if(d < 0 && d * d > c2 * n1.squared_length() * n2.squared_length())
-        surface_defect(tri_surface[t], Defect_kind::FOLDED_TRIANGLE, {tail(h), head(h)},
-                       tri_name(t) + " and " + tri_name(u) + " are folded onto each other at " +
-                           edge_name(tail(h), head(h)));
+    const float c = -0.8660254f;  // cos(150 degrees)
+    for(Index h = 0; h < link.size(); ++h) {
+      if(!has_twin(h) || link[h] < h) continue;
+      const Index t = h / 3, u = link[h] / 3;
+      const auto &n1 = unit_normal[t], &n2 = unit_normal[u];
+      if(n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] >= c || out.surfaces[tri_surface[t]].defective) continue;
+      surface_defect(tri_surface[t], Defect_kind::FOLDED_TRIANGLE, {tail(h), head(h)},
+                     tri_name(t) + " and " + tri_name(u) + " are folded onto each other at " +
+                         edge_name(tail(h), head(h)));
     }
     return out.defects.size() != defects_before;
   }
@@ -369,7 +423,7 @@ private:
   {
     const std::size_t n = in.points.size();
     // node -> incident feature edges (CSR over the nodes that have some)
-    std::vector<std::uint32_t> off(n + 1, 0);
+    Buffer<std::uint32_t> off(n + 1, 0);
     for(const Feature_edge& f : features) {
       ++off[f.a + 1];
       ++off[f.b + 1];
@@ -383,7 +437,7 @@ private:
         adj[fill[features[e].b]++] = e;
       }
     }
-    std::vector<Index> vertex_of(n, invalid_index);
+    Buffer<Index> vertex_of(n, invalid_index);
     auto is_vertex_node = [&](Node_index v) {
       std::uint32_t d = off[v + 1] - off[v];
       if(d == 0) return false;
@@ -555,13 +609,13 @@ private:
           normal = normal + CGAL::cross_product(in.points[tr[(kb + 1) % 3]] - in.points[b],
                                                 in.points[tr[(kb + 2) % 3]] - in.points[b]);
         Index oh = next(cur);
-        if(he_feature[oh]) { next_boundary[bi] = oh; break; }
-        if(twin[oh] == no_twin || --guard == 0) {
+        if(is_feature(oh)) { next_boundary[bi] = oh; break; }
+        if(!has_twin(oh) || --guard == 0) {
           surface_defect(tri_surface[h / 3], Defect_kind::NON_MANIFOLD_VERTEX, {b},
                          "cannot walk around node " + node_name(b) + " (broken triangle fan)");
           return false;
         }
-        cur = Index(twin[oh]);
+        cur = Index(link[oh]);
       }
       head_angle[bi] = angle * 180.0 / CGAL_PI;
       if(at_vertex) head_normal[h] = normal;
@@ -571,7 +625,7 @@ private:
       for(Index t : out.surfaces[s].triangles)
         for(int k = 0; k < 3; ++k) {
           Index h0 = 3 * t + k;
-          if(!he_feature[h0] || done[b_index.at(h0)]) continue;
+          if(!is_feature(h0) || done[b_index.at(h0)]) continue;
           // collect the cycle
           std::vector<Index> cycle;
           Index h = h0;
@@ -602,7 +656,7 @@ private:
           for(std::size_t i = 0; i < cycle.size(); ++i) {
             Index he = cycle[i];
             if(i == 0 || is_brep_vertex(tail(he))) {
-              const Feature_edge& f = features[he_feature[he] - 1];
+              const Feature_edge& f = features[feature_of(he)];
               const Faceted_brep::Curve& c = out.curves[f.curve];
               bool forward = c.nodes[f.position] == tail(he);
               loop.uses.push_back(Faceted_brep::Curve_use{
@@ -615,7 +669,7 @@ private:
     return true;
   }
 
-  Index curve_of(Index h) const { return features[he_feature[h] - 1].curve; }
+  Index curve_of(Index h) const { return features[feature_of(h)].curve; }
 
   // Tangent at p0 of the polyline p0, p1, p2 (quadratic through the three points); the chord
   // p0 p1 when there is no p2.
