@@ -8,7 +8,7 @@ endfunction()
 
 # B-rep, classification, chains and sweep detection.
 cgal_sweep_add_test(test_detection test_detection.cpp)
-# Readers and bad input.
+# Readers, bad input, local defects and repairs of the triangulation.
 cgal_sweep_add_test(test_io test_io.cpp)
 if(CGAL_SWEEP_HAVE_GMSH)
   target_link_libraries(test_io PRIVATE CGAL_sweep::gmsh)

@@ -3,18 +3,15 @@
 #define CGAL_SWEEP_INTERNAL_BREP_TOPOLOGY_H
 
 // First job of build_faceted_brep(): from a triangle soup to surfaces, curves, vertices and
-// oriented loops. A surface whose triangulation is unusable is recorded in Faceted_brep::defects
-// and left out of the topology (no loops, on no curve), so that every other surface is built as
-// usual; triangles of one surface listed with mixed orientation are re-oriented.
+// oriented loops, on the checked triangulation of internal/soup_triangulation.h. A surface whose
+// triangulation is unusable is left out of the topology (no loops, on no curve), so that every
+// other surface is built as usual.
 
-#include <CGAL_sweep/Error.h>
-#include <CGAL_sweep/Faceted_brep.h>
-#include <CGAL_sweep/Triangle_soup.h>
+#include <CGAL_sweep/internal/soup_triangulation.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -33,13 +30,10 @@ inline double corner_angle(const Faceted_brep::Point_3& p, const Faceted_brep::P
   return std::atan2(std::sqrt(c), u * v);
 }
 
-class Brep_topology
+class Brep_topology : private Soup_triangulation
 {
-  typedef Faceted_brep::Point_3 Point_3;
-  typedef Faceted_brep::Defect_kind Defect_kind;
-
 public:
-  Brep_topology(Triangle_soup& soup, Faceted_brep& result) : in(soup), out(result) {}
+  Brep_topology(Triangle_soup& soup, Faceted_brep& result) : Soup_triangulation(soup, result) {}
 
   /// Fills `out` except its volumes; moves the points and triangles of the soup into it (the
   /// triangles of re-oriented surfaces flipped).
@@ -59,19 +53,13 @@ public:
       make_curves();
       if(make_loops()) break;
     }
+    Buffer<std::array<float, 3>>().swap(unit_normal);
     out.points = std::move(in.points);
     out.triangles = std::move(in.triangles);
   }
 
 private:
-  Triangle_soup& in;
-  Faceted_brep& out;
-  // node -> outgoing half-edges (CSR), with their heads stored alongside for cache-friendly scans;
-  // every triangle at a node has exactly one half-edge leaving it
-  std::vector<std::uint32_t> out_offset, out_he, out_head;
-  static constexpr std::uint32_t no_twin = 0xffffffffu;
-  std::vector<std::uint32_t> twin;        // half-edge -> opposite half-edge in the same surface, no_twin on features
-  std::vector<std::uint32_t> he_feature;  // half-edge -> feature edge + 1, 0 if interior
+  // feature edges: where the set of surfaces changes
   struct Feature_edge
   {
     Node_index a, b;
@@ -80,9 +68,6 @@ private:
     Index curve = invalid_index, position = 0;
   };
   std::vector<Feature_edge> features;
-  std::vector<Index> tri_surface;
-  std::vector<char> needs_orientation;  // per surface: found two of its triangles listed in the same direction
-  std::vector<char> reoriented;         // per surface: orient_surface() ran
 
   void reset()
   {
@@ -93,127 +78,6 @@ private:
     for(Faceted_brep::Surface& sf : out.surfaces) sf.loops.clear();
     needs_orientation.assign(out.surfaces.size(), 0);
   }
-  bool excluded(Index t) const { return out.surfaces[tri_surface[t]].defective; }
-  std::string sid(Index s) const { return std::to_string(out.surfaces[s].id); }
-
-  // Records a defect of surface s (the first of each surface rejects it; later ones are not
-  // searched for, since the surface is left out from then on).
-  void surface_defect(Index s, Defect_kind kind, std::vector<Node_index> nodes, const std::string& what)
-  {
-    Faceted_brep::Defect d;
-    d.kind = kind;
-    d.surface = s;
-    for(Node_index n : nodes) d.nodes.push_back(in.node_tag.empty() ? long(n + 1) : in.node_tag[n]);
-    d.message = "surface " + sid(s) + ": " + what;
-    if(kind != Defect_kind::REORIENTED_TRIANGLES) {
-      d.message += "; re-mesh finer";
-      out.surfaces[s].defective = true;
-    }
-    out.defects.push_back(std::move(d));
-  }
-
-  [[noreturn]] void fail(const std::string& what) const { throw Input_error(what, in.source_name); }
-
-  std::string tri_name(Index t) const
-  {
-    return in.element_word + " " + std::to_string(in.triangle_tag.empty() ? long(t + 1) : in.triangle_tag[t]);
-  }
-  std::string node_name(Node_index n) const
-  {
-    return std::to_string(in.node_tag.empty() ? long(n + 1) : in.node_tag[n]);
-  }
-  std::string edge_name(Node_index a, Node_index b) const
-  {
-    return "edge (nodes " + node_name(a) + ", " + node_name(b) + ")";
-  }
-
-  void check_input()
-  {
-    if(in.triangle_surface_id.size() != in.triangles.size())
-      fail("the number of surface ids (" + std::to_string(in.triangle_surface_id.size()) +
-           ") differs from the number of triangles (" + std::to_string(in.triangles.size()) + ")");
-    if(in.triangles.empty()) fail("the model has no triangles");
-    if(in.points.size() >= std::numeric_limits<Node_index>::max()) fail("too many nodes");
-    for(std::size_t i = 0; i < in.points.size(); ++i) {
-      const Point_3& p = in.points[i];
-      if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-        fail("node " + node_name(Node_index(i)) + " has a non-finite coordinate");
-    }
-    const std::size_t n = in.points.size();
-    for(std::size_t t = 0; t < in.triangles.size(); ++t)
-      for(int k = 0; k < 3; ++k)
-        if(in.triangles[t][k] >= n) fail(tri_name(t) + " refers to a node that does not exist");
-  }
-
-  // A repeated node or a zero area rejects the triangle's surface.
-  void find_degenerate_triangles()
-  {
-    for(std::size_t t = 0; t < in.triangles.size(); ++t) {
-      const Index s = tri_surface[t];
-      if(out.surfaces[s].defective) continue;
-      const auto& tr = in.triangles[t];
-      if(tr[0] == tr[1] || tr[1] == tr[2] || tr[2] == tr[0]) {
-        surface_defect(s, Defect_kind::ZERO_AREA_TRIANGLE, {tr[0], tr[1], tr[2]},
-                       "degenerate " + tri_name(t) + " (a node is repeated)");
-        continue;
-      }
-      const Point_3 &a = in.points[tr[0]], &b = in.points[tr[1]], &c = in.points[tr[2]];
-      double area2 = CGAL::cross_product(b - a, c - a).squared_length();
-      double scale = (std::max)({(b - a).squared_length(), (c - a).squared_length(), (c - b).squared_length()});
-      if(!(area2 > 1e-24 * scale * scale))
-        surface_defect(s, Defect_kind::ZERO_AREA_TRIANGLE, {tr[0], tr[1], tr[2]},
-                       "degenerate " + tri_name(t) + " (zero area, nodes " + node_name(tr[0]) + ", " +
-                           node_name(tr[1]) + ", " + node_name(tr[2]) + ")");
-    }
-  }
-
-  void make_surfaces()
-  {
-    std::vector<int> ids = in.triangle_surface_id;
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    out.surfaces.resize(ids.size());
-    std::unordered_map<int, Index> index_of;
-    for(Index i = 0; i < ids.size(); ++i) {
-      out.surfaces[i].id = ids[i];
-      index_of[ids[i]] = i;
-    }
-    tri_surface.resize(in.triangles.size());
-    std::vector<std::size_t> count(ids.size(), 0);
-    for(std::size_t t = 0; t < in.triangles.size(); ++t) {
-      Index s = (ids.size() == 1) ? 0 : index_of[in.triangle_surface_id[t]];
-      tri_surface[t] = s;
-      ++count[s];
-    }
-    for(Index s = 0; s < ids.size(); ++s) out.surfaces[s].triangles.reserve(count[s]);
-    for(std::size_t t = 0; t < in.triangles.size(); ++t) out.surfaces[tri_surface[t]].triangles.push_back(t);
-    out.triangle_surface = tri_surface;
-    reoriented.assign(ids.size(), 0);
-  }
-
-  void build_stars()
-  {
-    const std::size_t n = in.points.size();
-    if(3 * in.triangles.size() >= no_twin) fail("too many triangles");
-    out_offset.assign(n + 1, 0);
-    for(Index t = 0; t < in.triangles.size(); ++t)
-      if(!excluded(t))
-        for(int k = 0; k < 3; ++k) ++out_offset[in.triangles[t][k] + 1];
-    for(std::size_t i = 0; i < n; ++i) out_offset[i + 1] += out_offset[i];
-    out_he.resize(out_offset[n]);
-    out_head.resize(out_offset[n]);
-    std::vector<std::uint32_t> fill(out_offset.begin(), out_offset.end() - 1);
-    for(Index t = 0; t < in.triangles.size(); ++t)
-      for(int k = 0; k < 3 && !excluded(t); ++k) {
-        std::uint32_t at = fill[in.triangles[t][k]]++;
-        out_he[at] = std::uint32_t(3 * t + k);
-        out_head[at] = in.triangles[t][(k + 1) % 3];
-      }
-  }
-
-  Node_index tail(Index h) const { return in.triangles[h / 3][h % 3]; }
-  Node_index head(Index h) const { return in.triangles[h / 3][(h % 3 + 1) % 3]; }
-  static Index next(Index h) { return 3 * (h / 3) + (h % 3 + 1) % 3; }
 
   // Pairs the half-edges of each surface into twins and collects the feature edges (where the
   // surfaces change). Returns true when it found new defective surfaces or re-oriented some: the
@@ -221,34 +85,45 @@ private:
   bool match_edges()
   {
     const Index nh = 3 * in.triangles.size();
-    twin.assign(nh, no_twin);
-    he_feature.assign(nh, 0);
+    link.assign(nh, no_twin);
     const std::size_t defects_before = out.defects.size();
     std::vector<Index> group;
     for(Index h = 0; h < nh; ++h) {
-      if(twin[h] != no_twin || excluded(h / 3)) continue;  // matched from its twin, or left out
+      if(link[h] != no_twin || excluded(h / 3)) continue;  // matched from its twin, or left out
       Node_index a = tail(h), b = head(h);
       // half-edges a->b (same direction) and b->a (opposite) on this edge
-      group.clear();
-      group.push_back(h);
-      bool first = true;
+      const std::uint32_t sh = std::uint32_t(tri_surface[h / 3]);
+      std::uint32_t other = no_twin, n_other = 0, other_surface = 0;
+      bool first = true, other_same_direction = false;
       for(std::uint32_t i = out_offset[a]; i < out_offset[a + 1]; ++i)
-        if(out_head[i] == b && out_he[i] != h) {
-          group.push_back(out_he[i]);
-          first = first && out_he[i] > h;
+        if(out_star[i].head == b && out_he[i] != h) {
+          other = out_he[i];
+          other_surface = out_star[i].surface;
+          other_same_direction = true;
+          ++n_other;
+          first = first && other > h;
         }
       for(std::uint32_t i = out_offset[b]; i < out_offset[b + 1]; ++i)
-        if(out_head[i] == a) {
-          group.push_back(out_he[i]);
-          first = first && out_he[i] > h;
+        if(out_star[i].head == a) {
+          other = out_he[i];
+          other_surface = out_star[i].surface;
+          other_same_direction = false;
+          ++n_other;
+          first = first && other > h;
         }
       if(!first) continue;  // handled from the smallest half-edge of the edge
-      if(group.size() == 2 && tri_surface[group[0] / 3] == tri_surface[group[1] / 3]) {
-        if(tail(group[1]) != b) needs_orientation[tri_surface[h / 3]] = 1;
-        twin[group[0]] = std::uint32_t(group[1]);
-        twin[group[1]] = std::uint32_t(group[0]);
+      if(n_other == 1 && other_surface == sh) {  // an interior edge of the surface
+        if(other_same_direction) needs_orientation[sh] = 1;
+        link[h] = other;
+        link[other] = std::uint32_t(h);
         continue;
       }
+      group.clear();
+      group.push_back(h);
+      for(std::uint32_t i = out_offset[a]; i < out_offset[a + 1]; ++i)
+        if(out_star[i].head == b && out_he[i] != h) group.push_back(out_he[i]);
+      for(std::uint32_t i = out_offset[b]; i < out_offset[b + 1]; ++i)
+        if(out_star[i].head == a) group.push_back(out_he[i]);
       Feature_edge fe;
       fe.a = (std::min)(a, b);
       fe.b = (std::max)(a, b);
@@ -273,7 +148,7 @@ private:
         fe.half_edges.push_back(group[i]);
       }
       if(bad) continue;
-      for(Index g : group) he_feature[g] = std::uint32_t(features.size() + 1);
+      for(Index g : group) link[g] = feature_bit | std::uint32_t(features.size());
       features.push_back(std::move(fe));
     }
     if(out.defects.size() != defects_before) return true;
@@ -290,86 +165,12 @@ private:
     return flipped;
   }
 
-  Faceted_brep::Vector_3 triangle_cross(Index t) const
-  {
-    const auto& tr = in.triangles[t];
-    return CGAL::cross_product(in.points[tr[1]] - in.points[tr[0]], in.points[tr[2]] - in.points[tr[0]]);
-  }
-
-  // Re-orients the triangles of surface s consistently across its interior edges, as
-  // CGAL::Polygon_mesh_processing::orient_polygon_soup() does for a soup: a breadth-first pass
-  // per connected part, which keeps the orientation of the larger area. A part that cannot be
-  // oriented (a Moebius band) makes the surface defective.
-  void orient_surface(Index s)
-  {
-    const std::vector<Index>& tris = out.surfaces[s].triangles;
-    std::unordered_map<Index, signed char> flip;  // triangle -> 0/1, set when reached
-    flip.reserve(2 * tris.size());
-    std::size_t flipped = 0;
-    std::vector<Index> part, queue;
-    for(Index t0 : tris) {
-      if(flip.count(t0)) continue;
-      part.clear();
-      queue.assign(1, t0);
-      flip[t0] = 0;
-      for(std::size_t qi = 0; qi < queue.size(); ++qi) {
-        const Index t = queue[qi];
-        part.push_back(t);
-        for(int k = 0; k < 3; ++k) {
-          const Index h = 3 * t + k;
-          if(twin[h] == no_twin) continue;
-          const Index u = twin[h] / 3;
-          const int rel = (tail(twin[h]) == tail(h)) ? 1 : 0;  // listed in the same direction
-          auto it = flip.find(u);
-          if(it == flip.end()) {
-            flip[u] = static_cast<signed char>(flip[t] ^ rel);
-            queue.push_back(u);
-          } else if(it->second != (flip[t] ^ rel)) {
-            surface_defect(s, Defect_kind::NOT_ORIENTABLE, {tail(h), head(h)},
-                           "its triangles cannot be oriented consistently (non-orientable at " +
-                               edge_name(tail(h), head(h)) + ")");
-            return;
-          }
-        }
-      }
-      double keep = 0, turn = 0;
-      for(Index t : part) (flip[t] ? turn : keep) += std::sqrt(triangle_cross(t).squared_length());
-      const signed char flip_value = turn > keep ? 0 : 1;
-      for(Index t : part)
-        if(flip[t] == flip_value) {
-          std::swap(in.triangles[t][1], in.triangles[t][2]);
-          ++flipped;
-        }
-    }
-    surface_defect(s, Defect_kind::REORIENTED_TRIANGLES, {},
-                   std::to_string(flipped) + " triangle(s) listed against the orientation of the others were re-oriented");
-  }
-
-  // Two neighbouring triangles of one surface whose normals are more than 150 degrees apart: the
-  // triangulation folds back onto itself (a smooth face meshed this coarsely is not usable either).
-  bool find_folds()
-  {
-    const std::size_t defects_before = out.defects.size();
-    const double c2 = 0.75;  // cos^2(150 degrees)
-    for(Index h = 0; h < twin.size(); ++h) {
-      if(twin[h] == no_twin || twin[h] < h) continue;
-      const Index t = h / 3, u = twin[h] / 3;
-      if(out.surfaces[tri_surface[t]].defective) continue;
-      const Faceted_brep::Vector_3 n1 = triangle_cross(t), n2 = triangle_cross(u);
-      const double d = n1 * n2;
-      if(d < 0 && d * d > c2 * n1.squared_length() * n2.squared_length())
-        surface_defect(tri_surface[t], Defect_kind::FOLDED_TRIANGLE, {tail(h), head(h)},
-                       tri_name(t) + " and " + tri_name(u) + " are folded onto each other at " +
-                           edge_name(tail(h), head(h)));
-    }
-    return out.defects.size() != defects_before;
-  }
 
   void make_curves()
   {
     const std::size_t n = in.points.size();
     // node -> incident feature edges (CSR over the nodes that have some)
-    std::vector<std::uint32_t> off(n + 1, 0);
+    Buffer<std::uint32_t> off(n + 1, 0);
     for(const Feature_edge& f : features) {
       ++off[f.a + 1];
       ++off[f.b + 1];
@@ -383,7 +184,7 @@ private:
         adj[fill[features[e].b]++] = e;
       }
     }
-    std::vector<Index> vertex_of(n, invalid_index);
+    Buffer<Index> vertex_of(n, invalid_index);
     auto is_vertex_node = [&](Node_index v) {
       std::uint32_t d = off[v + 1] - off[v];
       if(d == 0) return false;
@@ -555,13 +356,13 @@ private:
           normal = normal + CGAL::cross_product(in.points[tr[(kb + 1) % 3]] - in.points[b],
                                                 in.points[tr[(kb + 2) % 3]] - in.points[b]);
         Index oh = next(cur);
-        if(he_feature[oh]) { next_boundary[bi] = oh; break; }
-        if(twin[oh] == no_twin || --guard == 0) {
+        if(is_feature(oh)) { next_boundary[bi] = oh; break; }
+        if(!has_twin(oh) || --guard == 0) {
           surface_defect(tri_surface[h / 3], Defect_kind::NON_MANIFOLD_VERTEX, {b},
                          "cannot walk around node " + node_name(b) + " (broken triangle fan)");
           return false;
         }
-        cur = Index(twin[oh]);
+        cur = Index(link[oh]);
       }
       head_angle[bi] = angle * 180.0 / CGAL_PI;
       if(at_vertex) head_normal[h] = normal;
@@ -571,7 +372,7 @@ private:
       for(Index t : out.surfaces[s].triangles)
         for(int k = 0; k < 3; ++k) {
           Index h0 = 3 * t + k;
-          if(!he_feature[h0] || done[b_index.at(h0)]) continue;
+          if(!is_feature(h0) || done[b_index.at(h0)]) continue;
           // collect the cycle
           std::vector<Index> cycle;
           Index h = h0;
@@ -602,7 +403,7 @@ private:
           for(std::size_t i = 0; i < cycle.size(); ++i) {
             Index he = cycle[i];
             if(i == 0 || is_brep_vertex(tail(he))) {
-              const Feature_edge& f = features[he_feature[he] - 1];
+              const Feature_edge& f = features[feature_of(he)];
               const Faceted_brep::Curve& c = out.curves[f.curve];
               bool forward = c.nodes[f.position] == tail(he);
               loop.uses.push_back(Faceted_brep::Curve_use{
@@ -615,7 +416,7 @@ private:
     return true;
   }
 
-  Index curve_of(Index h) const { return features[he_feature[h] - 1].curve; }
+  Index curve_of(Index h) const { return features[feature_of(h)].curve; }
 
   // Tangent at p0 of the polyline p0, p1, p2 (quadratic through the three points); the chord
   // p0 p1 when there is no p2.
