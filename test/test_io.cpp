@@ -499,6 +499,33 @@ BOOST_AUTO_TEST_CASE(step_import_matches_the_msh_file)
                         [](const SW::Input_error& e) { return e.file() == data + "EXPECTED.md.step"; });
 }
 
+BOOST_AUTO_TEST_CASE(cad_import_sizes_come_from_the_model_and_defects_are_remeshed)
+{
+  const std::string crank = data + "cad/gmsh/benchmarks/statreport/Kurbelwelle.stp";
+  // default: 5 % of the bounding-box diagonal, curvature-refined; one clean meshing
+  SW::Cad_import_report r;
+  SW::Faceted_brep b = SW::read_model(crank, SW::Cad_import_options(), &r);
+  BOOST_TEST(r.tries == 1);
+  BOOST_TEST(r.mesh_size == 0.05 * r.diagonal, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(r.min_size < r.mesh_size / 4);  // small fillets and bores
+  BOOST_TEST(b.defects.empty());
+  BOOST_TEST(r.log.at(0).find("every surface valid") != std::string::npos, r.log[0]);
+  // gmsh folds two half-cylinders onto one chord at this size without curvature refinement: the
+  // model is meshed again at other sizes (each logged); what stays defective is local
+  SW::Cad_import_options coarse;
+  coarse.mesh_size = 10;
+  coarse.curvature_segments = 0;
+  SW::Cad_import_report rc;
+  SW::Faceted_brep bc = SW::read_model(crank, coarse, &rc);
+  BOOST_TEST(rc.tries == 4);
+  BOOST_REQUIRE(rc.log.size() == 4u);
+  BOOST_TEST(rc.log[0].find("2 defective surface(s)") != std::string::npos, rc.log[0]);
+  BOOST_TEST(rc.log[1].find("largest size 7.0") != std::string::npos, rc.log[1]);
+  BOOST_REQUIRE(bc.volumes.size() == 1u);
+  BOOST_TEST(!bc.volumes[0].defects.empty());
+  BOOST_TEST(SW::detect_sweeps(bc).volumes[0].sweep.reason.find("re-mesh finer") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(cad_assembly_is_fragmented_on_import)
 {
   // assygen_default's .msh (meshed without fragmenting) has 24 surfaces and six touching pairs
