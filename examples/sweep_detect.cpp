@@ -139,8 +139,10 @@ int main(int argc, char** argv)
     if(volume != 0) {
       SW::Index v = brep.volume_index(volume);
       if(v == SW::invalid_index) throw SW::Input_error("the model has no volume " + std::to_string(volume), file);
-      if(!brep.volumes[v].defects.empty())
-        throw SW::Input_error("volume " + std::to_string(volume) + " cannot be verified: " + brep.volume_defect_reason(v), file);
+      if(!brep.volumes[v].defects.empty()) {  // the model was read; this volume cannot be swept
+        std::cerr << "sweep_detect: volume " << volume << " cannot be verified: " << brep.volume_defect_reason(v) << "\n";
+        return 4;
+      }
       SW::Verification_result r = SW::verify_sweep(brep, v, sources, targets, settings, np);
       if(json) std::cout << "{\"volumes\":[" << SW::to_json(r, brep) << "]}\n";
       else {
