@@ -1,7 +1,7 @@
 // A benchmark part of our own for bench_detection: a 120 x 80 x 20 block with 12 through holes of
 // three radii on a grid, two rounded slots and four blind holes from the top (one volume, a
 // many-to-one sweep along z). Meshed to about 1 M triangles with
-//   gmsh multi_hole_part.geo -2 -format msh41 -save_all -clscale 0.0245 -o multi_hole_part_1m.msh
+//   gmsh multi_hole_part.geo -2 -format msh41 -save_all -clscale 0.0198 -o multi_hole_part_1m.msh  (992 302 triangles, 52 MB)
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 120, 80, 20};
 n = 2;
