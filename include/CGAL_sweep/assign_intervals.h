@@ -148,10 +148,10 @@ struct Iv_program
 // Hard groups that are off relax their variable to [1, inf). Writes the values on success.
 inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_t>& vars, const std::vector<std::size_t>& rows,
                                const std::vector<char>& off, const std::vector<std::size_t>& hard_group_of_var,
-                               std::vector<double>& value)
+                               std::vector<double>& value, double gap = 0.02, bool* timed_out = nullptr)
 {
 #ifndef CGAL_USE_GLPK
-  (void)P; (void)vars; (void)rows; (void)off; (void)hard_group_of_var; (void)value;
+  (void)P; (void)vars; (void)rows; (void)off; (void)hard_group_of_var; (void)value; (void)gap; (void)timed_out;
   return false;
 #else
   glp_term_out(GLP_OFF);
@@ -225,10 +225,18 @@ inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_
   glp_init_iocp(&parm);
   parm.presolve = GLP_ON;
   parm.msg_lev = GLP_MSG_OFF;
-  parm.tm_lim = 20000;
+  // the parity variables make the branch and bound long on large assemblies while a solution
+  // within a few percent of the optimum is found at once: accept a 2 % gap, with the feasibility
+  // pump and cuts; 10 s per component at most (the best solution found is kept)
+  parm.mip_gap = gap;
+  parm.fp_heur = GLP_ON;
+  parm.gmi_cuts = GLP_ON;
+  parm.mir_cuts = GLP_ON;
+  parm.tm_lim = 10000;
   int ret = glp_intopt(lp, &parm);
   int st = glp_mip_status(lp);
-  bool ok = ret == 0 && (st == GLP_OPT || st == GLP_FEAS);
+  bool ok = (ret == 0 || ret == GLP_ETMLIM || ret == GLP_EMIPGAP) && (st == GLP_OPT || st == GLP_FEAS);
+  if(timed_out) *timed_out = ret == GLP_ETMLIM && !ok;
   if(ok) {
     for(std::size_t v : vars) {
       double x = glp_mip_col_val(lp, col[v]);
@@ -501,8 +509,14 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     r.message = "interval assignment needs GLPK (CGAL_USE_GLPK is not defined: link CGAL::GLPK_support)";
     break;
 #else
-    if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value)) continue;
+    bool timed_out = false;
+    if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out)) continue;
     all_ok = false;
+    if(timed_out) {
+      r.message = "the integer program found no solution within its time limit (" + std::to_string(comp_vars[k].size()) +
+                  " variables in one component)";
+      break;
+    }
     // deletion filter over the groups of this component
     std::vector<std::size_t> groups;
     for(std::size_t rr : comp_rows[k]) groups.push_back(P.rows[rr].group);
