@@ -65,6 +65,13 @@ struct Interval_options
   /// than 30) on a paved or submapped surface: the all-quad mesher puts every other boundary node on
   /// a coarse polygon, and an odd side leaves a corner off it. A soft constraint: 0 disables it.
   double odd_side_cost = 0.5;
+  /// Seconds GLPK may spend on one component; the best solution found by then is kept (a
+  /// component without any solution by then is reported as such, without a conflict search).
+  double time_limit = 0.5;
+  /// Make every curve of a paved loop even instead of each loop even (stronger, but without the
+  /// loop parity the program is nearly totally unimodular and solves at once). Set automatically
+  /// for a retry when a component finds no solution within the time limit.
+  bool even_paved_curves = false;
   /// Integer programs the deletion filter may solve per infeasible component.
   std::size_t max_conflict_solves = 300;
 };
@@ -148,10 +155,11 @@ struct Iv_program
 // Hard groups that are off relax their variable to [1, inf). Writes the values on success.
 inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_t>& vars, const std::vector<std::size_t>& rows,
                                const std::vector<char>& off, const std::vector<std::size_t>& hard_group_of_var,
-                               std::vector<double>& value, double gap = 0.02, bool* timed_out = nullptr)
+                               std::vector<double>& value, double gap = 0.02, bool* timed_out = nullptr,
+                               double time_limit = 10)
 {
 #ifndef CGAL_USE_GLPK
-  (void)P; (void)vars; (void)rows; (void)off; (void)hard_group_of_var; (void)value; (void)gap; (void)timed_out;
+  (void)P; (void)vars; (void)rows; (void)off; (void)hard_group_of_var; (void)value; (void)gap; (void)timed_out; (void)time_limit;
   return false;
 #else
   glp_term_out(GLP_OFF);
@@ -227,12 +235,12 @@ inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_
   parm.msg_lev = GLP_MSG_OFF;
   // the parity variables make the branch and bound long on large assemblies while a solution
   // within a few percent of the optimum is found at once: accept a 2 % gap, with the feasibility
-  // pump and cuts; 10 s per component at most (the best solution found is kept)
+  // pump and cuts; a time limit per component (the best solution found by then is kept)
   parm.mip_gap = gap;
   parm.fp_heur = GLP_ON;
   parm.gmi_cuts = GLP_ON;
   parm.mir_cuts = GLP_ON;
-  parm.tm_lim = 10000;
+  parm.tm_lim = int(1000 * time_limit);
   int ret = glp_intopt(lp, &parm);
   int st = glp_mip_status(lp);
   bool ok = (ret == 0 || ret == GLP_ETMLIM || ret == GLP_EMIPGAP) && (st == GLP_OPT || st == GLP_FEAS);
@@ -339,18 +347,28 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       hard_group_of_var.push_back(std::size_t(-1));
     } else {
       for(const auto& L : S.loops) {
-        std::size_t k = P.add_var(0, 1e301, true);
-        hard_group_of_var.push_back(std::size_t(-1));
-        P_t::Row& row = P.add_row(0, 0, g);
-        for(const auto& u : L.uses) row.terms.emplace_back(u.curve, 1.0);
-        row.terms.emplace_back(k, -2.0);
+        if(opt.even_paved_curves)
+          for(const auto& u : L.uses) {
+            std::size_t k = P.add_var(0, 1e301, true);
+            hard_group_of_var.push_back(std::size_t(-1));
+            P_t::Row& row = P.add_row(0, 0, g);
+            row.terms.emplace_back(u.curve, 1.0);
+            row.terms.emplace_back(k, -2.0);
+          }
+        else {
+          std::size_t k = P.add_var(0, 1e301, true);
+          hard_group_of_var.push_back(std::size_t(-1));
+          P_t::Row& row = P.add_row(0, 0, g);
+          for(const auto& u : L.uses) row.terms.emplace_back(u.curve, 1.0);
+          row.terms.emplace_back(k, -2.0);
+        }
         P_t::Row& lb = P.add_row(6, 1e301, g);
         for(const auto& u : L.uses) lb.terms.emplace_back(u.curve, 1.0);
       }
     }
   }
   // soft: even sides between corners on the surfaces the all-quad mesher meshes
-  if(opt.odd_side_cost > 0)
+  if(opt.odd_side_cost > 0 && !opt.even_paved_curves)
     for(Index s = 0; s < ns; ++s) {
       const Surface_scheme sch = det.surfaces[s].scheme;
       if(sch != Surface_scheme::PAVE && sch != Surface_scheme::SUBMAP) continue;
@@ -510,9 +528,18 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     break;
 #else
     bool timed_out = false;
-    if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out)) continue;
+    if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out, opt.time_limit)) continue;
     all_ok = false;
     if(timed_out) {
+      if(!opt.even_paved_curves) {
+        Interval_options o2 = opt;
+        o2.even_paved_curves = true;
+        o2.time_limit = (std::max)(opt.time_limit, 10.0);
+        Interval_assignment r2 = assign_intervals(brep, det, o2);
+        r2.message = "no solution within the time limit with even paved loops; solved with even curves on paved "
+                     "loops" + (r2.message.empty() ? std::string() : ": " + r2.message);
+        return r2;
+      }
       r.message = "the integer program found no solution within its time limit (" + std::to_string(comp_vars[k].size()) +
                   " variables in one component)";
       break;
