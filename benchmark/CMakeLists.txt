@@ -18,3 +18,11 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_assembly.cpp)
   cgal_sweep_add_benchmark(bench_assembly bench_assembly.cpp)
 endif()
+# End-to-end hexahedral meshing (sweep_mesh) against gmsh's extrusion, growth, placement methods.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_sweep_mesh.cpp AND TARGET sweep_mesh)
+  cgal_sweep_add_benchmark(bench_sweep_mesh bench_sweep_mesh.cpp)
+  target_link_libraries(bench_sweep_mesh PRIVATE CGAL::Eigen3_support)
+  target_compile_definitions(bench_sweep_mesh PRIVATE CGAL_SWEEP_SWEEP_MESH_EXE="$<TARGET_FILE:sweep_mesh>"
+                             CGAL_SWEEP_BENCH_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  add_dependencies(bench_sweep_mesh sweep_mesh)
+endif()

@@ -58,6 +58,25 @@ double hex_jacobian(const std::array<P, 8>& x, bool scaled)
 
 } // namespace internal
 
+/// Both measures of a hexahedron at once (the determinants are computed once): the smallest
+/// corner Jacobian `min_corner` and the scaled Jacobian `scaled`.
+template <class P>
+void hex_jacobians(const std::array<P, 8>& x, double& min_corner, double& scaled)
+{
+  min_corner = scaled = (std::numeric_limits<double>::max)();
+  for(const auto& f : internal::hex_corner_frames()) {
+    const auto a = x[f[1]] - x[f[0]], b = x[f[2]] - x[f[0]], c = x[f[3]] - x[f[0]];
+    const double d = CGAL::determinant(a, b, c);
+    const double l = std::sqrt(a.squared_length() * b.squared_length() * c.squared_length());
+    min_corner = (std::min)(min_corner, d);
+    scaled = (std::min)(scaled, l > 0 ? d / l : 0.);
+  }
+  auto X1 = (x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]);
+  auto X2 = (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]);
+  auto X3 = (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3]);
+  scaled = (std::min)(scaled, internal::unit_triple(X1, X2, X3, true));
+}
+
 /// Scaled Jacobian of a hexahedron with corners in gmsh/VTK order: the minimum over the eight
 /// corners and the centre of the determinant of the unit edge vectors (Verdict, hexahedral scaled
 /// Jacobian). 1 for a cube, <= 0 for an inverted or degenerate element.

@@ -43,6 +43,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -174,6 +175,8 @@ struct Swept_volume
   Volume_hexahedra result;
   std::unique_ptr<Sweep_layers> layers;
   std::unique_ptr<Swept_block> block;
+  std::vector<Sweep_mesh::Point_3> storage;  ///< interior nodes when not placed in the mesh
+  bool ready() const { return block != nullptr; }
 };
 
 template <class Kernel, class Map>
@@ -194,36 +197,42 @@ void place_layers(Swept_block& B, const Sweep_mesh& mesh, const Sweep_progress& 
     tgt[j] = mesh.nodes[L.target_interior[j]];
   }
   // Blending weight of node layer k: mean arc-length fraction along the linking columns.
-  std::vector<double> w(n + 1, 0.), total(nb, 0.);
-  std::vector<double> run(nb, 0.);
+  std::vector<double> w(n + 1, 0.), total(nb, 0.), run(nb, 0.);
   for(std::size_t i = 0; i < nb; ++i)
     for(std::size_t k = 1; k <= n; ++k)
       total[i] += std::sqrt(CGAL::squared_distance(mesh.nodes[L.boundary_node(k, i)], mesh.nodes[L.boundary_node(k - 1, i)]));
   for(std::size_t k = 1; k <= n; ++k) {
-    double s = 0;
+    double sum = 0;
     for(std::size_t i = 0; i < nb; ++i) {
       run[i] += std::sqrt(CGAL::squared_distance(mesh.nodes[L.boundary_node(k, i)], mesh.nodes[L.boundary_node(k - 1, i)]));
-      s += total[i] > 0 ? run[i] / total[i] : double(k) / double(n);
+      sum += total[i] > 0 ? run[i] / total[i] : double(k) / double(n);
     }
-    w[k] = s / double(nb);
+    w[k] = sum / double(nb);
   }
-  if(ni > 0 && n > 1) {
-    Map from_source(loops(0), src), from_target(loops(n), tgt);
-    std::vector<Point_3> a, b;
-    for(std::size_t k = 1; k < n; ++k) {
-      const auto lk = loops(k);
-      from_source.map(lk, a);
-      from_target.map(lk, b);
-      for(std::size_t j = 0; j < ni; ++j)
-        B.interior[(k - 1) * ni + j] = a[j] + w[k] * (b[j] - a[j]);
+  if(ni == 0 || n < 2) return;
+  Map from_source(loops(0), src), from_target(loops(n), tgt);
+  // Layers in blocks: one solve per block and side (memory: block x 3 x interior nodes doubles).
+  const std::size_t block = (std::max)(std::size_t(1), std::min<std::size_t>(32, (std::size_t(1) << 22) / (3 * ni + 1)));
+  std::vector<std::vector<std::vector<Point_3> > > cages;
+  std::vector<std::vector<Point_3> > a, b;
+  for(std::size_t k0 = 1; k0 < n; k0 += block) {
+    const std::size_t k1 = (std::min)(n, k0 + block);
+    cages.clear();
+    for(std::size_t k = k0; k < k1; ++k) cages.push_back(loops(k));
+    from_source.map(cages, a);
+    from_target.map(cages, b);
+    for(std::size_t k = k0; k < k1; ++k) {
+      const std::vector<Point_3>& pa = a[k - k0];
+      const std::vector<Point_3>& pb = b[k - k0];
+      Point_3* out = B.interior + (k - 1) * ni;
+      for(std::size_t j = 0; j < ni; ++j) out[j] = pa[j] + w[k] * (pb[j] - pa[j]);
       if(progress) progress(volume, k, n);
     }
   }
 }
 
-template <class Kernel>
-Swept_volume sweep_volume(const Sweep_mesh& mesh, const Sweep_scheme& s, Sweep_placement placement, double threshold,
-                          const Sweep_progress& progress)
+// Phase 1: the layers of a volume from its surface meshes (no geometry yet).
+inline Swept_volume prepare_volume(const Sweep_mesh& mesh, const Sweep_scheme& s)
 {
   Swept_volume out;
   Volume_hexahedra& r = out.result;
@@ -241,19 +250,14 @@ Swept_volume sweep_volume(const Sweep_mesh& mesh, const Sweep_scheme& s, Sweep_p
   }
   r.source = s.sources[0];
   r.target = s.targets[0];
-  for(int id : {r.source, r.target}) {
+  std::vector<int> all = {r.source, r.target};
+  all.insert(all.end(), s.linking.begin(), s.linking.end());
+  for(int id : all) {
     const Sweep_mesh::Surface_patch* p = mesh.surface(id);
     if(p == nullptr || p->quads.empty()) {
       r.status = Hex_status::NO_SURFACE_MESH;
-      r.reason = "surface " + std::to_string(id) + " has no quads";
-      return out;
-    }
-  }
-  for(int id : s.linking) {
-    const Sweep_mesh::Surface_patch* p = mesh.surface(id);
-    if(p == nullptr || p->quads.empty()) {
-      r.status = Hex_status::NO_SURFACE_MESH;
-      r.reason = "linking surface " + std::to_string(id) + " has no quads";
+      r.reason = (id == r.source ? "source surface " : id == r.target ? "target surface " : "linking surface ") +
+                 std::to_string(id) + " has no quads";
       return out;
     }
   }
@@ -265,62 +269,81 @@ Swept_volume sweep_volume(const Sweep_mesh& mesh, const Sweep_scheme& s, Sweep_p
     r.layer = e.layer;
     return out;
   }
-  const Sweep_layers& L = *out.layers;
-  r.layers = L.number_of_layers;
-  out.block.reset(new Swept_block(mesh, L));
-  Swept_block& B = *out.block;
-  if(progress) progress(s.volume, 0, L.number_of_layers);
+  r.layers = out.layers->number_of_layers;
+  out.block.reset(new Swept_block(mesh, *out.layers));
+  r.interior_nodes = out.block->number_of_interior_points();
+  return out;
+}
+
+// Phase 2: interior nodes (into `B.interior`, set by the caller), orientation, check and repair.
+template <class Kernel>
+void place_volume(const Sweep_mesh& mesh, Swept_volume& v, Sweep_placement placement, double threshold,
+                  const Sweep_progress& progress, unsigned threads)
+{
+  Volume_hexahedra& r = v.result;
+  Swept_block& B = *v.block;
+  const Sweep_layers& L = *v.layers;
+  if(progress) progress(r.volume, 0, L.number_of_layers);
   try {
-    if(placement == Sweep_placement::HARMONIC) place_layers<Kernel, Harmonic_layer_map<Kernel> >(B, mesh, progress, s.volume);
-    else place_layers<Kernel, Affine_layer_map<Kernel> >(B, mesh, progress, s.volume);
+    if(placement == Sweep_placement::HARMONIC) place_layers<Kernel, Harmonic_layer_map<Kernel> >(B, mesh, progress, r.volume);
+    else place_layers<Kernel, Affine_layer_map<Kernel> >(B, mesh, progress, r.volume);
   } catch(const Input_error& e) {
     r.status = Hex_status::PLACEMENT_FAILED;
     r.reason = std::string("interior nodes not placed: ") + e.what();
-    return out;
+    return;
   }
   B.flip = B.orientation_vote() < 0;
-  // Repair what is invalid or below the threshold, and improve what is poor on the way (the
-  // acceptance stays `threshold`); a repair that leaves an inverted hexahedron is undone so that
-  // the report describes the placement itself.
+  // Check every hexahedron (layers in parallel, merged in layer order). Hexahedra below
+  // max(threshold, 0.2) are improved by the repair; acceptance stays `threshold`. A repair that
+  // leaves an inverted hexahedron is undone, so that the report describes the placement itself.
   const double repair_below = (std::max)(threshold, 0.2);
-  const auto bad = B.bad_hexahedra(repair_below);
-  std::size_t inverted = 0, low = 0;
+  const std::size_t n = L.number_of_layers;
+  std::size_t inverted = 0, low = 0, poor = 0;
   int first_bad = -1;
   auto check = [&]() {
-    r.quality = Quality_histogram();
-    inverted = low = 0;
-    first_bad = -1;
-    for(std::size_t k = 0; k < L.number_of_layers; ++k)
+    std::vector<Quality_histogram> h(n);
+    std::vector<std::array<std::size_t, 3> > counts(n, std::array<std::size_t, 3>{{0, 0, 0}});
+    parallel_for(n, threads, [&](std::size_t k) {
       for(std::size_t q = 0; q < L.source_quads.size(); ++q) {
-        const auto x = B.hex_points(k, q);
-        const double sj = hex_scaled_jacobian(x);
-        r.quality.add(sj);
-        const bool inv = !(hex_min_corner_jacobian(x) > 0);
-        inverted += inv;
-        low += !inv && !(sj > threshold);
-        if((inv || !(sj > threshold)) && first_bad < 0) first_bad = int(k);
+        double det, sj;
+        hex_jacobians(B.hex_points(k, q), det, sj);
+        h[k].add(sj);
+        const bool inv = !(det > 0);
+        counts[k][0] += inv;
+        counts[k][1] += !inv && !(sj > threshold);
+        counts[k][2] += !(sj > repair_below) || inv;
       }
+    });
+    r.quality = Quality_histogram();
+    inverted = low = poor = 0;
+    first_bad = -1;
+    for(std::size_t k = 0; k < n; ++k) {
+      r.quality.add(h[k]);
+      inverted += counts[k][0];
+      low += counts[k][1];
+      poor += counts[k][2];
+      if(first_bad < 0 && counts[k][0] + counts[k][1] > 0) first_bad = int(k);
+    }
   };
-  if(!bad.empty()) {
-    check();
-    r.inverted_before_repair = inverted + low;
-    const std::vector<typename Kernel::Point_3> placed = B.interior;
+  check();
+  r.inverted_before_repair = inverted + low;
+  if(poor > 0) {
+    const std::vector<Sweep_mesh::Point_3> placed(B.interior, B.interior + B.number_of_interior_points());
+    const int first_placed = first_bad;
     r.repaired_nodes = B.repair(repair_below);
     check();
     if(inverted > 0) {
-      B.interior = placed;
+      std::copy(placed.begin(), placed.end(), B.interior);
       r.repaired_nodes = 0;
       check();
+      first_bad = first_placed;
     }
-  } else {
-    check();
   }
-  r.interior_nodes = B.interior.size();
   if(inverted > 0) {
     r.status = Hex_status::INVERTED;
     r.layer = first_bad;
     r.reason = std::to_string(inverted) + " hexahedra inverted after repair, the first in layer " + std::to_string(first_bad) +
-               " of " + std::to_string(L.number_of_layers) + " (from source surface " + std::to_string(r.source) + ")";
+               " of " + std::to_string(n) + " (from source surface " + std::to_string(r.source) + ")";
   } else if(low > 0) {
     r.status = Hex_status::LOW_QUALITY;
     r.layer = first_bad;
@@ -330,19 +353,27 @@ Swept_volume sweep_volume(const Sweep_mesh& mesh, const Sweep_scheme& s, Sweep_p
     r.status = Hex_status::MESHED;
     r.hexahedra = B.number_of_hexahedra();
   }
-  if(progress) progress(s.volume, L.number_of_layers, L.number_of_layers);
-  return out;
+  if(progress) progress(r.volume, n, n);
 }
 
-// Adds a swept volume's interior nodes and hexahedra to the mesh.
-inline void join_swept_volume(Sweep_mesh& mesh, Swept_volume& v)
+/// One volume on its own (the interior nodes in the result's own storage).
+template <class Kernel>
+Swept_volume sweep_volume(const Sweep_mesh& mesh, const Sweep_scheme& s, Sweep_placement placement, double threshold,
+                          const Sweep_progress& progress, unsigned threads = 1)
+{
+  Swept_volume v = prepare_volume(mesh, s);
+  if(!v.ready()) return v;
+  v.storage.resize(v.block->number_of_interior_points());
+  v.block->interior = v.storage.data();
+  place_volume<Kernel>(mesh, v, placement, threshold, progress, threads);
+  return v;
+}
+
+// Adds a swept volume's hexahedra to the mesh; its interior nodes are at `base`.
+inline void join_swept_volume(Sweep_mesh& mesh, Swept_volume& v, Mesh_node_index base)
 {
   const Swept_block& B = *v.block;
   const Sweep_layers& L = *v.layers;
-  const Mesh_node_index base = Mesh_node_index(mesh.nodes.size());
-  mesh.nodes.reserve(mesh.nodes.size() + B.interior.size());
-  mesh.node_owners.reserve(mesh.nodes.size() + B.interior.size());
-  for(const auto& p : B.interior) mesh.add_node(p, Mesh_node_owner{3, v.result.volume});
   auto node = [&](std::size_t k, std::uint32_t s) -> Mesh_node_index {
     if(s < B.nb) return L.boundary_node(k, s);
     if(k == 0) return L.source_nodes[s];
@@ -362,9 +393,9 @@ inline void join_swept_volume(Sweep_mesh& mesh, Swept_volume& v)
     for(std::size_t q = 0; q < L.source_quads.size(); ++q) {
       const auto c = B.quad(q);
       Sweep_mesh::Hexahedron h;
-      for(int i = 0; i < 4; ++i) {
-        h[std::size_t(i)] = node(k, c[std::size_t(i)]);
-        h[std::size_t(i) + 4] = node(k + 1, c[std::size_t(i)]);
+      for(std::size_t i = 0; i < 4; ++i) {
+        h[i] = node(k, c[i]);
+        h[i + 4] = node(k + 1, c[i]);
       }
       hex.push_back(h);
     }
@@ -395,21 +426,56 @@ Sweep_hexahedra_result sweep_hexahedra(const Faceted_brep& brep, const std::vect
     if(brep.volume_index(s.volume) == invalid_index)
       throw Input_error("sweep_hexahedra: volume " + std::to_string(s.volume) + " is not in " +
                         (brep.source_name.empty() ? std::string("the B-rep") : brep.source_name));
+  // Phase 1: layers of every volume (topology only).
   std::vector<internal::Swept_volume> swept(sweeps.size());
+  internal::parallel_for(sweeps.size(), threads, [&](std::size_t i) { swept[i] = internal::prepare_volume(mesh, sweeps[i]); });
+  // The interior nodes go straight into the mesh's node array, volume after volume in order.
+  const std::size_t first = mesh.nodes.size();
+  std::size_t total = first;
+  std::vector<std::size_t> base(sweeps.size(), 0);
+  std::size_t ready = 0;
+  for(std::size_t i = 0; i < swept.size(); ++i)
+    if(swept[i].ready()) {
+      base[i] = total;
+      total += swept[i].block->number_of_interior_points();
+      ++ready;
+    }
+  if(total > std::size_t((std::numeric_limits<Mesh_node_index>::max)()))
+    throw Input_error("sweep_hexahedra: more than 2^32 nodes");
+  mesh.nodes.resize(total);
+  for(std::size_t i = 0; i < swept.size(); ++i)
+    if(swept[i].ready()) swept[i].block->interior = mesh.nodes.data() + base[i];
+  // Phase 2: geometry, check, repair; volumes in parallel, and the layers of a volume when there
+  // are more threads than volumes.
+  const unsigned inner = ready > 0 && ready < threads ? unsigned(threads / ready) : 1u;
   internal::parallel_for(sweeps.size(), threads, [&](std::size_t i) {
-    swept[i] = internal::sweep_volume<Faceted_brep::Kernel>(mesh, sweeps[i], placement, threshold, progress);
+    if(swept[i].ready())
+      internal::place_volume<Faceted_brep::Kernel>(mesh, swept[i], placement, threshold, progress, inner);
   });
+  // Join in order; the nodes of volumes that failed are dropped (the later ones move down).
   Sweep_hexahedra_result result;
-  for(internal::Swept_volume& v : swept) {
-    if(v.result.meshed()) {
-      internal::join_swept_volume(mesh, v);
+  std::size_t end = first;
+  mesh.node_owners.reserve(total);
+  for(std::size_t i = 0; i < swept.size(); ++i) {
+    internal::Swept_volume& v = swept[i];
+    if(v.ready() && v.result.meshed()) {
+      const std::size_t m = v.block->number_of_interior_points();
+      if(end != base[i]) std::copy(mesh.nodes.begin() + std::ptrdiff_t(base[i]), mesh.nodes.begin() + std::ptrdiff_t(base[i] + m),
+                                   mesh.nodes.begin() + std::ptrdiff_t(end));
+      mesh.node_owners.insert(mesh.node_owners.end(), m, Mesh_node_owner{3, v.result.volume});
+      internal::join_swept_volume(mesh, v, Mesh_node_index(end));
+      end += m;
       result.quality.add(v.result.quality);
       result.hexahedra += v.result.hexahedra;
+    } else {
+      v.result.interior_nodes = 0;
     }
     v.block.reset();
     v.layers.reset();
     result.volumes.push_back(std::move(v.result));
   }
+  mesh.nodes.resize(end);
+  if(end < total) mesh.nodes.shrink_to_fit();
   return result;
 }
 

@@ -12,9 +12,11 @@
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Faceted_brep.h>
 #include <CGAL_sweep/Sweep_mesh.h>
+#include <CGAL_sweep/IO/internal/text_writer.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -83,38 +85,66 @@ inline void write_gmsh_mesh(std::ostream& os, const Faceted_brep& brep, const Sw
     os << "\n";
   }
   os << "$EndEntities\n";
-  // nodes by entity, in order of (dimension, id)
-  std::map<std::pair<int, int>, std::vector<Mesh_node_index>> blocks;
-  for(Mesh_node_index n = 0; n < mesh.nodes.size(); ++n)
-    blocks[std::make_pair(mesh.node_owners[n].dimension, mesh.node_owners[n].id)].push_back(n);
-  os << "$Nodes\n" << blocks.size() << " " << mesh.nodes.size() << " " << (mesh.nodes.empty() ? 0 : 1) << " " << mesh.nodes.size() << "\n";
-  for(const auto& b : blocks) {
-    os << b.first.first << " " << b.first.second << " 0 " << b.second.size() << "\n";
-    for(Mesh_node_index n : b.second) os << n + 1 << "\n";
-    for(Mesh_node_index n : b.second) os << mesh.nodes[n].x() << " " << mesh.nodes[n].y() << " " << mesh.nodes[n].z() << "\n";
+  // Nodes by entity, in order of (dimension, id): a counting sort of the node indices by block.
+  // Nodes and elements go through a buffered writer (std::to_chars): ostream formatting of
+  // millions of numbers costs seconds.
+  std::map<std::pair<int, int>, std::size_t> block_of;
+  for(const Mesh_node_owner& o : mesh.node_owners) block_of.emplace(std::make_pair(o.dimension, o.id), 0);
+  std::size_t nb = 0;
+  for(auto& b : block_of) b.second = nb++;
+  std::vector<std::size_t> start(nb + 1, 0);
+  std::vector<std::uint32_t> node_block(mesh.nodes.size());
+  {
+    auto hint = block_of.begin();
+    for(Mesh_node_index n = 0; n < mesh.nodes.size(); ++n) {
+      const auto key = std::make_pair(mesh.node_owners[n].dimension, mesh.node_owners[n].id);
+      if(hint == block_of.end() || hint->first != key) hint = block_of.find(key);
+      node_block[n] = std::uint32_t(hint->second);
+      ++start[hint->second + 1];
+    }
   }
-  os << "$EndNodes\n";
+  for(std::size_t b = 0; b < nb; ++b) start[b + 1] += start[b];
+  std::vector<Mesh_node_index> order(mesh.nodes.size());
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for(Mesh_node_index n = 0; n < mesh.nodes.size(); ++n) order[fill[node_block[n]]++] = n;
+  }
+  std::vector<std::uint32_t>().swap(node_block);
+  os.flush();
+  internal::Text_writer w(os);
+  w << "$Nodes\n" << nb << ' ' << mesh.nodes.size() << ' ' << (mesh.nodes.empty() ? 0 : 1) << ' ' << mesh.nodes.size() << '\n';
+  for(const auto& b : block_of) {
+    const std::size_t b0 = start[b.second], b1 = start[b.second + 1];
+    w << b.first.first << ' ' << b.first.second << " 0 " << (b1 - b0) << '\n';
+    for(std::size_t i = b0; i < b1; ++i) w << order[i] + 1 << '\n';
+    for(std::size_t i = b0; i < b1; ++i) {
+      const auto& p = mesh.nodes[order[i]];
+      w << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    }
+  }
+  w << "$EndNodes\n";
   std::size_t nblocks = 0, nelem = 0;
   for(const auto& s : mesh.surfaces)
     if(!s.quads.empty()) { ++nblocks; nelem += s.quads.size(); }
   for(const auto& v : mesh.volumes)
     if(!v.hexahedra.empty()) { ++nblocks; nelem += v.hexahedra.size(); }
-  os << "$Elements\n" << nblocks << " " << nelem << " " << (nelem ? 1 : 0) << " " << nelem << "\n";
+  w << "$Elements\n" << nblocks << ' ' << nelem << ' ' << (nelem ? 1 : 0) << ' ' << nelem << '\n';
   std::size_t tag = 0;
   for(const auto& s : mesh.surfaces) {
     if(s.quads.empty()) continue;
-    os << "2 " << s.id << " 3 " << s.quads.size() << "\n";
-    for(const auto& q : s.quads) os << ++tag << " " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << " " << q[3] + 1 << "\n";
+    w << "2 " << s.id << " 3 " << s.quads.size() << '\n';
+    for(const auto& q : s.quads) w << ++tag << ' ' << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << '\n';
   }
   for(const auto& v : mesh.volumes) {
     if(v.hexahedra.empty()) continue;
-    os << "3 " << v.id << " 5 " << v.hexahedra.size() << "\n";
+    w << "3 " << v.id << " 5 " << v.hexahedra.size() << '\n';
     for(const auto& h : v.hexahedra) {
-      os << ++tag;
-      for(Mesh_node_index n : h) os << " " << n + 1;
-      os << "\n";
+      w << ++tag;
+      for(Mesh_node_index n : h) w << ' ' << n + 1;
+      w << '\n';
     }
   }
+  w.flush();
   os << "$EndElements\n";
 }
 

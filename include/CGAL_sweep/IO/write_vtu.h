@@ -10,6 +10,7 @@
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Sweep_mesh.h>
+#include <CGAL_sweep/IO/internal/text_writer.h>
 #include <CGAL_sweep/mesh_quality.h>
 
 #include <fstream>
@@ -21,47 +22,48 @@ namespace Sweep {
 
 inline void write_vtu(std::ostream& os, const Sweep_mesh& mesh)
 {
-  os.precision(17);
+  // Buffered writer (std::to_chars): ostream formatting of millions of numbers costs seconds.
+  internal::Text_writer w(os);
   std::size_t nc = mesh.number_of_quads() + mesh.number_of_hexahedra();
-  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-     << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << mesh.nodes.size() << "\" NumberOfCells=\"" << nc << "\">\n"
-     << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for(const auto& p : mesh.nodes) os << p.x() << " " << p.y() << " " << p.z() << "\n";
-  os << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  w << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << mesh.nodes.size() << "\" NumberOfCells=\"" << nc << "\">\n"
+    << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for(const auto& p : mesh.nodes) w << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  w << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for(const auto& s : mesh.surfaces)
-    for(const auto& q : s.quads) os << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+    for(const auto& q : s.quads) w << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << '\n';
   for(const auto& v : mesh.volumes)
-    for(const auto& h : v.hexahedra) {
-      for(int k = 0; k < 8; ++k) os << h[k] << (k < 7 ? " " : "\n");
-    }
-  os << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for(const auto& h : v.hexahedra)
+      for(int k = 0; k < 8; ++k) w << h[std::size_t(k)] << (k < 7 ? ' ' : '\n');
+  w << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   std::size_t off = 0;
   for(const auto& s : mesh.surfaces)
-    for(std::size_t i = 0; i < s.quads.size(); ++i) os << (off += 4) << "\n";
+    for(std::size_t i = 0; i < s.quads.size(); ++i) w << (off += 4) << '\n';
   for(const auto& v : mesh.volumes)
-    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) os << (off += 8) << "\n";
-  os << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) w << (off += 8) << '\n';
+  w << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for(const auto& s : mesh.surfaces)
-    for(std::size_t i = 0; i < s.quads.size(); ++i) os << "9\n";
+    for(std::size_t i = 0; i < s.quads.size(); ++i) w << "9\n";
   for(const auto& v : mesh.volumes)
-    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) os << "12\n";
-  os << "</DataArray>\n</Cells>\n<CellData Scalars=\"scaled_jacobian\">\n"
-     << "<DataArray type=\"Int32\" Name=\"entity\" format=\"ascii\">\n";
+    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) w << "12\n";
+  w << "</DataArray>\n</Cells>\n<CellData Scalars=\"scaled_jacobian\">\n"
+    << "<DataArray type=\"Int32\" Name=\"entity\" format=\"ascii\">\n";
   for(const auto& s : mesh.surfaces)
-    for(std::size_t i = 0; i < s.quads.size(); ++i) os << s.id << "\n";
+    for(std::size_t i = 0; i < s.quads.size(); ++i) w << s.id << '\n';
   for(const auto& v : mesh.volumes)
-    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) os << v.id << "\n";
-  os << "</DataArray>\n<DataArray type=\"Int32\" Name=\"dimension\" format=\"ascii\">\n";
+    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) w << v.id << '\n';
+  w << "</DataArray>\n<DataArray type=\"Int32\" Name=\"dimension\" format=\"ascii\">\n";
   for(const auto& s : mesh.surfaces)
-    for(std::size_t i = 0; i < s.quads.size(); ++i) os << "2\n";
+    for(std::size_t i = 0; i < s.quads.size(); ++i) w << "2\n";
   for(const auto& v : mesh.volumes)
-    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) os << "3\n";
-  os << "</DataArray>\n<DataArray type=\"Float64\" Name=\"scaled_jacobian\" format=\"ascii\">\n";
+    for(std::size_t i = 0; i < v.hexahedra.size(); ++i) w << "3\n";
+  w << "</DataArray>\n<DataArray type=\"Float64\" Name=\"scaled_jacobian\" format=\"ascii\">\n";
   for(const auto& s : mesh.surfaces)
-    for(const auto& q : s.quads) os << quad_scaled_jacobian(element_points(mesh, q)) << "\n";
+    for(const auto& q : s.quads) w << quad_scaled_jacobian(element_points(mesh, q)) << '\n';
   for(const auto& v : mesh.volumes)
-    for(const auto& h : v.hexahedra) os << hex_scaled_jacobian(element_points(mesh, h)) << "\n";
-  os << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    for(const auto& h : v.hexahedra) w << hex_scaled_jacobian(element_points(mesh, h)) << '\n';
+  w << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  w.flush();
 }
 
 /// Same, to a file. \throws Input_error when the file cannot be written.

@@ -96,7 +96,8 @@ protected:
       }
     return V;
   }
-  void lift(const Loop_plane_3<Kernel>& plane, const Eigen::MatrixXd& X, std::vector<Point_3>& out) const
+  template <class Matrix>
+  void lift(const Loop_plane_3<Kernel>& plane, const Matrix& X, std::vector<Point_3>& out) const
   {
     out.resize(points_.size());
     for(std::size_t j = 0; j < points_.size(); ++j)
@@ -131,13 +132,17 @@ public:
     located_ = cage_->locate(this->points_);
   }
 
-  /// Interior node positions on the layer whose boundary loops are `layer`.
-  void map(const Loops_3& layer, std::vector<Point_3>& out)
+  /// Interior node positions on the layers whose boundary loops are `layers` (one Laplace solve
+  /// with three right-hand sides per layer, all layers at once).
+  void map(const std::vector<Loops_3>& layers, std::vector<std::vector<Point_3> >& out)
   {
-    if(this->points_.empty()) { out.clear(); return; }
-    Loop_plane_3<Kernel> plane;
-    const Eigen::MatrixXd V = this->cage_values(layer, plane);
-    this->lift(plane, cage_->interpolate(V, located_), out);
+    out.assign(layers.size(), std::vector<Point_3>());
+    if(this->points_.empty() || layers.empty()) return;
+    std::vector<Loop_plane_3<Kernel> > planes(layers.size());
+    Eigen::MatrixXd V(Eigen::Index(cage_->number_of_cage_vertices()), Eigen::Index(3 * layers.size()));
+    for(std::size_t k = 0; k < layers.size(); ++k) V.middleCols(Eigen::Index(3 * k), 3) = this->cage_values(layers[k], planes[k]);
+    const Eigen::MatrixXd X = cage_->interpolate(V, located_);
+    for(std::size_t k = 0; k < layers.size(); ++k) this->lift(planes[k], X.middleCols(Eigen::Index(3 * k), 3), out[k]);
   }
 
 private:
@@ -174,19 +179,22 @@ public:
     solver_.compute(P_.transpose() * P_);
   }
 
-  void map(const Loops_3& layer, std::vector<Point_3>& out)
+  void map(const std::vector<Loops_3>& layers, std::vector<std::vector<Point_3> >& out)
   {
-    if(this->points_.empty()) { out.clear(); return; }
-    Loop_plane_3<Kernel> plane;
-    const Eigen::MatrixXd V = this->cage_values(layer, plane);
-    const Eigen::MatrixXd M = solver_.solve(P_.transpose() * V);  // 3 x 3: rows u, v, 1
-    Eigen::MatrixXd X(this->points_.size(), 3);
-    for(std::size_t j = 0; j < this->points_.size(); ++j) {
-      const Eigen::RowVector3d p(CGAL::to_double(this->points_[j].x()) - centre_(0),
-                                 CGAL::to_double(this->points_[j].y()) - centre_(1), 1.);
-      X.row(Eigen::Index(j)) = p * M;
+    out.assign(layers.size(), std::vector<Point_3>());
+    if(this->points_.empty()) return;
+    for(std::size_t k = 0; k < layers.size(); ++k) {
+      Loop_plane_3<Kernel> plane;
+      const Eigen::MatrixXd V = this->cage_values(layers[k], plane);
+      const Eigen::Matrix3d M = solver_.solve(P_.transpose() * V);  // rows: u, v, 1
+      Eigen::MatrixXd X(this->points_.size(), 3);
+      for(std::size_t j = 0; j < this->points_.size(); ++j) {
+        const Eigen::RowVector3d p(CGAL::to_double(this->points_[j].x()) - centre_(0),
+                                   CGAL::to_double(this->points_[j].y()) - centre_(1), 1.);
+        X.row(Eigen::Index(j)) = p * M;
+      }
+      this->lift(plane, X, out[k]);
     }
-    this->lift(plane, X, out);
   }
 
 private:

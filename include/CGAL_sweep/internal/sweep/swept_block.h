@@ -36,7 +36,6 @@ public:
     ni = L->number_of_interior_nodes();
     nb = L->number_of_boundary_nodes;
     n = L->number_of_layers;
-    interior.resize(ni * (n > 0 ? n - 1 : 0));
     // Source node -> quads (CSR).
     adj_begin.assign(L->source_nodes.size() + 1, 0);
     for(const auto& q : L->source_quads)
@@ -51,8 +50,10 @@ public:
   const Sweep_mesh* mesh;
   const Sweep_layers* L;
   std::size_t ni = 0, nb = 0, n = 0;
-  /// Interior node j of node layer k (0 < k < n) at `interior[(k - 1) * ni + j]`.
-  std::vector<Point_3> interior;
+  /// Interior node j of node layer k (0 < k < n) at `interior[(k - 1) * ni + j]`: storage the
+  /// caller provides (`number_of_interior_points()` points), e.g. the mesh's own node array.
+  Point_3* interior = nullptr;
+  std::size_t number_of_interior_points() const { return ni * (n > 0 ? n - 1 : 0); }
   /// True when the source quads face away from the volume: the hexahedra take them reversed.
   bool flip = false;
   std::vector<std::uint32_t> adj_begin, adj;
@@ -216,12 +217,16 @@ public:
   std::vector<std::pair<std::size_t, std::uint32_t> > bad_hexahedra(double threshold) const
   {
     std::vector<std::pair<std::size_t, std::uint32_t> > bad;
-    for(std::size_t k = 0; k < n; ++k)
-      for(std::uint32_t q = 0; q < L->source_quads.size(); ++q) {
-        const auto x = hex_points(k, q);
-        if(hex_min_corner_jacobian(x) <= 0 || hex_scaled_jacobian(x) <= threshold) bad.emplace_back(k, q);
-      }
+    for(std::size_t k = 0; k < n; ++k) bad_hexahedra(k, threshold, bad);
     return bad;
+  }
+  void bad_hexahedra(std::size_t k, double threshold, std::vector<std::pair<std::size_t, std::uint32_t> >& bad) const
+  {
+    for(std::uint32_t q = 0; q < L->source_quads.size(); ++q) {
+      double det, sj;
+      hex_jacobians(hex_points(k, q), det, sj);
+      if(!(det > 0) || !(sj > threshold)) bad.emplace_back(k, q);
+    }
   }
 
   /// Repairs the hexahedra below `threshold` by untangling their movable nodes, growing the
