@@ -211,8 +211,9 @@ void place_layers(Swept_block& B, const Sweep_mesh& mesh, const Sweep_progress& 
   }
   if(ni == 0 || n < 2) return;
   Map from_source(loops(0), src), from_target(loops(n), tgt);
-  // Layers in blocks: one solve per block and side (memory: block x 3 x interior nodes doubles).
-  const std::size_t block = (std::max)(std::size_t(1), std::min<std::size_t>(32, (std::size_t(1) << 22) / (3 * ni + 1)));
+  // Layers in blocks: one solve per block and side, the block small enough (about 2 MiB of
+  // coordinates) for its buffers to be reused rather than page-faulted in again.
+  const std::size_t block = (std::max)(std::size_t(1), std::min<std::size_t>(32, (std::size_t(1) << 18) / (3 * ni + 1)));
   std::vector<std::vector<std::vector<Point_3> > > cages;
   std::vector<std::vector<Point_3> > a, b;
   for(std::size_t k0 = 1; k0 < n; k0 += block) {
