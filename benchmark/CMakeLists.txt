@@ -26,3 +26,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_sweep_mesh.cpp AND TARGET sweep_mesh
                              CGAL_SWEEP_BENCH_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
   add_dependencies(bench_sweep_mesh sweep_mesh)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_surface_mesh.cpp)
+  cgal_sweep_add_benchmark(bench_surface_mesh bench_surface_mesh.cpp)
+  target_link_libraries(bench_surface_mesh PRIVATE CGAL::Eigen3_support)
+endif()
