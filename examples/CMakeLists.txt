@@ -31,3 +31,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mesh.cpp)
     target_link_libraries(sweep_mesh PRIVATE CGAL_sweep::gmsh)
   endif()
 endif()
+# A face graph meshed end to end with hexahedra.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh_face_graph.cpp)
+  cgal_sweep_add_example(mesh_face_graph mesh_face_graph.cpp)
+  target_link_libraries(mesh_face_graph PRIVATE CGAL::Eigen3_support)
+endif()

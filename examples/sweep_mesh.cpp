@@ -220,7 +220,12 @@ int main(int argc, char** argv)
           std::cout << std::fixed << std::setprecision(3) << std::setw(9) << v.min_scaled_jacobian() << std::setw(9)
                     << v.mean_scaled_jacobian();
         std::cout.unsetf(std::ios::fixed);
-        if(!v.meshed()) std::cout << "  " << v.reason;
+        if(!v.meshed()) {
+          std::cout << "  " << v.reason;
+          if(v.status == SW::Hex_status::NO_SURFACE_MESH)
+            for(const auto& k : m.skipped)
+              if(k.volume == v.volume) std::cout << " (surfaces: " << k.reason << ")";
+        }
         else if(v.repaired_nodes) std::cout << "  (" << v.inverted_before_repair << " hexahedra repaired)";
         std::cout << "\n";
       }
