@@ -51,7 +51,5 @@ if(TARGET sweep_detect)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sweep_detect> -DDATA=${CGAL_SWEEP_DATA_DIR}
                    -DHAVE_GMSH=${CGAL_SWEEP_HAVE_GMSH} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
 endif()
-# Surface meshes: intervals, curve meshes, linking / source / target meshes, writers (Meshing I).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_meshing_surfaces.cpp)
-  cgal_sweep_add_test(test_meshing_surfaces test_meshing_surfaces.cpp)
-endif()
+# Surface meshes: intervals, curve meshes, linking / source / target meshes, writers.
+cgal_sweep_add_test(test_meshing_surfaces test_meshing_surfaces.cpp)
