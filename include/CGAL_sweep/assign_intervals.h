@@ -31,6 +31,7 @@
 /// surfaces, sweeps (volume + linking surface) and hard counts.
 
 #include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/union_find.h>
 
 #ifdef CGAL_USE_GLPK
 #include <glpk.h>
@@ -483,17 +484,10 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   r.number_of_constraints = P.rows.size();
   // components by union-find over the rows
   const std::size_t nv = P.vars.size();
-  std::vector<std::size_t> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::size_t x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  internal::Union_find components(nv);
+  auto find = [&](std::size_t x) { return components.find(x); };
   for(const auto& R : P.rows)
-    for(std::size_t t = 1; t < R.terms.size(); ++t) {
-      std::size_t a = find(R.terms[0].first), b = find(R.terms[t].first);
-      if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
-    }
+    for(std::size_t t = 1; t < R.terms.size(); ++t) components.unite(R.terms[0].first, R.terms[t].first);
   std::vector<std::size_t> comp_of(nv, std::size_t(-1));
   std::vector<std::vector<std::size_t>> comp_vars, comp_rows;
   for(std::size_t v = 0; v < nv; ++v) {

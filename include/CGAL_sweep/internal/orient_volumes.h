@@ -10,6 +10,7 @@
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Faceted_brep.h>
+#include <CGAL_sweep/internal/union_find.h>
 
 #include <algorithm>
 #include <cmath>
@@ -75,17 +76,9 @@ private:
   std::vector<std::pair<int, std::vector<Index>>> connected_volumes()
   {
     const Index ns = out.surfaces.size();
-    std::vector<Index> parent(ns);
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](Index x) {
-      while(parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    auto unite = [&](Index a, Index b) {
-      a = find(a);
-      b = find(b);
-      if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
-    };
+    Union_find components(ns);
+    auto find = [&](Index x) { return components.find(x); };
+    auto unite = [&](Index a, Index b) { components.unite(a, b); };
     for(const Faceted_brep::Curve& c : out.curves)
       for(std::size_t i = 1; i < c.surfaces.size(); ++i) unite(c.surfaces[0], c.surfaces[i]);
     bool any_defective = false;
