@@ -242,13 +242,13 @@ void check_constraints(const std::string& file)
           BOOST_CHECK_MESSAGE(sum[0] == sum[2] && sum[1] == sum[3], "surface " << S.id << ": +i " << sum[0] << " -i " << sum[2]
                                                                              << " +j " << sum[1] << " -j " << sum[3]);
         }
-      } else if(sc.scheme == SW::Surface_scheme::PERIODIC) {
+      } else if(sc.scheme == SW::Surface_scheme::PERIODIC && S.loops.size() == 2) {
         int a = 0, c = 0;
         for(const auto& u : S.loops[0].uses) a += ia.curve_intervals[u.curve];
         for(const auto& u : S.loops[1].uses) c += ia.curve_intervals[u.curve];
         BOOST_CHECK_MESSAGE(a == c, "periodic surface " << S.id << ": loops " << a << " and " << c);
         BOOST_CHECK(ia.surface_layers[s] >= 1);
-      } else {
+      } else {  // paved, or periodic with holes (constrained like a paved surface)
         for(const auto& L : S.loops) {
           int a = 0;
           for(const auto& u : L.uses) a += ia.curve_intervals[u.curve];

@@ -346,7 +346,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       }
       periodic_var[s] = P.add_var(1, 1e301, true, (std::max)(1.0, loop_distance(s) / r.size));
       hard_group_of_var.push_back(std::size_t(-1));
-    } else {
+    } else {  // paved; also a periodic surface with holes, which the structured mesher does not mesh
       for(const auto& L : S.loops) {
         if(opt.even_paved_curves)
           for(const auto& u : L.uses) {
