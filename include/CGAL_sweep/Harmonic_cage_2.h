@@ -259,10 +259,17 @@ public:
   Eigen::MatrixXd interpolate(const Eigen::MatrixXd& cage_values, const Located_points& loc)
   {
     const Eigen::MatrixXd ext = harmonic_extension(cage_values);
-    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(loc.size(), cage_values.cols());
-    for(std::size_t p = 0; p < loc.size(); ++p)
-      for(int k = 0; k < 3; ++k)
-        if(loc[p].weight[k] != 0) out.row(p) += loc[p].weight[k] * ext.row(loc[p].vertex[k]);
+    Eigen::MatrixXd out(Eigen::Index(loc.size()), cage_values.cols());
+    // column by column: both matrices are column-major, and callers pass many columns at once
+    // (e.g. three per sweep layer for a block of layers)
+    for(Eigen::Index c = 0; c < out.cols(); ++c) {
+      const double* e = ext.col(c).data();
+      double* x = out.col(c).data();
+      for(std::size_t p = 0; p < loc.size(); ++p) {
+        const Domain_location_2& l = loc[p];
+        x[p] = l.weight[0] * e[l.vertex[0]] + l.weight[1] * e[l.vertex[1]] + l.weight[2] * e[l.vertex[2]];
+      }
+    }
     return out;
   }
 

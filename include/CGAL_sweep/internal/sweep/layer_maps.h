@@ -141,18 +141,8 @@ public:
     std::vector<Loop_plane_3<Kernel> > planes(layers.size());
     Eigen::MatrixXd V(Eigen::Index(cage_->number_of_cage_vertices()), Eigen::Index(3 * layers.size()));
     for(std::size_t k = 0; k < layers.size(); ++k) V.middleCols(Eigen::Index(3 * k), 3) = this->cage_values(layers[k], planes[k]);
-    // Harmonic extension of all layers' cage values at once, then the located points' linear
-    // interpolation column by column (the matrices are column-major).
-    const Eigen::MatrixXd E = cage_->harmonic_extension(V);
-    Eigen::MatrixXd X(Eigen::Index(located_.size()), V.cols());
-    for(Eigen::Index c = 0; c < V.cols(); ++c) {
-      const double* e = E.col(c).data();
-      double* x = X.col(c).data();
-      for(std::size_t p = 0; p < located_.size(); ++p) {
-        const Domain_location_2& l = located_[p];
-        x[p] = l.weight[0] * e[l.vertex[0]] + l.weight[1] * e[l.vertex[1]] + l.weight[2] * e[l.vertex[2]];
-      }
-    }
+    // One harmonic extension for all layers' cage values, interpolated at the located points.
+    const Eigen::MatrixXd X = cage_->interpolate(V, located_);
     for(std::size_t k = 0; k < layers.size(); ++k) this->lift(planes[k], X.middleCols(Eigen::Index(3 * k), 3), out[k]);
   }
 
