@@ -13,7 +13,7 @@
 #include <CGAL_sweep/IO/write_vtu.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/mesh_surfaces.h>
-#include <CGAL_sweep/sweep_hexahedra.h>
+#include <CGAL_sweep/multisweep_hexahedra.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -142,6 +142,8 @@ int main(int argc, char** argv)
       hex = SW::sweep_hexahedra(brep, a, m.mesh,
                                 SW::parameters::sweep_placement(method, SW::parameters::number_of_threads(nt,
                                   SW::parameters::quality_threshold(min_quality, SW::parameters::sweep_progress(progress)))));
+      // many-to-one and many-to-many volumes: their imprinted pieces
+      SW::multisweep_hexahedra(m.imprinted, m.mesh, hex, SW::parameters::quality_threshold(min_quality));
     }
     for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
@@ -187,7 +189,8 @@ int main(int argc, char** argv)
           std::cout << (k ? "," : "") << "{\"id\":" << v.volume << ",\"status\":\"" << SW::to_string(v.status)
                     << "\",\"hexahedra\":" << v.hexahedra << ",\"layers\":" << v.layers
                     << ",\"min_scaled_jacobian\":" << v.min_scaled_jacobian() << ",\"mean_scaled_jacobian\":"
-                    << v.mean_scaled_jacobian() << ",\"repaired_nodes\":" << v.repaired_nodes << ",\"reason\":\"" << msg << "\"}";
+                    << v.mean_scaled_jacobian() << ",\"repaired_nodes\":" << v.repaired_nodes << ",\"pieces\":" << v.pieces
+                    << ",\"reason\":\"" << msg << "\"}";
         }
       }
       std::cout << "],\"nodes\":" << m.mesh.number_of_nodes() << ",\"quads\":" << m.mesh.number_of_quads()
@@ -207,6 +210,13 @@ int main(int argc, char** argv)
     }
     for(const auto& v : m.volumes)
       std::cout << "volume " << v.volume << ": source " << v.source << " -> target " << v.target << ", " << v.layers << " layers\n";
+    for(const auto& v : m.imprinted) {
+      std::cout << "volume " << v.volume << ": multisweep, " << v.cap_layers.size() << " caps on "
+                << v.transitions.size() << " layers, imprinted into " << v.number_of_pieces() << " one-to-one pieces, "
+                << v.layers << " layers; caps split by imprints:";
+      for(int id : v.imprinted_surfaces) std::cout << " " << id;
+      std::cout << (v.imprinted_surfaces.empty() ? " none\n" : "\n");
+    }
     for(const auto& v : m.skipped) std::cout << "volume " << v.volume << " skipped: " << v.reason << "\n";
     if(!surfaces_only) {
       std::cout << "\n" << hex.number_meshed() << " of " << hex.volumes.size() << " volumes swept into " << hex.hexahedra
@@ -227,6 +237,7 @@ int main(int argc, char** argv)
               if(k.volume == v.volume) std::cout << " (surfaces: " << k.reason << ")";
         }
         else if(v.repaired_nodes) std::cout << "  (" << v.inverted_before_repair << " hexahedra repaired)";
+        else if(v.pieces) std::cout << "  (multisweep: " << v.pieces << " one-to-one pieces)";
         std::cout << "\n";
       }
       if(hex.quality.count) {

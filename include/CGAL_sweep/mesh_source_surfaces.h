@@ -173,61 +173,26 @@ inline std::size_t outer_loop_index(const Sweep_mesh& mesh, const std::vector<st
   return best;
 }
 
-} // namespace internal
-
-/// All-quad mesh of surface `s` from the curve nodes of its loops (see the file comment). The
-/// new nodes are added to `mesh` (owner: the surface), the quads returned in `quads`, oriented
-/// like the surface. Returns false with `reason` (odd or too short loop, surface not chartable on
-/// a plane, a boundary edge split, a fold).
-inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_meshes& cm, Sweep_mesh& mesh,
-                               std::vector<Sweep_mesh::Quad>& quads, std::string& reason,
-                               const Paving_options& opt = Paving_options())
+/// The all-quad mesher of a planar domain (see the file comment): `loops` are the boundary loops as
+/// indices of `cq.uv` (those nodes fixed), each with an even number of nodes, at least 6;
+/// `orientation` is +1 when they run counter-clockwise around the domain (outer loop
+/// counter-clockwise, holes clockwise), -1 for the reverse. The new nodes are appended to `cq`
+/// (not fixed), the quads run counter-clockwise in the chart. Returns false with `reason`.
+inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
+                       const Paving_options& opt, std::string& reason)
 {
-  using namespace internal;
   typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, SK> Vbi;
   typedef CGAL::Delaunay_mesh_vertex_base_2<SK, Vbi> Vb;
   typedef CGAL::Delaunay_mesh_face_base_2<SK> Fb;
   typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
   typedef CGAL::Constrained_Delaunay_triangulation_2<SK, Tds, CGAL::Exact_predicates_tag> CDT;
   typedef CGAL::Delaunay_mesh_size_criteria_2<CDT> Criteria;
-  const std::size_t NONE = std::size_t(-1);
-
-  const auto& S = brep.surfaces[s];
-  quads.clear();
-  if(S.loops.empty()) { reason = "surface without a loop"; return false; }
-  std::vector<std::vector<Mesh_node_index>> loops;
-  for(const auto& L : S.loops) loops.push_back(cm.loop_nodes(L));
   for(std::size_t l = 0; l < loops.size(); ++l)
     if(loops[l].size() % 2 || loops[l].size() < 6) {
       reason = "loop " + std::to_string(l) + " has " + std::to_string(loops[l].size()) +
                " intervals; the all-quad mesher needs an even number, at least 6";
       return false;
     }
-  const std::size_t outer = outer_loop_index(mesh, loops);
-  Meshed_surface_geometry geo(brep, s);
-  Loop_plane_3<SK> plane;
-  try { plane = loop_plane(mesh, loops[outer]); }
-  catch(const Input_error& e) { reason = e.what(); return false; }
-  if(!geo.build_chart(plane)) {
-    reason = "the surface is not one-to-one on the plane of its outer loop (curved: not yet supported)";
-    return false;
-  }
-  // local nodes: boundary nodes first
-  Chart_quad_mesh cq;
-  std::unordered_map<Mesh_node_index, std::size_t> local;
-  std::vector<Mesh_node_index> global;
-  auto local_of = [&](Mesh_node_index g) {
-    auto it = local.find(g);
-    if(it != local.end()) return it->second;
-    std::size_t k = cq.uv.size();
-    local[g] = k;
-    cq.uv.push_back(geo.to_chart(mesh.nodes[g]));
-    cq.fixed.push_back(1);
-    global.push_back(g);
-    return k;
-  };
-  for(const auto& L : loops)
-    for(Mesh_node_index g : L) local_of(g);
   double mean_edge = 0;
   std::size_t nedges = 0;
   CDT cdt;
@@ -241,27 +206,27 @@ inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_me
     // parity: put sharp corners (and above all reflex ones) on the coarse polygon
     double score[2] = {0, 0};
     for(std::size_t k = 0; k < n; ++k) {
-      const SPoint_2 &p = cq.uv[local_of(L[(k + n - 1) % n])], &c = cq.uv[local_of(L[k])], &q = cq.uv[local_of(L[(k + 1) % n])];
+      const SPoint_2 &p = cq.uv[(L[(k + n - 1) % n])], &c = cq.uv[(L[k])], &q = cq.uv[(L[(k + 1) % n])];
       const double ax = c.x() - p.x(), ay = c.y() - p.y(), bx = q.x() - c.x(), by = q.y() - c.y();
       double turn = std::atan2(ax * by - ay * bx, ax * bx + ay * by) * 180 / CGAL_PI;  // > 0: convex (ccw loop)
-      turn *= geo.chart_orientation();
+      turn *= orientation;
       const double w = turn < -20 ? 3 : (turn > 30 ? 1 : 0);
       score[k % 2] += w;
     }
     const std::size_t par = score[1] > score[0] ? 1 : 0;
     std::vector<CDT::Vertex_handle> vh;
     for(std::size_t k = par; k < n; k += 2) {
-      CDT::Vertex_handle h = cdt.insert(cq.uv[local_of(L[k])]);
-      h->info() = local_of(L[k]);
+      CDT::Vertex_handle h = cdt.insert(cq.uv[(L[k])]);
+      h->info() = (L[k]);
       vh.push_back(h);
     }
     for(std::size_t k = 0; k < vh.size(); ++k) {
       std::size_t a = par + 2 * k, b = (a + 2) % n;
-      fine_mid[key(local_of(L[a]), local_of(L[b]))] = local_of(L[(a + 1) % n]);
+      fine_mid[key((L[a]), (L[b]))] = (L[(a + 1) % n]);
       cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
     }
     for(std::size_t k = 0; k < n; ++k) {
-      mean_edge += std::sqrt(CGAL::squared_distance(cq.uv[local_of(L[k])], cq.uv[local_of(L[(k + 1) % n])]));
+      mean_edge += std::sqrt(CGAL::squared_distance(cq.uv[(L[k])], cq.uv[(L[(k + 1) % n])]));
       ++nedges;
     }
   }
@@ -313,12 +278,11 @@ inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_me
   // new vertices: mark and check that no constrained edge was split
   const std::size_t nboundary = cq.uv.size();
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-    bool original = v->info() < nboundary && local.count(global[v->info()]) && cq.uv[v->info()] == v->point();
+    bool original = v->info() < nboundary && cq.uv[v->info()] == v->point();
     if(!original) {
       v->info() = cq.uv.size();
       cq.uv.push_back(v->point());
       cq.fixed.push_back(0);
-      global.push_back(Mesh_node_index(-1));
     }
   }
   for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
@@ -337,7 +301,6 @@ inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_me
     std::size_t m = cq.uv.size();
     cq.uv.push_back(CGAL::midpoint(cq.uv[a], cq.uv[b]));
     cq.fixed.push_back(0);
-    global.push_back(Mesh_node_index(-1));
     mid[k] = m;
     return m;
   };
@@ -350,7 +313,6 @@ inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_me
     std::size_t g = cq.uv.size();
     cq.uv.push_back(CGAL::centroid(cq.uv[v[0]], cq.uv[v[1]], cq.uv[v[2]]));
     cq.fixed.push_back(0);
-    global.push_back(Mesh_node_index(-1));
     cq.quads.push_back({v[0], m01, g, m20});
     cq.quads.push_back({v[1], m12, g, m01});
     cq.quads.push_back({v[2], m20, g, m12});
@@ -365,6 +327,57 @@ inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_me
     for(std::size_t k = 0; k < nboundary; ++k)
       if(!used[k]) { reason = "a boundary node is not used by the quads"; return false; }
   }
+  return true;
+}
+
+} // namespace internal
+
+/// All-quad mesh of surface `s` from the curve nodes of its loops (see the file comment). The
+/// new nodes are added to `mesh` (owner: the surface), the quads returned in `quads`, oriented
+/// like the surface. Returns false with `reason` (odd or too short loop, surface not chartable on
+/// a plane, a boundary edge split, a fold).
+inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_meshes& cm, Sweep_mesh& mesh,
+                               std::vector<Sweep_mesh::Quad>& quads, std::string& reason,
+                               const Paving_options& opt = Paving_options())
+{
+  using namespace internal;
+
+  const auto& S = brep.surfaces[s];
+  quads.clear();
+  if(S.loops.empty()) { reason = "surface without a loop"; return false; }
+  std::vector<std::vector<Mesh_node_index>> loops;
+  for(const auto& L : S.loops) loops.push_back(cm.loop_nodes(L));
+  const std::size_t outer = outer_loop_index(mesh, loops);
+  Meshed_surface_geometry geo(brep, s);
+  Loop_plane_3<SK> plane;
+  try { plane = loop_plane(mesh, loops[outer]); }
+  catch(const Input_error& e) { reason = e.what(); return false; }
+  if(!geo.build_chart(plane)) {
+    reason = "the surface is not one-to-one on the plane of its outer loop (curved: not yet supported)";
+    return false;
+  }
+  // local nodes: boundary nodes first
+  Chart_quad_mesh cq;
+  std::unordered_map<Mesh_node_index, std::size_t> local;
+  std::vector<Mesh_node_index> global;
+  auto local_of = [&](Mesh_node_index g) {
+    auto it = local.find(g);
+    if(it != local.end()) return it->second;
+    std::size_t k = cq.uv.size();
+    local[g] = k;
+    cq.uv.push_back(geo.to_chart(mesh.nodes[g]));
+    cq.fixed.push_back(1);
+    global.push_back(g);
+    return k;
+  };
+  std::vector<std::vector<std::size_t>> lloops;
+  for(const auto& L : loops) {
+    lloops.emplace_back();
+    for(Mesh_node_index g : L) lloops.back().push_back(local_of(g));
+  }
+  const std::size_t nboundary = cq.uv.size();
+  if(!pave_chart(cq, lloops, geo.chart_orientation(), opt, reason)) return false;
+  global.resize(cq.uv.size(), Mesh_node_index(-1));
   // lift to the triangulation
   for(std::size_t k = nboundary; k < cq.uv.size(); ++k) global[k] = mesh.add_node(geo.lift(cq.uv[k]), Mesh_node_owner{2, S.id});
   for(const auto& q : cq.quads) {

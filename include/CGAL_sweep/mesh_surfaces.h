@@ -14,11 +14,14 @@
 ///     gives, for each layer k = 0 (source) .. L (target), the boundary loops of the layer, node m of
 ///     loop l at layer k above node m at layer k - 1. This is what the hexahedral sweep needs.
 /// A surface shared by volumes is meshed once: the target mesh of an earlier volume is the source
-/// mesh of a later one. Many-to-one and many-to-many volumes are skipped (listed with the reason),
-/// as are volumes whose surfaces could not be meshed.
+/// mesh of a later one. Many-to-one and many-to-many volumes get their linking surfaces the same way,
+/// then their sources and targets are imprinted and meshed piece by piece (imprint_multisweep.h);
+/// they are listed in `imprinted`. Volumes whose surfaces could not be meshed are skipped (listed
+/// with the reason).
 
 #include <CGAL_sweep/assign_intervals.h>
 #include <CGAL_sweep/detect_assembly.h>
+#include <CGAL_sweep/imprint_multisweep.h>
 #include <CGAL_sweep/mesh_curves.h>
 #include <CGAL_sweep/mesh_mapped_surfaces.h>
 #include <CGAL_sweep/mesh_source_surfaces.h>
@@ -43,7 +46,7 @@ struct Surface_meshing_options
 };
 
 /// How a surface was meshed.
-enum class Surface_mesh_method { MAP, PERIODIC, PAVE, MORPH };
+enum class Surface_mesh_method { MAP, PERIODIC, PAVE, MORPH, IMPRINT };
 
 inline const char* to_string(Surface_mesh_method m)
 {
@@ -51,6 +54,7 @@ inline const char* to_string(Surface_mesh_method m)
     case Surface_mesh_method::MAP: return "map";
     case Surface_mesh_method::PERIODIC: return "periodic";
     case Surface_mesh_method::PAVE: return "pave";
+    case Surface_mesh_method::IMPRINT: return "imprint";
     default: return "morph";
   }
 }
@@ -96,6 +100,9 @@ struct Surface_meshing
   std::vector<Surface_mesh_report> surfaces;          ///< by increasing surface id
   std::vector<Structured_surface_mesh> structured;    ///< by increasing surface id
   std::vector<Swept_volume_surfaces> volumes;         ///< in meshing order
+  /// The many-to-one and many-to-many volumes whose caps were imprinted and meshed (imprint_multisweep.h),
+  /// in meshing order; multisweep_hexahedra() sweeps them.
+  std::vector<Imprinted_volume> imprinted;
   std::vector<Skipped_volume> skipped;                ///< by increasing volume id
   std::vector<std::string> warnings;
 
@@ -222,11 +229,6 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     const Sweep_scheme& sw = det.volumes[vi].sweep;
     auto skip = [&](const std::string& why) { r.skipped.push_back(Skipped_volume{vid, why}); };
     if(!sw.has_sweep()) { skip("not sweepable" + (sw.reason.empty() ? std::string() : ": " + sw.reason)); continue; }
-    if(sw.variety != Sweep_variety::ONE_TO_ONE) {
-      skip(std::string(to_string(sw.variety)) + " sweep: left to the multisweep stage");
-      continue;
-    }
-    const Index ss = brep.surface_index(sw.sources[0]), ts = brep.surface_index(sw.targets[0]);
     std::string why;
     // 1. linking surfaces
     bool ok = true;
@@ -241,6 +243,26 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       }
     }
     if(!ok) { skip(why); continue; }
+    if(sw.variety != Sweep_variety::ONE_TO_ONE) {
+      // many-to-one, many-to-many: imprint the caps, mesh them (imprint_multisweep.h)
+      std::vector<Index> caps;
+      for(int id : sw.sources) caps.push_back(brep.surface_index(id));
+      for(int id : sw.targets) caps.push_back(brep.surface_index(id));
+      std::vector<char> before(caps.size());
+      for(std::size_t c = 0; c < caps.size(); ++c) before[c] = state[caps[c]] == 1;
+      try {
+        Imprinted_volume iv = internal::imprint_volume(brep, vi, sw, r.curves, r.mesh, quads, opt.paving);
+        for(std::size_t c = 0; c < caps.size(); ++c)
+          if(!before[c]) record(caps[c], vid, Surface_mesh_method::IMPRINT, true, "");
+        r.imprinted.push_back(std::move(iv));
+      } catch(const std::exception& e) {
+        for(Index c : caps)
+          if(state[c] != 1) quads[c].clear();
+        skip(std::string(to_string(sw.variety)) + " sweep, imprinting: " + e.what());
+      }
+      continue;
+    }
+    const Index ss = brep.surface_index(sw.sources[0]), ts = brep.surface_index(sw.targets[0]);
     // 2. source
     if(state[ss] == 0) {
       const Surface_scheme sch = det.surfaces[ss].scheme;

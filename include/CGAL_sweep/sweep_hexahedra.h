@@ -104,6 +104,8 @@ struct Volume_hexahedra
   std::size_t interior_nodes = 0; ///< nodes added inside the volume
   std::size_t repaired_nodes = 0; ///< node moves made by the repair
   std::size_t inverted_before_repair = 0; ///< hexahedra inverted or below the threshold before repair
+  std::size_t pieces = 0;         ///< multisweep volumes: the one-to-one sweeps they were split into
+  std::vector<int> imprinted_surfaces; ///< multisweep volumes: the caps split by imprints
   Quality_histogram quality;      ///< scaled Jacobians of the volume's hexahedra (also when not meshed)
   bool meshed() const { return status == Hex_status::MESHED; }
   double min_scaled_jacobian() const { return quality.count ? quality.min : 0.; }

@@ -1,0 +1,693 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_IMPRINT_MULTISWEEP_H
+#define CGAL_SWEEP_IMPRINT_MULTISWEEP_H
+
+/// \file imprint_multisweep.h
+/// S-T imprinting of many-to-one and many-to-many volumes: the sources and targets ("caps") of
+/// such a volume are partitioned, virtually, into pieces that are one-to-one sweeps, and the caps
+/// get their quad meshes (Cai & Tautges 2014, Algorithm 1 and Algorithms 3-5; Shepherd et al.
+/// 2000, §3.1 "multisweeping").
+///
+/// The steps, on the surface meshes of the volume's linking surfaces (structured, from
+/// mesh_mapped_surfaces.h) and the curve meshes of its caps:
+///  1. **Sweep layers** ("buildLayers", Cai & Tautges 2014, Algorithm 1, line 2): walking the
+///     linking quads from each cap's boundary gives every node of the linking meshes a layer index
+///     and links the nodes into columns (a column: the nodes one above the other along the
+///     linking surfaces). Every cap lies on one layer; layer 0 is the lowest cap, the layers grow
+///     away from the first target.
+///  2. **Edge patches and their propagation** (Algorithm 2): every column is one node of the
+///     *arrangement*, the plane across the sweep direction onto which the columns project; every
+///     boundary edge of a cap is one of its edges. A cap loop therefore appears in the arrangement
+///     at every layer, including those where it is not a curve of the model: that is the
+///     imprint of the loop on the other caps (target to source and source to target at once,
+///     Algorithm 3).
+///  3. **Intersection processing** (Algorithm 4): the faces of the arrangement are the regions
+///     between the projected loops (a constrained Delaunay triangulation of the columns with the
+///     edges as constraints, flooded between constraints). Nested and disjoint loops and loops
+///     sharing edges are handled; loops whose projections cross are refused (the crossing points
+///     would need new curve nodes and a new interval assignment).
+///  4. **Surface matching** (Algorithm 5): a face of the arrangement is inside the material
+///     between a cap facing up (the volume above it) and the next cap over it facing down; each
+///     such stretch of layers is one one-to-one sweep, a *piece*. Caps must alternate along every
+///     face, and where two neighbouring faces differ the edge between them must be a linking
+///     surface over those layers; otherwise the volume is refused with the face and the layer.
+///  5. **Meshes**: each face with material is meshed once, all-quad, in the plane (the mesher of
+///     mesh_source_surfaces.h; every loop even, Shepherd et al. 2000, §3.1.3). The mesh of a cap
+///     is the union of the meshes of the faces it covers, its nodes placed by the harmonic cage of
+///     the layer (below) and projected onto the cap's triangulation: conformal along imprints by
+///     construction. A cap meshed earlier by another volume is kept when it covers one face.
+/// The nodes of a piece inside a layer are placed per *slab* (the layers between two successive
+/// cap layers, over which the cross-section does not change): harmonic coordinates on the cage of
+/// the slab's boundary loops in the arrangement's plane, morphed with the loops of each layer
+/// (Cai & Tautges 2014, §3.3, eqs. 6-7, after the projection of eqs. 3-5). The hexahedra are built
+/// by multisweep_hexahedra() (multisweep_hexahedra.h).
+///
+/// The arrangement's plane is one plane for the whole volume, normal to the direction from the
+/// first target into the volume: multisweeps whose layers turn (revolved many-to-one volumes) are
+/// refused by the checks above rather than meshed wrongly.
+
+#include <CGAL_sweep/Error.h>
+#include <CGAL_sweep/Sweep_mesh.h>
+#include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/surface_geometry.h>
+#include <CGAL_sweep/internal/surface_measures.h>
+#include <CGAL_sweep/internal/sweep/layer_maps.h>
+#include <CGAL_sweep/internal/sweep/sweep_layers.h>
+#include <CGAL_sweep/mesh_curves.h>
+#include <CGAL_sweep/mesh_source_surfaces.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+
+/// One one-to-one piece of a multisweep volume: a face of the arrangement swept between two caps.
+struct Imprint_piece
+{
+  std::size_t face = 0;                        ///< face of the arrangement
+  std::size_t first_layer = 0, last_layer = 0; ///< node layers of its bottom and top caps
+  int bottom = 0, top = 0;                     ///< the surface ids of those caps
+  std::size_t quads = 0;                       ///< quads of its cross-section
+};
+
+/// The imprinted partition of a multisweep volume and the data its hexahedra are swept from.
+struct Imprinted_volume
+{
+  typedef Faceted_brep::Vector_3 Vector_3;
+  int volume = 0;
+  std::vector<int> sources, targets, linking;
+  std::size_t layers = 0;                               ///< hexahedron layers, bottom cap to top cap
+  std::vector<std::pair<int, std::size_t>> cap_layers;  ///< (surface id, node layer) of every cap
+  std::vector<Imprint_piece> pieces;                    ///< the one-to-one sweeps it is made of
+  std::vector<int> imprinted_surfaces;                  ///< caps split by imprints into several faces
+
+  // The arrangement (used by multisweep_hexahedra()).
+  Vector_3 up, e1, e2;                      ///< sweep direction and the plane's axes
+  std::vector<internal::SPoint_2> uv;       ///< arrangement nodes: the columns first, then face nodes
+  std::size_t number_of_columns = 0;
+  std::vector<std::array<std::uint32_t, 4>> quads;  ///< counter-clockwise in (u, v)
+  std::vector<std::uint32_t> quad_face;
+  /// Loops of every face (arrangement nodes, the face on the left).
+  std::vector<std::vector<std::vector<std::uint32_t>>> face_loops;
+  /// occupied[f][k]: face f is inside the volume between node layers k and k + 1.
+  std::vector<std::vector<char>> occupied;
+  std::vector<std::size_t> transitions;     ///< node layers of the caps, increasing (0 and `layers` included)
+  /// Mesh node of arrangement node a on node layer k, `invalid` where the sweep places one.
+  std::vector<Mesh_node_index> node_at;
+  static constexpr Mesh_node_index invalid = Mesh_node_index(-1);
+
+  Mesh_node_index node(std::size_t a, std::size_t k) const { return node_at[a * (layers + 1) + k]; }
+  Mesh_node_index& node(std::size_t a, std::size_t k) { return node_at[a * (layers + 1) + k]; }
+  std::size_t number_of_pieces() const { return pieces.size(); }
+};
+
+namespace internal {
+
+/// The faces of one slab (between two successive cap layers) that touch each other, with the
+/// boundary loops of their union (arrangement nodes, the material on the left) and the nodes
+/// the sweep moves.
+struct Slab_component
+{
+  std::vector<std::size_t> faces;
+  std::vector<std::vector<std::uint32_t>> loops;
+  std::vector<std::uint32_t> movable;
+};
+
+inline std::vector<Slab_component> slab_components(const Imprinted_volume& iv, std::size_t slab)
+{
+  const std::size_t k = iv.transitions[slab];
+  const std::size_t nf = iv.face_loops.size();
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> half;  // directed edge -> face
+  for(std::size_t f = 0; f < nf; ++f)
+    for(const auto& L : iv.face_loops[f])
+      for(std::size_t i = 0; i < L.size(); ++i) half[std::make_pair(L[i], L[(i + 1) % L.size()])] = f;
+  auto occ = [&](std::size_t f) { return f < nf && iv.occupied[f][k]; };
+  std::vector<std::size_t> comp(nf, std::size_t(-1));
+  std::vector<Slab_component> out;
+  for(std::size_t f0 = 0; f0 < nf; ++f0) {
+    if(!occ(f0) || comp[f0] != std::size_t(-1)) continue;
+    const std::size_t c = out.size();
+    out.emplace_back();
+    std::vector<std::size_t> stack(1, f0);
+    comp[f0] = c;
+    while(!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      out[c].faces.push_back(f);
+      for(const auto& L : iv.face_loops[f])
+        for(std::size_t i = 0; i < L.size(); ++i) {
+          auto it = half.find(std::make_pair(L[(i + 1) % L.size()], L[i]));
+          if(it != half.end() && occ(it->second) && comp[it->second] == std::size_t(-1)) {
+            comp[it->second] = c;
+            stack.push_back(it->second);
+          }
+        }
+    }
+    std::sort(out[c].faces.begin(), out[c].faces.end());
+    // boundary half-edges of the union, chained into loops
+    std::map<std::uint32_t, std::uint32_t> next;
+    for(std::size_t f : out[c].faces)
+      for(const auto& L : iv.face_loops[f])
+        for(std::size_t i = 0; i < L.size(); ++i) {
+          const std::uint32_t a = L[i], b = L[(i + 1) % L.size()];
+          auto it = half.find(std::make_pair(b, a));
+          if(it != half.end() && occ(it->second)) continue;
+          if(!next.emplace(a, b).second)
+            throw Sweep_failure("the cross-section between layers " + std::to_string(k) + " and " +
+                                    std::to_string(iv.transitions[slab + 1]) + " pinches at a column (two loops touch)",
+                                int(k));
+        }
+    std::vector<char> on_cage;
+    while(!next.empty()) {
+      std::vector<std::uint32_t> loop;
+      std::uint32_t v = next.begin()->first;
+      while(true) {
+        auto it = next.find(v);
+        if(it == next.end()) break;
+        loop.push_back(v);
+        v = it->second;
+        next.erase(it);
+      }
+      out[c].loops.push_back(loop);
+    }
+    std::vector<char> cage(iv.uv.size(), 0), seen(iv.uv.size(), 0);
+    for(const auto& L : out[c].loops)
+      for(std::uint32_t a : L) cage[a] = 1;
+    for(std::size_t q = 0; q < iv.quads.size(); ++q)
+      if(comp[iv.quad_face[q]] == c)
+        for(std::uint32_t a : iv.quads[q])
+          if(!cage[a] && !seen[a]) { seen[a] = 1; out[c].movable.push_back(a); }
+    std::sort(out[c].movable.begin(), out[c].movable.end());
+  }
+  return out;
+}
+
+/// Positions of the movable nodes of a slab component on node layers `ks` (each in the slab):
+/// harmonic coordinates on the component's cage in the arrangement's plane, morphed with the
+/// loops of each layer (Cai & Tautges 2014, eqs. 3-7). \throws Sweep_failure, Input_error.
+inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_volume& iv, const Slab_component& c,
+                                                                 const Sweep_mesh& mesh, const std::vector<std::size_t>& ks)
+{
+  typedef std::vector<std::vector<SPoint_3>> Loops_3;
+  auto lift = [&](std::uint32_t a) { return SPoint_3(iv.uv[a].x(), iv.uv[a].y(), 0.); };
+  Loops_3 ref;
+  for(const auto& L : c.loops) {
+    ref.emplace_back();
+    for(std::uint32_t a : L) ref.back().push_back(lift(a));
+  }
+  std::vector<SPoint_3> inner;
+  for(std::uint32_t a : c.movable) inner.push_back(lift(a));
+  std::vector<Loops_3> layers;
+  for(std::size_t k : ks) {
+    layers.emplace_back();
+    for(const auto& L : c.loops) {
+      layers.back().emplace_back();
+      for(std::uint32_t a : L) {
+        const Mesh_node_index n = iv.node(a, k);
+        if(n == Imprinted_volume::invalid)
+          throw Sweep_failure("layer " + std::to_string(k) + " of the cross-section is not bounded by linking surfaces", int(k));
+        layers.back().back().push_back(mesh.nodes[n]);
+      }
+    }
+  }
+  std::vector<std::vector<SPoint_3>> out;
+  if(inner.empty()) { out.assign(ks.size(), std::vector<SPoint_3>()); return out; }
+  Harmonic_layer_map<SK> map(ref, inner);
+  map.map(layers, out);
+  return out;
+}
+
+/// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
+/// of its linking surfaces (`surface_quads`, by surface index) and the curve meshes of its caps.
+/// Caps with quads already (`surface_quads` not empty) keep them. On success the new cap nodes
+/// are added to `mesh` and the caps' quads to `surface_quads`.
+/// \throws Sweep_failure with the reason when the volume cannot be imprinted.
+inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
+                                       Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
+                                       const Paving_options& paving)
+{
+  typedef Faceted_brep::Vector_3 Vector_3;
+  typedef std::uint32_t U;
+  const Mesh_node_index NONE = Imprinted_volume::invalid;
+  Imprinted_volume iv;
+  iv.volume = sw.volume;
+  iv.sources = sw.sources;
+  iv.targets = sw.targets;
+  iv.linking = sw.linking;
+  const Faceted_brep::Volume& V = brep.volumes[vi];
+  auto orientation = [&](Index s) {
+    for(const auto& vs : V.surfaces)
+      if(vs.surface == s) return vs.orientation;
+    return 1;
+  };
+  auto name = [&](Index s) { return "surface " + std::to_string(brep.surfaces[s].id); };
+
+  // caps and their boundary edges
+  std::vector<Index> caps;
+  for(int id : sw.targets) caps.push_back(brep.surface_index(id));
+  for(int id : sw.sources) caps.push_back(brep.surface_index(id));
+  std::vector<std::vector<std::vector<Mesh_node_index>>> cap_loops(caps.size());
+  std::unordered_map<std::uint64_t, std::size_t> cap_edge;
+  for(std::size_t c = 0; c < caps.size(); ++c)
+    for(const auto& L : brep.surfaces[caps[c]].loops) {
+      cap_loops[c].push_back(cm.loop_nodes(L));
+      const auto& l = cap_loops[c].back();
+      for(std::size_t i = 0; i < l.size(); ++i) cap_edge[edge_key(l[i], l[(i + 1) % l.size()])] = c;
+    }
+  std::vector<Sweep_mesh::Quad> lquads;
+  for(int id : sw.linking) {
+    const Index s = brep.surface_index(id);
+    if(surface_quads[s].empty()) throw Sweep_failure("linking surface " + std::to_string(id) + " has no quads");
+    lquads.insert(lquads.end(), surface_quads[s].begin(), surface_quads[s].end());
+  }
+  const Edge_quad_map ledges = edge_quads(lquads, "the linking surfaces");
+
+  // 1. layers and columns
+  iv.up = -(mean_normal(brep, caps[0]) * double(orientation(caps[0])));
+  if(iv.up.squared_length() == 0) throw Sweep_failure(name(caps[0]) + " has no area");
+  {
+    const Vector_3 t = std::abs(iv.up.x()) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0);
+    iv.e1 = CGAL::cross_product(iv.up, t);
+    iv.e1 = iv.e1 / std::sqrt(iv.e1.squared_length());
+    iv.e2 = CGAL::cross_product(iv.up, iv.e1);
+  }
+  std::unordered_map<Mesh_node_index, long> layer;
+  std::unordered_map<Mesh_node_index, Mesh_node_index> up_of, down_of;
+  std::vector<long> cap_layer(caps.size(), 0);
+  std::vector<char> cap_seen(caps.size(), 0);
+  auto set_layer = [&](Mesh_node_index n, long k) {
+    auto r = layer.emplace(n, k);
+    if(!r.second && r.first->second != k)
+      throw Sweep_failure("the linking surfaces put mesh node " + std::to_string(n) + " on two layers (" +
+                          std::to_string(r.first->second) + " and " + std::to_string(k) + "): the caps are not layers of one sweep");
+  };
+  auto link = [&](Mesh_node_index lo, Mesh_node_index hi) {
+    auto a = up_of.emplace(lo, hi), b = down_of.emplace(hi, lo);
+    if((!a.second && a.first->second != hi) || (!b.second && b.first->second != lo))
+      throw Sweep_failure("the linking quads are not structured columns at mesh node " + std::to_string(lo));
+  };
+  std::vector<std::size_t> queue(1, 0);
+  cap_seen[0] = 1;
+  for(std::size_t qi = 0; qi < queue.size(); ++qi) {
+    const std::size_t c = queue[qi];
+    for(const auto& l : cap_loops[c])
+      for(std::size_t i = 0; i < l.size(); ++i) {
+        Mesh_node_index a = l[i], b = l[(i + 1) % l.size()];
+        set_layer(a, cap_layer[c]);
+        auto it = ledges.find(edge_key(a, b));
+        if(it == ledges.end() || it->second.count != 1)
+          throw Sweep_failure("mesh edge (" + std::to_string(a) + ", " + std::to_string(b) + ") of the boundary of " + name(caps[c]) +
+                              " is on " + std::to_string(it == ledges.end() ? 0 : it->second.count) + " linking quads, not 1");
+        std::uint32_t q = it->second.q[0];
+        int sigma = 0;
+        long k = cap_layer[c];
+        for(std::size_t step = 0;; ++step) {
+          if(step > lquads.size()) throw Sweep_failure("the linking quads from " + name(caps[c]) + " close on themselves");
+          const Mesh_node_index a2 = across(lquads[q], a, b), b2 = across(lquads[q], b, a);
+          if(sigma == 0) {
+            const Vector_3 d = (CGAL::midpoint(mesh.nodes[a2], mesh.nodes[b2]) - CGAL::midpoint(mesh.nodes[a], mesh.nodes[b]));
+            const double along = d * iv.up, len = std::sqrt(d.squared_length());
+            if(!(std::abs(along) > 0.2 * len))
+              throw Sweep_failure("the linking surface at mesh edge (" + std::to_string(a) + ", " + std::to_string(b) + ") of " +
+                                  name(caps[c]) + " does not advance across the caps (layers that turn: not supported)");
+            sigma = along > 0 ? 1 : -1;
+          }
+          k += sigma;
+          set_layer(a2, k);
+          set_layer(b2, k);
+          if(sigma > 0) { link(a, a2); link(b, b2); }
+          else { link(a2, a); link(b2, b); }
+          auto ce = cap_edge.find(edge_key(a2, b2));
+          if(ce != cap_edge.end()) {
+            const std::size_t c2 = ce->second;
+            if(!cap_seen[c2]) { cap_seen[c2] = 1; cap_layer[c2] = k; queue.push_back(c2); }
+            else if(cap_layer[c2] != k)
+              throw Sweep_failure("the linking surfaces put " + name(caps[c2]) + " on two layers (" + std::to_string(cap_layer[c2]) +
+                                  " and " + std::to_string(k) + ")");
+            break;
+          }
+          auto nx = ledges.find(edge_key(a2, b2));
+          std::uint32_t q2 = std::uint32_t(-1);
+          if(nx != ledges.end())
+            for(int j = 0; j < nx->second.count; ++j)
+              if(nx->second.q[j] != q) q2 = nx->second.q[j];
+          if(q2 == std::uint32_t(-1))
+            throw Sweep_failure("the linking quads from " + name(caps[c]) + " end at mesh edge (" + std::to_string(a2) + ", " +
+                                std::to_string(b2) + "), which is on no cap");
+          q = q2;
+          a = a2;
+          b = b2;
+        }
+      }
+  }
+  for(std::size_t c = 0; c < caps.size(); ++c)
+    if(!cap_seen[c]) throw Sweep_failure(name(caps[c]) + " is not reached through the linking surfaces");
+  long lo = 0, hi = 0;
+  for(long k : cap_layer) { lo = (std::min)(lo, k); hi = (std::max)(hi, k); }
+  iv.layers = std::size_t(hi - lo);
+  if(iv.layers == 0) throw Sweep_failure("all caps lie on one layer");
+  for(std::size_t c = 0; c < caps.size(); ++c) {
+    cap_layer[c] -= lo;
+    iv.cap_layers.emplace_back(brep.surfaces[caps[c]].id, std::size_t(cap_layer[c]));
+    iv.transitions.push_back(std::size_t(cap_layer[c]));
+  }
+  std::sort(iv.transitions.begin(), iv.transitions.end());
+  iv.transitions.erase(std::unique(iv.transitions.begin(), iv.transitions.end()), iv.transitions.end());
+
+  // columns: arrangement nodes, in the order of the caps' loops (deterministic)
+  std::unordered_map<Mesh_node_index, U> column_of;
+  std::vector<std::vector<Mesh_node_index>> columns;
+  std::vector<std::size_t> column_low;
+  for(std::size_t c = 0; c < caps.size(); ++c)
+    for(const auto& l : cap_loops[c])
+      for(Mesh_node_index n : l) {
+        if(column_of.count(n)) continue;
+        Mesh_node_index b = n;
+        for(auto it = down_of.find(b); it != down_of.end(); it = down_of.find(b)) b = it->second;
+        std::vector<Mesh_node_index> col(1, b);
+        for(auto it = up_of.find(b); it != up_of.end(); it = up_of.find(b)) { b = it->second; col.push_back(b); }
+        const U id = U(columns.size());
+        for(Mesh_node_index m : col) column_of[m] = id;
+        column_low.push_back(std::size_t(layer.at(col[0]) - lo));
+        columns.push_back(col);
+      }
+  iv.number_of_columns = columns.size();
+  for(const auto& col : columns) {
+    double u = 0, v = 0;
+    for(Mesh_node_index m : col) {
+      const Vector_3 p = mesh.nodes[m] - CGAL::ORIGIN;
+      u += p * iv.e1;
+      v += p * iv.e2;
+    }
+    iv.uv.emplace_back(u / double(col.size()), v / double(col.size()));
+  }
+
+  // 2-3. the arrangement: columns and cap edges in a constrained Delaunay triangulation
+  typedef CGAL::Triangulation_vertex_base_with_info_2<U, SK> Vbi;
+  typedef CGAL::Constrained_triangulation_face_base_2<SK> Fb;
+  typedef CGAL::Triangulation_data_structure_2<Vbi, Fb> Tds;
+  typedef CGAL::Constrained_Delaunay_triangulation_2<SK, Tds, CGAL::Exact_predicates_tag> CDT;
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> vh(columns.size());
+  for(U a = 0; a < columns.size(); ++a) {
+    vh[a] = cdt.insert(iv.uv[a]);
+    if(cdt.number_of_vertices() != std::size_t(a) + 1)
+      throw Sweep_failure("two columns project onto one point of the plane across the sweep (mesh nodes " +
+                          std::to_string(columns[a][0]) + " and " + std::to_string(columns[vh[a]->info()][0]) + ")");
+    vh[a]->info() = a;
+  }
+  for(std::size_t c = 0; c < caps.size(); ++c)
+    for(const auto& l : cap_loops[c])
+      for(std::size_t i = 0; i < l.size(); ++i) cdt.insert_constraint(vh[column_of[l[i]]], vh[column_of[l[(i + 1) % l.size()]]]);
+  if(cdt.number_of_vertices() != columns.size())
+    throw Sweep_failure("the projections of the caps' loops cross each other (" +
+                        std::to_string(cdt.number_of_vertices() - columns.size()) +
+                        " crossing points): imprints that cross need new curve nodes, not supported");
+  // regions: triangles connected without crossing a constraint
+  std::map<CDT::Face_handle, int> region;
+  int nregions = 0;
+  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) {
+    CDT::Face_handle start = f;
+    if(region.count(start)) continue;
+    const int id = nregions++;
+    std::vector<CDT::Face_handle> stack(1, start);
+    region[start] = id;
+    while(!stack.empty()) {
+      CDT::Face_handle h = stack.back();
+      stack.pop_back();
+      for(int i = 0; i < 3; ++i)
+        if(!cdt.is_constrained(CDT::Edge(h, i)) && region.emplace(h->neighbor(i), id).second) stack.push_back(h->neighbor(i));
+    }
+  }
+  // regions that contain an infinite face are outside
+  std::vector<char> outside(std::size_t(nregions), 0);
+  for(auto& p : region)
+    if(cdt.is_infinite(p.first)) outside[std::size_t(p.second)] = 1;
+  // faces: loops of constrained half-edges, region on the left
+  std::vector<int> face_of_region(std::size_t(nregions), -1);
+  std::vector<std::map<U, U>> nexts;
+  std::vector<SPoint_2> sample;
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const int rg = region.at(f);
+    if(outside[std::size_t(rg)]) continue;
+    if(face_of_region[std::size_t(rg)] < 0) {
+      face_of_region[std::size_t(rg)] = int(nexts.size());
+      nexts.emplace_back();
+      sample.push_back(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+    }
+    auto& nx = nexts[std::size_t(face_of_region[std::size_t(rg)])];
+    for(int i = 0; i < 3; ++i)
+      if(cdt.is_constrained(CDT::Edge(f, i))) {
+        const U a = f->vertex(cdt.ccw(i))->info(), b = f->vertex(cdt.cw(i))->info();
+        if(region.at(f->neighbor(i)) == rg)
+          throw Sweep_failure("a cap curve ends inside a face of the arrangement (at column of mesh node " +
+                              std::to_string(columns[a][0]) + ")");
+        if(!nx.emplace(a, b).second)
+          throw Sweep_failure("loops of the caps touch at the column of mesh node " + std::to_string(columns[a][0]) +
+                              " (in the plane across the sweep)");
+      }
+  }
+  const std::size_t nf = nexts.size();
+  iv.face_loops.resize(nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    auto nx = nexts[f];
+    while(!nx.empty()) {
+      std::vector<U> loop;
+      U v = nx.begin()->first;
+      for(auto it = nx.find(v); it != nx.end(); it = nx.find(v)) {
+        loop.push_back(v);
+        v = it->second;
+        nx.erase(it);
+      }
+      iv.face_loops[f].push_back(loop);
+    }
+  }
+
+  // 4. occupancy: the caps over each face, alternating up-facing (material above) and down-facing
+  const std::size_t K = iv.layers;
+  iv.occupied.assign(nf, std::vector<char>(K, 0));
+  auto inside_cap = [&](std::size_t c, const SPoint_2& p) {
+    bool in = false;
+    for(const auto& l : cap_loops[c])
+      for(std::size_t i = 0, j = l.size() - 1; i < l.size(); j = i++) {
+        const SPoint_2 &a = iv.uv[column_of[l[i]]], &b = iv.uv[column_of[l[j]]];
+        if((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+      }
+    return in;
+  };
+  std::vector<std::vector<std::size_t>> cap_faces(caps.size());
+  std::vector<int> cap_faces_up(caps.size(), 0);
+  for(std::size_t c = 0; c < caps.size(); ++c) {
+    const double dir = (mean_normal(brep, caps[c]) * double(orientation(caps[c]))) * iv.up;
+    if(std::abs(dir) < 0.5)
+      throw Sweep_failure(name(caps[c]) + " does not face along the sweep direction (its outward normal is at " +
+                          std::to_string(int(std::acos((std::max)(-1., (std::min)(1., dir))) * 180 / CGAL_PI)) +
+                          " degrees to it)");
+    cap_faces_up[c] = dir > 0 ? 1 : -1;  // +1: outward normal up, the material below
+  }
+  for(std::size_t f = 0; f < nf; ++f) {
+    std::vector<std::pair<std::size_t, std::size_t>> ev;  // (layer, cap)
+    for(std::size_t c = 0; c < caps.size(); ++c)
+      if(inside_cap(c, sample[f])) {
+        ev.emplace_back(std::size_t(cap_layer[c]), c);
+        cap_faces[c].push_back(f);
+      }
+    std::sort(ev.begin(), ev.end());
+    for(std::size_t e = 0; e < ev.size(); e += 2) {
+      const std::size_t c0 = ev[e].second;
+      if(e + 1 >= ev.size() || cap_faces_up[c0] != -1 || cap_faces_up[ev[e + 1].second] != 1 || ev[e + 1].first <= ev[e].first) {
+        std::string list;
+        for(const auto& x : ev) list += (list.empty() ? "" : ", ") + name(caps[x.second]) + " at layer " + std::to_string(x.first);
+        throw Sweep_failure("face " + std::to_string(f) + " of the arrangement is not between caps facing each other (" + list + ")",
+                            int(ev[e].first));
+      }
+      Imprint_piece p;
+      p.face = f;
+      p.first_layer = ev[e].first;
+      p.last_layer = ev[e + 1].first;
+      p.bottom = brep.surfaces[caps[c0]].id;
+      p.top = brep.surfaces[caps[ev[e + 1].second]].id;
+      for(std::size_t k = p.first_layer; k < p.last_layer; ++k) iv.occupied[f][k] = 1;
+      iv.pieces.push_back(p);
+    }
+  }
+  for(std::size_t c = 0; c < caps.size(); ++c) {
+    if(cap_faces[c].empty()) throw Sweep_failure(name(caps[c]) + " covers no face of the arrangement");
+    if(cap_faces[c].size() > 1) iv.imprinted_surfaces.push_back(brep.surfaces[caps[c]].id);
+  }
+  std::sort(iv.imprinted_surfaces.begin(), iv.imprinted_surfaces.end());
+  // node table: the columns
+  iv.node_at.assign(columns.size() * (K + 1), NONE);
+  for(std::size_t a = 0; a < columns.size(); ++a)
+    for(std::size_t j = 0; j < columns[a].size(); ++j) iv.node(a, column_low[a] + j) = columns[a][j];
+  // where two neighbouring faces differ, the edge between them is a linking surface
+  {
+    std::map<std::pair<U, U>, std::size_t> half;
+    for(std::size_t f = 0; f < nf; ++f)
+      for(const auto& L : iv.face_loops[f])
+        for(std::size_t i = 0; i < L.size(); ++i) half[std::make_pair(L[i], L[(i + 1) % L.size()])] = f;
+    for(const auto& h : half) {
+      auto tw = half.find(std::make_pair(h.first.second, h.first.first));
+      for(std::size_t k = 0; k < K; ++k) {
+        const bool a = iv.occupied[h.second][k] != 0, b = tw != half.end() && iv.occupied[tw->second][k] != 0;
+        if(a == b) continue;
+        const U p = h.first.first, q = h.first.second;
+        const Mesh_node_index p0 = iv.node(p, k), p1 = iv.node(p, k + 1), q0 = iv.node(q, k), q1 = iv.node(q, k + 1);
+        bool wall = p0 != NONE && p1 != NONE && q0 != NONE && q1 != NONE;
+        if(wall) {
+          auto it = ledges.find(edge_key(p0, q0));
+          wall = false;
+          if(it != ledges.end())
+            for(int j = 0; j < it->second.count; ++j) {
+              const auto& Q = lquads[it->second.q[j]];
+              wall = wall || (std::count(Q.begin(), Q.end(), p1) && std::count(Q.begin(), Q.end(), q1));
+            }
+        }
+        if(!wall)
+          throw Sweep_failure("the pieces are open between layers " + std::to_string(k) + " and " + std::to_string(k + 1) +
+                              " along the column of mesh node " + std::to_string(columns[p][0]) +
+                              ": no linking surface bounds the material there", int(k));
+      }
+    }
+  }
+
+  // 5. meshes of the faces with material: a cap meshed before keeps its mesh when it covers one face
+  std::vector<int> face_done(nf, 0);
+  std::vector<std::pair<U, Mesh_node_index>> premeshed;  // (arrangement node, mesh node at its cap's layer)
+  std::vector<std::size_t> premeshed_layer;
+  for(std::size_t c = 0; c < caps.size(); ++c) {
+    const Index s = caps[c];
+    if(surface_quads[s].empty()) continue;
+    if(cap_faces[c].size() != 1)
+      throw Sweep_failure(name(s) + " was meshed before without the imprints of this volume (" + std::to_string(cap_faces[c].size()) +
+                          " faces)");
+    const std::size_t f = cap_faces[c][0];
+    if(face_done[f]) continue;
+    face_done[f] = 1;
+    std::unordered_map<Mesh_node_index, U> local;
+    for(const auto& Q : surface_quads[s]) {
+      std::array<U, 4> a;
+      for(int j = 0; j < 4; ++j) {
+        const Mesh_node_index n = Q[j];
+        auto col = column_of.find(n);
+        if(col != column_of.end()) { a[j] = col->second; continue; }
+        auto it = local.find(n);
+        if(it == local.end()) {
+          const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
+          it = local.emplace(n, U(iv.uv.size())).first;
+          iv.uv.emplace_back(p * iv.e1, p * iv.e2);
+          premeshed.emplace_back(it->second, n);
+          premeshed_layer.push_back(std::size_t(cap_layer[c]));
+        }
+        a[j] = it->second;
+      }
+      const bool faces_up = (mean_normal(brep, s) * iv.up) > 0;
+      if(!faces_up) std::swap(a[1], a[3]);
+      iv.quads.push_back(a);
+      iv.quad_face.push_back(U(f));
+    }
+  }
+  for(std::size_t f = 0; f < nf; ++f) {
+    bool any = false;
+    for(char o : iv.occupied[f]) any = any || o;
+    if(!any || face_done[f]) continue;
+    Chart_quad_mesh cq;
+    std::vector<U> global;
+    std::vector<std::vector<std::size_t>> loops;
+    for(const auto& L : iv.face_loops[f]) {
+      loops.emplace_back();
+      for(U a : L) {
+        loops.back().push_back(cq.uv.size());
+        cq.uv.push_back(iv.uv[a]);
+        cq.fixed.push_back(1);
+        global.push_back(a);
+      }
+    }
+    std::string why;
+    if(!pave_chart(cq, loops, 1., paving, why))
+      throw Sweep_failure("face " + std::to_string(f) + " of the arrangement (between " + std::to_string(loops.size()) +
+                          " imprinted loops): " + why);
+    for(std::size_t k = global.size(); k < cq.uv.size(); ++k) {
+      global.push_back(U(iv.uv.size()));
+      iv.uv.push_back(cq.uv[k]);
+    }
+    for(const auto& q : cq.quads) {
+      iv.quads.push_back({{global[q[0]], global[q[1]], global[q[2]], global[q[3]]}});
+      iv.quad_face.push_back(U(f));
+    }
+  }
+  for(auto& p : iv.pieces)
+    for(std::size_t q = 0; q < iv.quads.size(); ++q) p.quads += iv.quad_face[q] == p.face;
+  {
+    std::vector<Mesh_node_index> table(iv.uv.size() * (K + 1), NONE);
+    for(std::size_t a = 0; a < columns.size(); ++a)
+      for(std::size_t k = 0; k <= K; ++k) table[a * (K + 1) + k] = iv.node_at[a * (K + 1) + k];
+    iv.node_at.swap(table);
+  }
+  for(std::size_t i = 0; i < premeshed.size(); ++i) iv.node(premeshed[i].first, premeshed_layer[i]) = premeshed[i].second;
+
+  // the caps' meshes: their nodes placed by the slab on their material side
+  std::vector<std::vector<Slab_component>> slabs(iv.transitions.size() - 1);
+  for(std::size_t s = 0; s + 1 < iv.transitions.size(); ++s) slabs[s] = slab_components(iv, s);
+  std::vector<std::pair<std::size_t, SPoint_3>> new_nodes;  // (table slot, position)
+  std::vector<int> new_owner;
+  for(std::size_t c = 0; c < caps.size(); ++c) {
+    const Index s = caps[c];
+    if(!surface_quads[s].empty()) continue;
+    const std::size_t t = std::size_t(cap_layer[c]);
+    const std::size_t ti = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), t) - iv.transitions.begin());
+    const std::size_t slab = cap_faces_up[c] < 0 ? ti : ti - 1;  // material above: the slab above
+    std::vector<char> need(iv.uv.size(), 0);
+    for(std::size_t q = 0; q < iv.quads.size(); ++q)
+      if(std::count(cap_faces[c].begin(), cap_faces[c].end(), std::size_t(iv.quad_face[q])))
+        for(U a : iv.quads[q])
+          if(iv.node(a, t) == NONE) need[a] = 1;
+    Meshed_surface_geometry geo(brep, s);
+    for(const Slab_component& comp : slabs[slab]) {
+      bool any = false;
+      for(U a : comp.movable) any = any || need[a];
+      if(!any) continue;
+      const auto pos = morph_slab_component(iv, comp, mesh, std::vector<std::size_t>(1, t));
+      for(std::size_t j = 0; j < comp.movable.size(); ++j)
+        if(need[comp.movable[j]]) {
+          need[comp.movable[j]] = 0;
+          new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, geo.project(pos[0][j]));
+          new_owner.push_back(brep.surfaces[s].id);
+        }
+    }
+    for(std::size_t a = 0; a < need.size(); ++a)
+      if(need[a])
+        throw Sweep_failure("node of the arrangement on " + name(s) + " is on the cage of its slab but not on a linking surface", int(t));
+  }
+  // join: new nodes, then the caps' quads (oriented like the caps' triangles)
+  for(std::size_t i = 0; i < new_nodes.size(); ++i)
+    iv.node_at[new_nodes[i].first] = mesh.add_node(new_nodes[i].second, Mesh_node_owner{2, new_owner[i]});
+  for(std::size_t c = 0; c < caps.size(); ++c) {
+    const Index s = caps[c];
+    if(!surface_quads[s].empty()) continue;
+    const std::size_t t = std::size_t(cap_layer[c]);
+    const bool faces_up = (mean_normal(brep, s) * iv.up) > 0;
+    for(std::size_t q = 0; q < iv.quads.size(); ++q)
+      if(std::count(cap_faces[c].begin(), cap_faces[c].end(), std::size_t(iv.quad_face[q]))) {
+        Sweep_mesh::Quad Q;
+        for(int j = 0; j < 4; ++j) Q[std::size_t(j)] = iv.node(iv.quads[q][std::size_t(j)], t);
+        if(!faces_up) std::swap(Q[1], Q[3]);
+        surface_quads[s].push_back(Q);
+      }
+  }
+  return iv;
+}
+
+} // namespace internal
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
