@@ -8,7 +8,7 @@
 #include <CGAL_sweep/IO/write_gmsh_mesh.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 #include <CGAL_sweep/mesh_surfaces.h>
-#include <CGAL_sweep/sweep_hexahedra.h>
+#include <CGAL_sweep/multisweep_hexahedra.h>
 
 #ifdef CGAL_SWEEP_USE_GMSH
 #include <gmsh.h>
@@ -493,6 +493,7 @@ std::unique_ptr<Model_run> run_model(const std::string& file, Sweep_placement me
   r->surfaces = mesh_surfaces(r->brep, r->detection);
   r->hex = sweep_hexahedra(r->brep, r->detection, r->surfaces.mesh,
                            parameters::sweep_placement(method, parameters::number_of_threads(threads)));
+  multisweep_hexahedra(r->surfaces.imprinted, r->surfaces.mesh, r->hex);
   return r;
 }
 
@@ -625,7 +626,7 @@ BOOST_AUTO_TEST_CASE(every_one_to_one_volume_of_the_models_is_swept_validly)
           // a one-to-one volume whose surfaces are meshed is swept; others say why not
           if(s.variety == Sweep_variety::ONE_TO_ONE && v.status != Hex_status::NO_SURFACE_MESH) BOOST_TEST(v.meshed());
           if(s.variety == Sweep_variety::MANY_TO_ONE || s.variety == Sweep_variety::MANY_TO_MANY)
-            BOOST_TEST(v.status == Hex_status::MULTISWEEP);
+            BOOST_TEST((v.meshed() ? v.pieces > 1 : v.status != Hex_status::MESHED));
           if(!s.has_sweep()) BOOST_TEST(v.status == Hex_status::NOT_SWEEPABLE);
           if(!v.meshed()) {
             BOOST_TEST(!v.reason.empty());
@@ -690,4 +691,100 @@ BOOST_AUTO_TEST_CASE(gmsh_reads_the_hexahedra_back)
 #endif
     std::remove(out.c_str());
   }
+}
+
+namespace {
+
+struct Expected_multisweep
+{
+  std::string file;
+  int volume;
+  std::size_t pieces;                   // one-to-one pieces after imprinting
+  std::vector<int> imprinted;           // caps split by the imprints
+  double min_quality;                   // measured minimum scaled Jacobian, minus a margin
+};
+
+} // namespace
+
+// Many-to-one and many-to-many volumes: imprinted, split into one-to-one pieces, swept into one
+// conformal valid hex mesh per volume. The pieces and imprinted caps were counted by hand from the
+// geometry (the .geo comments), e.g. the boss on a plate: its circle imprinted on the bottom, two
+// pieces; the stepped block with a pocket and a blind hole: five pieces on the bottom.
+BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
+{
+  const std::vector<Expected_multisweep> models = {
+      {"geo/box_blind_hole.msh", 3, 2, {5}, 0.55},
+      {"geo/rotated_box_blind_hole.msh", 3, 2, {5}, 0.55},
+      {"geo/stepped.msh", 4, 3, {5}, 0.5},
+      {"geo/blind_holes_both_sides.msh", 4, 3, {3, 5}, 0.4},
+      {"geo/multisweep/boss_on_plate.msh", 3, 2, {5}, 0.55},
+      {"geo/multisweep/stepped_pocket.msh", 7, 5, {5}, 0.22},
+      {"geo/multisweep/two_bosses_through_hole.msh", 7, 4, {2, 3}, 0.4},
+      {"geo/assembly/cylinder_stack.msh", 1, 2, {12}, 0.4},
+      {"geo/assembly/cylinder_stack.msh", 2, 2, {6}, 0.5},
+      {"geo/assembly/mixed.msh", 1, 2, {14}, 0.6},
+  };
+  std::string last;
+  std::unique_ptr<Model_run> r;
+  for(const Expected_multisweep& em : models)
+    BOOST_TEST_CONTEXT(em.file << " volume " << em.volume)
+    {
+      if(em.file != last) { r = run_model(em.file, Sweep_placement::HARMONIC); last = em.file; }
+      std::vector<internal::SK::Triangle_3> tris;
+      CGAL::Bbox_3 box;
+      for(const auto& t : r->brep.triangles) {
+        tris.emplace_back(r->brep.points[t[0]], r->brep.points[t[1]], r->brep.points[t[2]]);
+        box += tris.back().bbox();
+      }
+      internal::Triangle_projector input;
+      input.build(tris);
+      const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+      const Volume_hexahedra* v = r->hex.volume(em.volume);
+      BOOST_REQUIRE(v != nullptr);
+      BOOST_TEST(v->reason == "");
+      BOOST_REQUIRE(v->meshed());
+      BOOST_TEST(v->pieces == em.pieces);
+      BOOST_TEST(v->imprinted_surfaces == em.imprinted);
+      BOOST_TEST(v->min_scaled_jacobian() >= em.min_quality);
+      BOOST_TEST(v->min_scaled_jacobian() >= 0.2);
+      // every cap has quads on it, and the layers of the pieces end on caps
+      const Sweep_scheme& s = r->detection.detection.volumes[r->brep.volume_index(em.volume)].sweep;
+      const Imprinted_volume* iv = nullptr;
+      for(const auto& x : r->surfaces.imprinted)
+        if(x.volume == em.volume) iv = &x;
+      BOOST_REQUIRE(iv != nullptr);
+      BOOST_TEST(iv->cap_layers.size() == s.sources.size() + s.targets.size());
+      for(const auto& p : iv->pieces) {
+        BOOST_TEST(p.first_layer < p.last_layer);
+        BOOST_TEST(p.quads > 0u);
+        BOOST_TEST(std::count(s.targets.begin(), s.targets.end(), p.bottom) + std::count(s.sources.begin(), s.sources.end(), p.bottom) == 1);
+      }
+      check_volume(*r, *v, input, diag);
+    }
+  // the same mesh on a second run
+  const auto a = run_model("geo/multisweep/two_bosses_through_hole.msh", Sweep_placement::HARMONIC);
+  const auto b = run_model("geo/multisweep/two_bosses_through_hole.msh", Sweep_placement::HARMONIC);
+  BOOST_TEST(a->surfaces.mesh.nodes == b->surfaces.mesh.nodes);
+  BOOST_TEST(a->surfaces.mesh.volumes[0].hexahedra == b->surfaces.mesh.volumes[0].hexahedra);
+}
+
+// What imprinting refuses, with the reason: imprints that cross, caps that are not flat across the
+// sweep (a forged composite cap with bevels), a face whose all-quad mesh folds.
+BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
+{
+  const std::vector<std::pair<std::string, std::string> > cases = {
+      {"geo/multisweep/blind_holes_crossing.msh", "cross each other"},
+      {"geo/forging/chamfered_cube.msh", "not flat across the sweep"},
+  };
+  for(const auto& c : cases)
+    BOOST_TEST_CONTEXT(c.first)
+    {
+      const auto r = run_model(c.first, Sweep_placement::HARMONIC);
+      BOOST_TEST(r->surfaces.imprinted.empty());
+      BOOST_REQUIRE(r->surfaces.skipped.size() == 1u);
+      BOOST_TEST(r->surfaces.skipped[0].reason.find(c.second) != std::string::npos);
+      BOOST_TEST(r->surfaces.mesh.volumes.empty());
+      BOOST_TEST(r->hex.volumes[0].status == Hex_status::MULTISWEEP);
+    }
 }

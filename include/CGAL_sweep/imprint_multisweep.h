@@ -255,12 +255,12 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   for(int id : sw.targets) caps.push_back(brep.surface_index(id));
   for(int id : sw.sources) caps.push_back(brep.surface_index(id));
   std::vector<std::vector<std::vector<Mesh_node_index>>> cap_loops(caps.size());
-  std::unordered_map<std::uint64_t, std::size_t> cap_edge;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cap_edge;  // the caps on a mesh edge
   for(std::size_t c = 0; c < caps.size(); ++c)
     for(const auto& L : brep.surfaces[caps[c]].loops) {
       cap_loops[c].push_back(cm.loop_nodes(L));
       const auto& l = cap_loops[c].back();
-      for(std::size_t i = 0; i < l.size(); ++i) cap_edge[edge_key(l[i], l[(i + 1) % l.size()])] = c;
+      for(std::size_t i = 0; i < l.size(); ++i) cap_edge[edge_key(l[i], l[(i + 1) % l.size()])].push_back(c);
     }
   std::vector<Sweep_mesh::Quad> lquads;
   for(int id : sw.linking) {
@@ -303,6 +303,19 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         Mesh_node_index a = l[i], b = l[(i + 1) % l.size()];
         set_layer(a, cap_layer[c]);
         auto it = ledges.find(edge_key(a, b));
+        if(it == ledges.end()) {
+          // two caps side by side (a cap split by a curve, e.g. where another volume touches it):
+          // the same layer, no column between them
+          const std::vector<std::size_t>& on = cap_edge.at(edge_key(a, b));
+          for(std::size_t c2 : on) {
+            if(c2 == c) continue;
+            if(!cap_seen[c2]) { cap_seen[c2] = 1; cap_layer[c2] = cap_layer[c]; queue.push_back(c2); }
+            else if(cap_layer[c2] != cap_layer[c])
+              throw Sweep_failure(name(caps[c]) + " and " + name(caps[c2]) + " meet along a curve but lie on layers " +
+                                  std::to_string(cap_layer[c]) + " and " + std::to_string(cap_layer[c2]));
+          }
+          if(on.size() == 2) continue;
+        }
         if(it == ledges.end() || it->second.count != 1)
           throw Sweep_failure("mesh edge (" + std::to_string(a) + ", " + std::to_string(b) + ") of the boundary of " + name(caps[c]) +
                               " is on " + std::to_string(it == ledges.end() ? 0 : it->second.count) + " linking quads, not 1");
@@ -327,7 +340,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
           else { link(a2, a); link(b2, b); }
           auto ce = cap_edge.find(edge_key(a2, b2));
           if(ce != cap_edge.end()) {
-            const std::size_t c2 = ce->second;
+            const std::size_t c2 = ce->second[0];
             if(!cap_seen[c2]) { cap_seen[c2] = 1; cap_layer[c2] = k; queue.push_back(c2); }
             else if(cap_layer[c2] != k)
               throw Sweep_failure("the linking surfaces put " + name(caps[c2]) + " on two layers (" + std::to_string(cap_layer[c2]) +
@@ -401,7 +414,8 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     vh[a] = cdt.insert(iv.uv[a]);
     if(cdt.number_of_vertices() != std::size_t(a) + 1)
       throw Sweep_failure("two columns project onto one point of the plane across the sweep (mesh nodes " +
-                          std::to_string(columns[a][0]) + " and " + std::to_string(columns[vh[a]->info()][0]) + ")");
+                          std::to_string(columns[a][0]) + " and " + std::to_string(columns[vh[a]->info()][0]) +
+                          "): a cap is not flat across the sweep (caps meeting at an angle, or a tilted cap)");
     vh[a]->info() = a;
   }
   for(std::size_t c = 0; c < caps.size(); ++c)
@@ -615,6 +629,17 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     if(!pave_chart(cq, loops, 1., paving, why))
       throw Sweep_failure("face " + std::to_string(f) + " of the arrangement (between " + std::to_string(loops.size()) +
                           " imprinted loops): " + why);
+    {
+      double worst = 1;
+      SPoint_2 x[4];
+      for(const auto& q : cq.quads) {
+        for(int j = 0; j < 4; ++j) x[j] = cq.uv[q[std::size_t(j)]];
+        worst = (std::min)(worst, quad_sj_2(x));
+      }
+      if(!(worst > 0))
+        throw Sweep_failure("the all-quad mesh of face " + std::to_string(f) + " of the arrangement folds (scaled Jacobian " +
+                            std::to_string(worst) + "; its boundary is too uneven for the mesher: try a smaller --size)");
+    }
     for(std::size_t k = global.size(); k < cq.uv.size(); ++k) {
       global.push_back(U(iv.uv.size()));
       iv.uv.push_back(cq.uv[k]);

@@ -22,6 +22,7 @@
 #include <CGAL_sweep/assign_intervals.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/imprint_multisweep.h>
+#include <CGAL_sweep/internal/sweep/sweep_layers.h>
 #include <CGAL_sweep/mesh_curves.h>
 #include <CGAL_sweep/mesh_mapped_surfaces.h>
 #include <CGAL_sweep/mesh_source_surfaces.h>
@@ -122,30 +123,51 @@ struct Surface_meshing
 
 namespace internal {
 
-// Layers of a linking grid: layers[k] = nodes across the surface at level k, k = 0 on the side
-// whose nodes all lie in `source_nodes`. Empty when no side of the grid lies on the source.
-inline std::vector<std::vector<Mesh_node_index>>
-grid_layers(const Structured_surface_mesh& g, const std::unordered_set<Mesh_node_index>& source_nodes)
+// The columns of a sweep through its linking quads (stacked and submapped linking surfaces
+// included): for every node of the source loops, the nodes above it layer by layer, walking the
+// quads away from the source (Cai & Tautges 2014, Algorithm 1, line 2), up to the target's
+// boundary (`target_nodes`). Every column has `layers` + 1 nodes.
+inline std::unordered_map<Mesh_node_index, std::vector<Mesh_node_index>>
+linking_columns(const std::vector<Sweep_mesh::Quad>& quads, const std::vector<std::vector<Mesh_node_index>>& source_loops,
+                const std::unordered_set<Mesh_node_index>& target_nodes, std::size_t& layers)
 {
-  auto all_in = [&](const std::vector<Mesh_node_index>& v) {
-    for(Mesh_node_index n : v)
-      if(!source_nodes.count(n)) return false;
-    return true;
-  };
-  std::vector<std::vector<Mesh_node_index>> r;
-  if(all_in(g.row(0))) {
-    for(std::size_t j = 0; j <= g.nj; ++j) r.push_back(g.row(j));
-  } else if(all_in(g.row(g.nj))) {
-    for(std::size_t j = 0; j <= g.nj; ++j) r.push_back(g.row(g.nj - j));
-  } else if(!g.periodic) {
-    std::vector<Mesh_node_index> c0, c1;
-    for(std::size_t j = 0; j <= g.nj; ++j) { c0.push_back(g.at(0, j)); c1.push_back(g.at(g.ni, j)); }
-    if(all_in(c0))
-      for(std::size_t i = 0; i <= g.ni; ++i) r.push_back(g.column(i));
-    else if(all_in(c1))
-      for(std::size_t i = 0; i <= g.ni; ++i) r.push_back(g.column(g.ni - i));
-  }
-  return r;
+  const Edge_quad_map edges = edge_quads(quads, "the linking surfaces");
+  std::unordered_map<Mesh_node_index, std::vector<Mesh_node_index>> column;
+  layers = 0;
+  for(const auto& l : source_loops)
+    for(std::size_t i = 0; i < l.size(); ++i) {
+      std::vector<Mesh_node_index> ca(1, l[i]), cb(1, l[(i + 1) % l.size()]);
+      std::uint32_t prev = std::uint32_t(-1);
+      for(std::size_t step = 0;; ++step) {
+        if(step > quads.size()) throw Sweep_failure("the linking quads close on themselves");
+        auto it = edges.find(edge_key(ca.back(), cb.back()));
+        std::uint32_t q = std::uint32_t(-1);
+        if(it != edges.end())
+          for(int c = 0; c < it->second.count; ++c)
+            if(it->second.q[c] != prev) q = it->second.q[c];
+        if(q == std::uint32_t(-1)) break;
+        const Mesh_node_index a = across(quads[q], ca.back(), cb.back()), b = across(quads[q], cb.back(), ca.back());
+        ca.push_back(a);
+        cb.push_back(b);
+        prev = q;
+      }
+      if(ca.size() == 1)
+        throw Sweep_failure("mesh edge (" + std::to_string(l[i]) + ", " + std::to_string(l[(i + 1) % l.size()]) +
+                            ") of the source's boundary lies on no linking quad");
+      if(!target_nodes.count(ca.back()) || !target_nodes.count(cb.back()))
+        throw Sweep_failure("the linking quads from the source end at mesh node " + std::to_string(ca.back()) +
+                            ", which is not on the target's boundary");
+      if(layers == 0) layers = ca.size() - 1;
+      if(ca.size() - 1 != layers)
+        throw Sweep_failure("the linking surfaces do not have the same number of layers (" + std::to_string(layers) + " and " +
+                            std::to_string(ca.size() - 1) + ")");
+      for(auto* c : {&ca, &cb}) {
+        auto r = column.emplace(c->front(), *c);
+        if(!r.second && r.first->second != *c)
+          throw Sweep_failure("the linking quads are not structured columns at mesh node " + std::to_string(c->front()));
+      }
+    }
+  return column;
 }
 
 } // namespace internal
@@ -274,31 +296,29 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     }
     if(state[ss] != 1) { skip("source surface " + std::to_string(sw.sources[0]) + ": " + reports[sw.sources[0]].reason); continue; }
     // 4 (first). layers from the linking meshes
-    std::unordered_set<Mesh_node_index> source_nodes;
     std::vector<std::vector<Mesh_node_index>> sloops;
     for(const auto& L : brep.surfaces[ss].loops) sloops.push_back(r.curves.loop_nodes(L));
     {
       std::size_t outer = internal::outer_loop_index(r.mesh, sloops);
       std::swap(sloops[0], sloops[outer]);
     }
-    for(const auto& L : sloops) source_nodes.insert(L.begin(), L.end());
     std::unordered_map<Mesh_node_index, std::vector<Mesh_node_index>> column;
     std::size_t layers = 0;
-    for(int id : sw.linking) {
-      const Structured_surface_mesh& g = r.structured[grid_of[brep.surface_index(id)]];
-      auto lay = internal::grid_layers(g, source_nodes);
-      if(lay.empty()) { ok = false; why = "linking surface " + std::to_string(id) + " does not reach the source (stacked linking surfaces: multisweep stage)"; break; }
-      if(layers == 0) layers = lay.size() - 1;
-      if(lay.size() - 1 != layers) { ok = false; why = "linking surfaces with different layer counts"; break; }
-      for(std::size_t c = 0; c < lay[0].size(); ++c) {
-        std::vector<Mesh_node_index> col;
-        for(std::size_t k = 0; k < lay.size(); ++k) col.push_back(lay[k][c]);
-        column[lay[0][c]] = col;
+    {
+      std::unordered_set<Mesh_node_index> target_nodes;
+      for(const auto& L : brep.surfaces[ts].loops) {
+        const auto n = r.curves.loop_nodes(L);
+        target_nodes.insert(n.begin(), n.end());
       }
+      std::vector<Sweep_mesh::Quad> lq;
+      for(int id : sw.linking) {
+        const auto& q = quads[brep.surface_index(id)];
+        lq.insert(lq.end(), q.begin(), q.end());
+      }
+      try {
+        column = internal::linking_columns(lq, sloops, target_nodes, layers);
+      } catch(const internal::Sweep_failure& e) { ok = false; why = e.what(); }
     }
-    if(ok)
-      for(Mesh_node_index n : source_nodes)
-        if(!column.count(n)) { ok = false; why = "a source boundary node is on no linking surface"; break; }
     if(!ok) { skip(why); continue; }
     std::unordered_map<Mesh_node_index, Mesh_node_index> image;
     for(const auto& c : column) image[c.first] = c.second.back();
