@@ -169,13 +169,31 @@ BOOST_AUTO_TEST_CASE(cad_models)
   check_model("cad/hexme/msh/n04o_transition_prism.msh", 1, 0.2);
 }
 
-BOOST_AUTO_TEST_CASE(multisweep_volumes_are_skipped_with_a_reason)
+BOOST_AUTO_TEST_CASE(multisweep_caps_are_imprinted_and_unsweepable_volumes_skipped)
 {
+  // box with a blind hole: sources top (3) and hole floor (8), target bottom (5); the hole's circle
+  // is imprinted on the bottom, whose mesh is then the top's and the floor's side by side
   const Meshed& M = meshed("geo/box_blind_hole.msh");
   BOOST_CHECK(M.result.volumes.empty());
-  BOOST_REQUIRE_EQUAL(M.result.skipped.size(), 1u);
-  BOOST_CHECK_EQUAL(M.result.skipped[0].volume, 3);
-  BOOST_CHECK(M.result.skipped[0].reason.find("many_to_one") != std::string::npos);
+  BOOST_CHECK(M.result.skipped.empty());
+  BOOST_REQUIRE_EQUAL(M.result.imprinted.size(), 1u);
+  const SW::Imprinted_volume& iv = M.result.imprinted[0];
+  BOOST_CHECK_EQUAL(iv.volume, 3);
+  BOOST_CHECK_EQUAL(iv.pieces.size(), 2u);
+  BOOST_CHECK(iv.imprinted_surfaces == std::vector<int>{5});
+  for(int id : {3, 5, 8}) {
+    const SW::Surface_mesh_report* r = M.result.report(id);
+    BOOST_REQUIRE(r != nullptr);
+    BOOST_CHECK(r->meshed);
+    BOOST_CHECK(r->method == SW::Surface_mesh_method::IMPRINT);
+    BOOST_CHECK_GT(r->min_scaled_jacobian, 0.5);
+  }
+  BOOST_CHECK_EQUAL(M.result.report(5)->quads, M.result.report(3)->quads + M.result.report(8)->quads);
+  // the bottom's nodes on the hole's imprint lie on the bottom's triangulation, not on a curve
+  std::size_t on_bottom = 0;
+  for(const auto& q : M.result.mesh.surface(5)->quads)
+    for(auto n : q) on_bottom += M.result.mesh.node_owners[n] == SW::Mesh_node_owner{2, 5};
+  BOOST_CHECK_GT(on_bottom, 0u);
   const Meshed& S = meshed("geo/sphere.msh");
   BOOST_REQUIRE_EQUAL(S.result.skipped.size(), 1u);
   BOOST_CHECK(S.result.skipped[0].reason.find("not sweepable") != std::string::npos);
