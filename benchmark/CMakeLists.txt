@@ -15,3 +15,6 @@ if(TARGET sweep_mesh)
                              CGAL_SWEEP_BENCH_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
   add_dependencies(bench_sweep_mesh sweep_mesh)
 endif()
+# Multisweep: the cost of imprinting against the sweep of the same many-to-many volume.
+cgal_sweep_add_benchmark(bench_multisweep bench_multisweep.cpp)
+target_compile_definitions(bench_multisweep PRIVATE CGAL_SWEEP_BENCH_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")

@@ -61,6 +61,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -664,34 +665,51 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   for(std::size_t s = 0; s + 1 < iv.transitions.size(); ++s) slabs[s] = slab_components(iv, s);
   std::vector<std::pair<std::size_t, SPoint_3>> new_nodes;  // (table slot, position)
   std::vector<int> new_owner;
+  std::vector<std::vector<char>> need(caps.size());
+  std::vector<std::size_t> cap_slab(caps.size(), 0);
+  std::vector<std::unique_ptr<Meshed_surface_geometry>> geo(caps.size());
   for(std::size_t c = 0; c < caps.size(); ++c) {
-    const Index s = caps[c];
-    if(!surface_quads[s].empty()) continue;
+    if(!surface_quads[caps[c]].empty()) continue;
     const std::size_t t = std::size_t(cap_layer[c]);
     const std::size_t ti = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), t) - iv.transitions.begin());
-    const std::size_t slab = cap_faces_up[c] < 0 ? ti : ti - 1;  // material above: the slab above
-    std::vector<char> need(iv.uv.size(), 0);
+    cap_slab[c] = cap_faces_up[c] < 0 ? ti : ti - 1;  // the slab on the material side
+    need[c].assign(iv.uv.size(), 0);
     for(std::size_t q = 0; q < iv.quads.size(); ++q)
       if(std::count(cap_faces[c].begin(), cap_faces[c].end(), std::size_t(iv.quad_face[q])))
         for(U a : iv.quads[q])
-          if(iv.node(a, t) == NONE) need[a] = 1;
-    Meshed_surface_geometry geo(brep, s);
-    for(const Slab_component& comp : slabs[slab]) {
-      bool any = false;
-      for(U a : comp.movable) any = any || need[a];
-      if(!any) continue;
-      const auto pos = morph_slab_component(iv, comp, mesh, std::vector<std::size_t>(1, t));
-      for(std::size_t j = 0; j < comp.movable.size(); ++j)
-        if(need[comp.movable[j]]) {
-          need[comp.movable[j]] = 0;
-          new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, geo.project(pos[0][j]));
-          new_owner.push_back(brep.surfaces[s].id);
-        }
-    }
-    for(std::size_t a = 0; a < need.size(); ++a)
-      if(need[a])
-        throw Sweep_failure("node of the arrangement on " + name(s) + " is on the cage of its slab but not on a linking surface", int(t));
+          if(iv.node(a, t) == NONE) need[c][a] = 1;
+    geo[c].reset(new Meshed_surface_geometry(brep, caps[c]));
   }
+  // one morph per slab component for all the caps it places
+  for(std::size_t s = 0; s < slabs.size(); ++s)
+    for(const Slab_component& comp : slabs[s]) {
+      std::vector<std::size_t> ks, users;
+      for(std::size_t c = 0; c < caps.size(); ++c) {
+        if(need[c].empty() || cap_slab[c] != s) continue;
+        bool any = false;
+        for(U a : comp.movable) any = any || need[c][a];
+        if(!any) continue;
+        users.push_back(c);
+        if(std::find(ks.begin(), ks.end(), std::size_t(cap_layer[c])) == ks.end()) ks.push_back(std::size_t(cap_layer[c]));
+      }
+      if(users.empty()) continue;
+      const auto pos = morph_slab_component(iv, comp, mesh, ks);
+      for(std::size_t c : users) {
+        const std::size_t t = std::size_t(cap_layer[c]);
+        const std::size_t i = std::size_t(std::find(ks.begin(), ks.end(), t) - ks.begin());
+        for(std::size_t j = 0; j < comp.movable.size(); ++j)
+          if(need[c][comp.movable[j]]) {
+            need[c][comp.movable[j]] = 0;
+            new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, geo[c]->project(pos[i][j]));
+            new_owner.push_back(brep.surfaces[caps[c]].id);
+          }
+      }
+    }
+  for(std::size_t c = 0; c < caps.size(); ++c)
+    for(std::size_t a = 0; a < need[c].size(); ++a)
+      if(need[c][a])
+        throw Sweep_failure("node of the arrangement on " + name(caps[c]) + " is on the cage of its slab but not on a linking surface",
+                            int(cap_layer[c]));
   // join: new nodes, then the caps' quads (oriented like the caps' triangles)
   for(std::size_t i = 0; i < new_nodes.size(); ++i)
     iv.node_at[new_nodes[i].first] = mesh.add_node(new_nodes[i].second, Mesh_node_owner{2, new_owner[i]});

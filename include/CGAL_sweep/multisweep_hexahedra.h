@@ -15,8 +15,9 @@
 /// pseudo-normal projection of eqs. 3-5). On a cap layer the slab on the material side places them
 /// (the caps' nodes are placed when the caps are meshed); a node between two slabs is placed by
 /// the slab above. Every hexahedron is checked (all eight corner Jacobians > 0, scaled Jacobian above
-/// the quality threshold); a volume with one that is not is reported with the layer, and gets no
-/// hexahedra.
+/// the quality threshold); the nodes placed by the sweep around the poor ones (scaled Jacobian at or
+/// below 0.2 or the threshold) are untangled locally, and a volume that still has an inverted
+/// hexahedron (or one at or below the threshold) is reported with the layer, and gets no hexahedra.
 
 #include <CGAL_sweep/imprint_multisweep.h>
 #include <CGAL_sweep/sweep_hexahedra.h>
@@ -28,6 +29,80 @@ namespace CGAL {
 namespace Sweep {
 
 namespace internal {
+
+/// Local untangling of the nodes the sweep placed (Knupp 2001, "Hexahedral and tetrahedral mesh
+/// untangling", node by node): each movable node of a hexahedron at or below `below`, and a ring of
+/// movable nodes around it, is moved by a pattern search that maximises the smallest scaled Jacobian
+/// of its hexahedra. Nodes `n >= base` are movable (positions in `extra`). Returns the moves made.
+inline std::size_t untangle_placed_nodes(const std::vector<Sweep_mesh::Hexahedron>& hexes, const Sweep_mesh& mesh,
+                                         Mesh_node_index base, std::vector<SPoint_3>& extra, double below, int rounds = 6)
+{
+  auto point = [&](Mesh_node_index n) -> const SPoint_3& { return n < base ? mesh.nodes[n] : extra[n - base]; };
+  auto quality = [&](std::size_t h) {
+    std::array<SPoint_3, 8> x;
+    for(std::size_t i = 0; i < 8; ++i) x[i] = point(hexes[h][i]);
+    return hex_scaled_jacobian(x);
+  };
+  std::vector<std::vector<std::uint32_t>> around(extra.size());
+  for(std::uint32_t h = 0; h < hexes.size(); ++h)
+    for(Mesh_node_index n : hexes[h])
+      if(n >= base) around[n - base].push_back(h);
+  auto local = [&](std::size_t j) {
+    double w = 1;
+    for(std::uint32_t h : around[j]) w = (std::min)(w, quality(h));
+    return w;
+  };
+  std::size_t moves = 0;
+  std::size_t last_bad = std::size_t(-1);
+  for(int r = 0; r < rounds; ++r) {
+    std::vector<char> mark(extra.size(), 0);
+    std::vector<std::size_t> nodes;
+    std::size_t bad = 0;
+    for(std::size_t h = 0; h < hexes.size(); ++h)
+      if(!(quality(h) > below)) {
+        ++bad;
+        for(Mesh_node_index n : hexes[h])
+          if(n >= base && !mark[n - base]) { mark[n - base] = 1; nodes.push_back(n - base); }
+      }
+    if(bad == 0 || bad >= last_bad) break;
+    last_bad = bad;
+    for(int ring = 0; ring < 1 + r / 2; ++ring) {
+      const std::size_t m = nodes.size();
+      for(std::size_t i = 0; i < m; ++i)
+        for(std::uint32_t h : around[nodes[i]])
+          for(Mesh_node_index n : hexes[h])
+            if(n >= base && !mark[n - base]) { mark[n - base] = 1; nodes.push_back(n - base); }
+    }
+    std::sort(nodes.begin(), nodes.end());
+    for(int pass = 0; pass < 3; ++pass)
+      for(std::size_t j : nodes) {
+        double len = 0;
+        std::size_t cnt = 0;
+        for(std::uint32_t h : around[j])
+          for(Mesh_node_index n : hexes[h]) {
+            len += std::sqrt(CGAL::squared_distance(point(n), extra[j]));
+            ++cnt;
+          }
+        len = cnt ? len / double(cnt) : 0;
+        double best = local(j);
+        for(double d = 0.25 * len; d > 0.01 * len; d /= 2) {
+          bool improved = true;
+          while(improved) {
+            improved = false;
+            const SPoint_3 c = extra[j];
+            static const double dir[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+            for(const auto& dd : dir) {
+              extra[j] = SPoint_3(c.x() + d * dd[0], c.y() + d * dd[1], c.z() + d * dd[2]);
+              const double q = local(j);
+              if(q > best + 1e-6) { best = q; improved = true; ++moves; break; }
+              extra[j] = c;
+            }
+          }
+        }
+      }
+  }
+  return moves;
+}
 
 inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep_mesh& mesh, double threshold)
 {
@@ -73,12 +148,11 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
   }
   auto point = [&](Mesh_node_index n) -> const SPoint_3& { return n < base ? mesh.nodes[n] : extra[n - base]; };
   std::vector<Sweep_mesh::Hexahedron> hexes;
-  std::size_t inverted = 0, low = 0;
+  std::vector<std::size_t> hex_layer;
   for(std::size_t k = 0; k < K; ++k)
     for(std::size_t q = 0; q < iv.quads.size(); ++q) {
       if(!iv.occupied[iv.quad_face[q]][k]) continue;
       Sweep_mesh::Hexahedron h;
-      std::array<SPoint_3, 8> x;
       for(std::size_t i = 0; i < 4; ++i) {
         h[i] = slot(iv.quads[q][i], k);
         h[i + 4] = slot(iv.quads[q][i], k + 1);
@@ -88,19 +162,42 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
           r.layer = int(k);
           return r;
         }
-        x[i] = point(h[i]);
-        x[i + 4] = point(h[i + 4]);
       }
+      hexes.push_back(h);
+      hex_layer.push_back(k);
+    }
+  std::size_t inverted = 0, low = 0, poor = 0;
+  const double repair_below = (std::max)(threshold, 0.2);
+  auto check = [&]() {
+    r.quality = Quality_histogram();
+    inverted = low = poor = 0;
+    r.layer = -1;
+    for(std::size_t i = 0; i < hexes.size(); ++i) {
+      std::array<SPoint_3, 8> x;
+      for(std::size_t c = 0; c < 8; ++c) x[c] = point(hexes[i][c]);
       double det, sj;
       hex_jacobians(x, det, sj);
       r.quality.add(sj);
       const bool inv = !(det > 0);
-      if((inv || !(sj > threshold)) && r.layer < 0) r.layer = int(k);
+      if((inv || !(sj > threshold)) && r.layer < 0) r.layer = int(hex_layer[i]);
       inverted += inv;
       low += !inv && !(sj > threshold);
-      hexes.push_back(h);
+      poor += inv || !(sj > repair_below);
     }
+  };
+  check();
   r.inverted_before_repair = inverted + low;
+  if(poor > 0) {
+    const std::vector<SPoint_3> placed = extra;
+    const std::size_t before = inverted;
+    r.repaired_nodes = untangle_placed_nodes(hexes, mesh, base, extra, repair_below);
+    check();
+    if(inverted > before || (inverted > 0 && before == 0)) {  // keep the placement when the repair made it worse
+      extra = placed;
+      r.repaired_nodes = 0;
+      check();
+    }
+  }
   if(inverted > 0) {
     r.status = Hex_status::INVERTED;
     r.reason = std::to_string(inverted) + " hexahedra inverted, the first in layer " + std::to_string(r.layer) + " of " +
