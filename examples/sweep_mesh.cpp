@@ -232,7 +232,7 @@ int main(int argc, char** argv)
         std::cout.unsetf(std::ios::fixed);
         if(!v.meshed()) {
           std::cout << "  " << v.reason;
-          if(v.status == SW::Hex_status::NO_SURFACE_MESH)
+          if(v.status == SW::Hex_status::NO_SURFACE_MESH || v.status == SW::Hex_status::MULTISWEEP)
             for(const auto& k : m.skipped)
               if(k.volume == v.volume) std::cout << " (surfaces: " << k.reason << ")";
         }

@@ -723,6 +723,7 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/assembly/cylinder_stack.msh", 1, 2, {12}, 0.4},
       {"geo/assembly/cylinder_stack.msh", 2, 2, {6}, 0.5},
       {"geo/assembly/mixed.msh", 1, 2, {14}, 0.6},
+      {"geo/assembly/four_blocks.msh", 1, 2, {5}, 0.95},
   };
   std::string last;
   std::unique_ptr<Model_run> r;

@@ -66,7 +66,7 @@ enum class Hex_status
 {
   MESHED,           ///< hexahedra added, all valid and above the quality threshold
   NOT_SWEEPABLE,    ///< detection found no sweep
-  MULTISWEEP,       ///< many-to-one or many-to-many: left to the multisweep stage
+  MULTISWEEP,       ///< many-to-one or many-to-many: swept by multisweep_hexahedra(), or not imprinted (reason in Surface_meshing::skipped)
   NO_SURFACE_MESH,  ///< a bounding surface has no quads
   SURFACE_MISMATCH, ///< the surface meshes do not make a sweep (not structured, target not the morphed source)
   PLACEMENT_FAILED, ///< the interior nodes could not be placed (source not projectable onto its plane)
