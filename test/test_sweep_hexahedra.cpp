@@ -776,7 +776,7 @@ BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
       {"geo/multisweep/blind_holes_crossing.msh", "cross each other"},
-      {"geo/forging/chamfered_cube.msh", "not flat across the sweep"},
+      {"geo/forging/chamfered_cube.msh", "a tilted cap"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

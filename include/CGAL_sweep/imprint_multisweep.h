@@ -39,7 +39,9 @@
 /// The nodes of a piece inside a layer are placed per *slab* (the layers between two successive
 /// cap layers, over which the cross-section does not change): harmonic coordinates on the cage of
 /// the slab's boundary loops in the arrangement's plane, morphed with the loops of each layer
-/// (Cai & Tautges 2014, §3.3, eqs. 6-7, after the projection of eqs. 3-5). The hexahedra are built
+/// (Cai & Tautges 2014, §3.3, eqs. 6-7, after the projection of eqs. 3-5). On a cap layer, the caps
+/// and the part inside the volume are each bounded by curves of the model on that layer, and each
+/// is placed by its own cage. The hexahedra are built
 /// by multisweep_hexahedra() (multisweep_hexahedra.h).
 ///
 /// The arrangement's plane is one plane for the whole volume, normal to the direction from the
@@ -60,6 +62,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -122,15 +125,17 @@ struct Slab_component
   std::vector<std::uint32_t> movable;
 };
 
-inline std::vector<Slab_component> slab_components(const Imprinted_volume& iv, std::size_t slab)
+/// The connected parts of the faces for which `in(f)` holds (faces touching along an edge), with
+/// the boundary loops of each part. `where` names the layer in messages.
+template <class In>
+std::vector<Slab_component> face_components(const Imprinted_volume& iv, const In& in, const std::string& where, int layer)
 {
-  const std::size_t k = iv.transitions[slab];
   const std::size_t nf = iv.face_loops.size();
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> half;  // directed edge -> face
   for(std::size_t f = 0; f < nf; ++f)
     for(const auto& L : iv.face_loops[f])
       for(std::size_t i = 0; i < L.size(); ++i) half[std::make_pair(L[i], L[(i + 1) % L.size()])] = f;
-  auto occ = [&](std::size_t f) { return f < nf && iv.occupied[f][k]; };
+  auto occ = [&](std::size_t f) { return f < nf && in(f); };
   std::vector<std::size_t> comp(nf, std::size_t(-1));
   std::vector<Slab_component> out;
   for(std::size_t f0 = 0; f0 < nf; ++f0) {
@@ -162,9 +167,7 @@ inline std::vector<Slab_component> slab_components(const Imprinted_volume& iv, s
           auto it = half.find(std::make_pair(b, a));
           if(it != half.end() && occ(it->second)) continue;
           if(!next.emplace(a, b).second)
-            throw Sweep_failure("the cross-section between layers " + std::to_string(k) + " and " +
-                                    std::to_string(iv.transitions[slab + 1]) + " pinches at a column (two loops touch)",
-                                int(k));
+            throw Sweep_failure("the cross-section " + where + " pinches at a column (two loops touch)", layer);
         }
     std::vector<char> on_cage;
     while(!next.empty()) {
@@ -189,6 +192,29 @@ inline std::vector<Slab_component> slab_components(const Imprinted_volume& iv, s
     std::sort(out[c].movable.begin(), out[c].movable.end());
   }
   return out;
+}
+
+/// The parts of the cross-section inside slab `slab` (between node layers transitions[slab] and
+/// transitions[slab + 1]).
+inline std::vector<Slab_component> slab_components(const Imprinted_volume& iv, std::size_t slab)
+{
+  const std::size_t k = iv.transitions[slab];
+  return face_components(iv, [&](std::size_t f) { return iv.occupied[f][k] != 0; },
+                         "between layers " + std::to_string(k) + " and " + std::to_string(iv.transitions[slab + 1]), int(k));
+}
+
+/// The parts of node layer `t` (a cap layer) with material above only (`side` +1: the caps facing
+/// down), below only (-1: the caps facing up) or on both sides (0: inside the volume). Each part is
+/// bounded by curves of the model at that layer, so its nodes are placed by its own cage.
+inline std::vector<Slab_component> transition_components(const Imprinted_volume& iv, std::size_t t, int side)
+{
+  auto above = [&](std::size_t f) { return t < iv.layers && iv.occupied[f][t] != 0; };
+  auto below = [&](std::size_t f) { return t > 0 && iv.occupied[f][t - 1] != 0; };
+  return face_components(iv,
+                         [&](std::size_t f) {
+                           return side > 0 ? above(f) && !below(f) : side < 0 ? below(f) && !above(f) : above(f) && below(f);
+                         },
+                         "on layer " + std::to_string(t), int(t));
 }
 
 /// Positions of the movable nodes of a slab component on node layers `ks` (each in the slab):
@@ -376,33 +402,71 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   std::sort(iv.transitions.begin(), iv.transitions.end());
   iv.transitions.erase(std::unique(iv.transitions.begin(), iv.transitions.end()), iv.transitions.end());
 
-  // columns: arrangement nodes, in the order of the caps' loops (deterministic)
-  std::unordered_map<Mesh_node_index, U> column_of;
+  // columns, in the order of the caps' loops (deterministic)
+  std::unordered_map<Mesh_node_index, U> column_index;
   std::vector<std::vector<Mesh_node_index>> columns;
   std::vector<std::size_t> column_low;
   for(std::size_t c = 0; c < caps.size(); ++c)
     for(const auto& l : cap_loops[c])
       for(Mesh_node_index n : l) {
-        if(column_of.count(n)) continue;
+        if(column_index.count(n)) continue;
         Mesh_node_index b = n;
         for(auto it = down_of.find(b); it != down_of.end(); it = down_of.find(b)) b = it->second;
         std::vector<Mesh_node_index> col(1, b);
         for(auto it = up_of.find(b); it != up_of.end(); it = up_of.find(b)) { b = it->second; col.push_back(b); }
         const U id = U(columns.size());
-        for(Mesh_node_index m : col) column_of[m] = id;
+        for(Mesh_node_index m : col) column_index[m] = id;
         column_low.push_back(std::size_t(layer.at(col[0]) - lo));
         columns.push_back(col);
       }
-  iv.number_of_columns = columns.size();
+  // arrangement nodes: the columns' projections; columns that project onto the same point (the same
+  // circle of the part on two levels not joined by a linking surface, e.g. a groove) are one node
+  // (the position of a column is that of its lowest node, a curve node of a cap: on the input's
+  // curve, where the column's other nodes may sit on the facets of a curved linking surface)
+  std::vector<SPoint_2> column_uv;
   for(const auto& col : columns) {
-    double u = 0, v = 0;
-    for(Mesh_node_index m : col) {
-      const Vector_3 p = mesh.nodes[m] - CGAL::ORIGIN;
-      u += p * iv.e1;
-      v += p * iv.e2;
-    }
-    iv.uv.emplace_back(u / double(col.size()), v / double(col.size()));
+    const Vector_3 p = mesh.nodes[col[0]] - CGAL::ORIGIN;
+    column_uv.emplace_back(p * iv.e1, p * iv.e2);
   }
+  double shortest = std::numeric_limits<double>::max();
+  for(std::size_t c = 0; c < caps.size(); ++c)
+    for(const auto& l : cap_loops[c])
+      for(std::size_t i = 0; i < l.size(); ++i) {
+        const double d = std::sqrt(CGAL::squared_distance(column_uv[column_index[l[i]]], column_uv[column_index[l[(i + 1) % l.size()]]]));
+        if(d > 0) shortest = (std::min)(shortest, d);
+      }
+  const double snap = shortest < std::numeric_limits<double>::max() ? 1e-3 * shortest : 0.;
+  std::vector<U> anode(columns.size());
+  std::vector<U> first_column;
+  {
+    std::vector<U> order(columns.size());
+    for(U i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](U x, U y) {
+      return column_uv[x].x() < column_uv[y].x() || (column_uv[x].x() == column_uv[y].x() && x < y);
+    });
+    std::vector<U> rep(columns.size(), U(-1));
+    for(std::size_t i = 0; i < order.size(); ++i) {
+      const U x = order[i];
+      for(std::size_t j = i; j-- > 0;) {
+        const U y = order[j];
+        if(column_uv[x].x() - column_uv[y].x() > snap) break;
+        if(std::abs(column_uv[x].y() - column_uv[y].y()) <= snap) { rep[x] = rep[y] != U(-1) ? rep[y] : y; break; }
+      }
+    }
+    std::vector<U> id_of(columns.size(), U(-1));
+    for(U c = 0; c < columns.size(); ++c) {
+      const U r = rep[c] == U(-1) ? c : rep[c];
+      if(id_of[r] == U(-1)) {
+        id_of[r] = U(first_column.size());
+        first_column.push_back(c);
+        iv.uv.push_back(column_uv[c]);
+      }
+      anode[c] = id_of[r];
+    }
+  }
+  std::unordered_map<Mesh_node_index, U> column_of;  // mesh node -> arrangement node
+  for(const auto& p : column_index) column_of[p.first] = anode[p.second];
+  iv.number_of_columns = iv.uv.size();
 
   // 2-3. the arrangement: columns and cap edges in a constrained Delaunay triangulation
   typedef CGAL::Triangulation_vertex_base_with_info_2<U, SK> Vbi;
@@ -410,22 +474,37 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   typedef CGAL::Triangulation_data_structure_2<Vbi, Fb> Tds;
   typedef CGAL::Constrained_Delaunay_triangulation_2<SK, Tds, CGAL::Exact_predicates_tag> CDT;
   CDT cdt;
-  std::vector<CDT::Vertex_handle> vh(columns.size());
-  for(U a = 0; a < columns.size(); ++a) {
+  const std::size_t nnodes = iv.uv.size();
+  std::vector<CDT::Vertex_handle> vh(nnodes);
+  for(U a = 0; a < nnodes; ++a) {
     vh[a] = cdt.insert(iv.uv[a]);
     if(cdt.number_of_vertices() != std::size_t(a) + 1)
       throw Sweep_failure("two columns project onto one point of the plane across the sweep (mesh nodes " +
-                          std::to_string(columns[a][0]) + " and " + std::to_string(columns[vh[a]->info()][0]) +
+                          std::to_string(columns[first_column[a]][0]) + " and " +
+                          std::to_string(columns[first_column[vh[a]->info()]][0]) +
                           "): a cap is not flat across the sweep (caps meeting at an angle, or a tilted cap)");
     vh[a]->info() = a;
   }
   for(std::size_t c = 0; c < caps.size(); ++c)
     for(const auto& l : cap_loops[c])
       for(std::size_t i = 0; i < l.size(); ++i) cdt.insert_constraint(vh[column_of[l[i]]], vh[column_of[l[(i + 1) % l.size()]]]);
-  if(cdt.number_of_vertices() != columns.size())
-    throw Sweep_failure("the projections of the caps' loops cross each other (" +
-                        std::to_string(cdt.number_of_vertices() - columns.size()) +
-                        " crossing points): imprints that cross need new curve nodes, not supported");
+  if(cdt.number_of_vertices() != nnodes) {
+    // how far the columns move across the sweep: far for tapered linking surfaces
+    double drift = 0;
+    for(const auto& col : columns)
+      for(Mesh_node_index m : col) {
+        const Vector_3 p = mesh.nodes[m] - mesh.nodes[col[0]];
+        drift = (std::max)(drift, std::sqrt(CGAL::square(p * iv.e1) + CGAL::square(p * iv.e2)));
+      }
+    std::string why = "the projections of the caps' loops cross each other (" + std::to_string(cdt.number_of_vertices() - nnodes) +
+                      " crossing points): ";
+    if(drift > 0.25 * shortest)
+      why += "the linking surfaces are not parallel to the sweep (the columns move up to " + std::to_string(drift) +
+             " across it; tapered or turning layers are not supported)";
+    else
+      why += "imprints that cross need new curve nodes, not supported";
+    throw Sweep_failure(why);
+  }
   // regions: triangles connected without crossing a constraint
   std::map<CDT::Face_handle, int> region;
   int nregions = 0;
@@ -464,9 +543,9 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         const U a = f->vertex(cdt.ccw(i))->info(), b = f->vertex(cdt.cw(i))->info();
         if(region.at(f->neighbor(i)) == rg)
           throw Sweep_failure("a cap curve ends inside a face of the arrangement (at column of mesh node " +
-                              std::to_string(columns[a][0]) + ")");
+                              std::to_string(columns[first_column[a]][0]) + ")");
         if(!nx.emplace(a, b).second)
-          throw Sweep_failure("loops of the caps touch at the column of mesh node " + std::to_string(columns[a][0]) +
+          throw Sweep_failure("loops of the caps touch at the column of mesh node " + std::to_string(columns[first_column[a]][0]) +
                               " (in the plane across the sweep)");
       }
   }
@@ -502,10 +581,10 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   std::vector<int> cap_faces_up(caps.size(), 0);
   for(std::size_t c = 0; c < caps.size(); ++c) {
     const double dir = (mean_normal(brep, caps[c]) * double(orientation(caps[c]))) * iv.up;
-    if(std::abs(dir) < 0.5)
-      throw Sweep_failure(name(caps[c]) + " does not face along the sweep direction (its outward normal is at " +
-                          std::to_string(int(std::acos((std::max)(-1., (std::min)(1., dir))) * 180 / CGAL_PI)) +
-                          " degrees to it)");
+    if(std::abs(dir) < 0.866)  // 30 degrees
+      throw Sweep_failure(name(caps[c]) + " does not face along the sweep direction (its mean outward normal is at " +
+                          std::to_string(int(std::acos((std::max)(-1., (std::min)(1., std::abs(dir)))) * 180 / CGAL_PI + 0.5)) +
+                          " degrees to it): a tilted cap is not flat across the sweep");
     cap_faces_up[c] = dir > 0 ? 1 : -1;  // +1: outward normal up, the material below
   }
   for(std::size_t f = 0; f < nf; ++f) {
@@ -540,9 +619,15 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   }
   std::sort(iv.imprinted_surfaces.begin(), iv.imprinted_surfaces.end());
   // node table: the columns
-  iv.node_at.assign(columns.size() * (K + 1), NONE);
-  for(std::size_t a = 0; a < columns.size(); ++a)
-    for(std::size_t j = 0; j < columns[a].size(); ++j) iv.node(a, column_low[a] + j) = columns[a][j];
+  iv.node_at.assign(nnodes * (K + 1), NONE);
+  for(std::size_t c = 0; c < columns.size(); ++c)
+    for(std::size_t j = 0; j < columns[c].size(); ++j) {
+      Mesh_node_index& slot = iv.node(anode[c], column_low[c] + j);
+      if(slot != NONE)
+        throw Sweep_failure("two columns meet at one point of layer " + std::to_string(column_low[c] + j) + " (mesh nodes " +
+                            std::to_string(slot) + " and " + std::to_string(columns[c][j]) + ")", int(column_low[c] + j));
+      slot = columns[c][j];
+    }
   // where two neighbouring faces differ, the edge between them is a linking surface
   {
     std::map<std::pair<U, U>, std::size_t> half;
@@ -568,7 +653,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         }
         if(!wall)
           throw Sweep_failure("the pieces are open between layers " + std::to_string(k) + " and " + std::to_string(k + 1) +
-                              " along the column of mesh node " + std::to_string(columns[p][0]) +
+                              " along the column of mesh node " + std::to_string(columns[first_column[p]][0]) +
                               ": no linking surface bounds the material there", int(k));
       }
     }
@@ -654,62 +739,38 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     for(std::size_t q = 0; q < iv.quads.size(); ++q) p.quads += iv.quad_face[q] == p.face;
   {
     std::vector<Mesh_node_index> table(iv.uv.size() * (K + 1), NONE);
-    for(std::size_t a = 0; a < columns.size(); ++a)
+    for(std::size_t a = 0; a < nnodes; ++a)
       for(std::size_t k = 0; k <= K; ++k) table[a * (K + 1) + k] = iv.node_at[a * (K + 1) + k];
     iv.node_at.swap(table);
   }
   for(std::size_t i = 0; i < premeshed.size(); ++i) iv.node(premeshed[i].first, premeshed_layer[i]) = premeshed[i].second;
 
-  // the caps' meshes: their nodes placed by the slab on their material side
-  std::vector<std::vector<Slab_component>> slabs(iv.transitions.size() - 1);
-  for(std::size_t s = 0; s + 1 < iv.transitions.size(); ++s) slabs[s] = slab_components(iv, s);
+  // the caps' meshes: on each cap layer, the parts with material on one side only are the caps
+  // facing that way; their nodes are placed by the harmonic cage of the part's own loops there
   std::vector<std::pair<std::size_t, SPoint_3>> new_nodes;  // (table slot, position)
   std::vector<int> new_owner;
-  std::vector<std::vector<char>> need(caps.size());
-  std::vector<std::size_t> cap_slab(caps.size(), 0);
   std::vector<std::unique_ptr<Meshed_surface_geometry>> geo(caps.size());
-  for(std::size_t c = 0; c < caps.size(); ++c) {
-    if(!surface_quads[caps[c]].empty()) continue;
-    const std::size_t t = std::size_t(cap_layer[c]);
-    const std::size_t ti = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), t) - iv.transitions.begin());
-    cap_slab[c] = cap_faces_up[c] < 0 ? ti : ti - 1;  // the slab on the material side
-    need[c].assign(iv.uv.size(), 0);
-    for(std::size_t q = 0; q < iv.quads.size(); ++q)
-      if(std::count(cap_faces[c].begin(), cap_faces[c].end(), std::size_t(iv.quad_face[q])))
-        for(U a : iv.quads[q])
-          if(iv.node(a, t) == NONE) need[c][a] = 1;
-    geo[c].reset(new Meshed_surface_geometry(brep, caps[c]));
-  }
-  // one morph per slab component for all the caps it places
-  for(std::size_t s = 0; s < slabs.size(); ++s)
-    for(const Slab_component& comp : slabs[s]) {
-      std::vector<std::size_t> ks, users;
-      for(std::size_t c = 0; c < caps.size(); ++c) {
-        if(need[c].empty() || cap_slab[c] != s) continue;
-        bool any = false;
-        for(U a : comp.movable) any = any || need[c][a];
-        if(!any) continue;
-        users.push_back(c);
-        if(std::find(ks.begin(), ks.end(), std::size_t(cap_layer[c])) == ks.end()) ks.push_back(std::size_t(cap_layer[c]));
-      }
-      if(users.empty()) continue;
-      const auto pos = morph_slab_component(iv, comp, mesh, ks);
-      for(std::size_t c : users) {
-        const std::size_t t = std::size_t(cap_layer[c]);
-        const std::size_t i = std::size_t(std::find(ks.begin(), ks.end(), t) - ks.begin());
+  for(std::size_t t : iv.transitions)
+    for(int side : {1, -1})
+      for(const Slab_component& comp : transition_components(iv, t, side)) {
+        // the cap at layer t over these faces
+        int cap = -1;
+        for(std::size_t c = 0; c < caps.size() && cap < 0; ++c)
+          if(std::size_t(cap_layer[c]) == t && cap_faces_up[c] == -side &&
+             std::count(cap_faces[c].begin(), cap_faces[c].end(), comp.faces[0]))
+            cap = int(c);
+        if(cap < 0) throw Sweep_failure("internal: no cap over face " + std::to_string(comp.faces[0]) + " on layer " + std::to_string(t));
+        const std::size_t c = std::size_t(cap);
+        if(!surface_quads[caps[c]].empty()) continue;  // meshed before
+        if(std::none_of(comp.movable.begin(), comp.movable.end(), [&](U a) { return iv.node(a, t) == NONE; })) continue;
+        if(!geo[c]) geo[c].reset(new Meshed_surface_geometry(brep, caps[c]));
+        const auto pos = morph_slab_component(iv, comp, mesh, std::vector<std::size_t>(1, t));
         for(std::size_t j = 0; j < comp.movable.size(); ++j)
-          if(need[c][comp.movable[j]]) {
-            need[c][comp.movable[j]] = 0;
-            new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, geo[c]->project(pos[i][j]));
+          if(iv.node(comp.movable[j], t) == NONE) {
+            new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, geo[c]->project(pos[0][j]));
             new_owner.push_back(brep.surfaces[caps[c]].id);
           }
       }
-    }
-  for(std::size_t c = 0; c < caps.size(); ++c)
-    for(std::size_t a = 0; a < need[c].size(); ++a)
-      if(need[c][a])
-        throw Sweep_failure("node of the arrangement on " + name(caps[c]) + " is on the cage of its slab but not on a linking surface",
-                            int(cap_layer[c]));
   // join: new nodes, then the caps' quads (oriented like the caps' triangles)
   for(std::size_t i = 0; i < new_nodes.size(); ++i)
     iv.node_at[new_nodes[i].first] = mesh.add_node(new_nodes[i].second, Mesh_node_owner{2, new_owner[i]});

@@ -12,9 +12,10 @@
 /// Per slab (the layers between two successive cap layers), the nodes inside the cross-section
 /// are placed by harmonic coordinates on the cage of the slab's boundary loops in the plane of the
 /// arrangement, morphed with the loops of each layer (Cai & Tautges 2014, §3.3, eqs. 6-7, after the
-/// pseudo-normal projection of eqs. 3-5). On a cap layer the slab on the material side places them
-/// (the caps' nodes are placed when the caps are meshed); a node between two slabs is placed by
-/// the slab above. Every hexahedron is checked (all eight corner Jacobians > 0, scaled Jacobian above
+/// pseudo-normal projection of eqs. 3-5). On a cap layer, the part of the cross-section with
+/// material on both sides is bounded by curves of the model on that layer (the caps' loops and the
+/// linking surfaces' rows) and is placed by its own cage the same way; the caps' nodes were placed
+/// so when the caps were meshed. Every hexahedron is checked (all eight corner Jacobians > 0, scaled Jacobian above
 /// the quality threshold); the nodes placed by the sweep around the poor ones (scaled Jacobian at or
 /// below 0.2 or the threshold) are untangled locally, and a volume that still has an inverted
 /// hexahedron (or one at or below the threshold) is reported with the layer, and gets no hexahedra.
@@ -119,28 +120,26 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
   const Mesh_node_index base = Mesh_node_index(mesh.nodes.size());
   std::vector<SPoint_3> extra;
   try {
+    auto place = [&](const Slab_component& c, const std::vector<std::size_t>& ks) {
+      if(c.movable.empty() || ks.empty()) return;
+      const std::vector<std::vector<SPoint_3>> pos = morph_slab_component(iv, c, mesh, ks);
+      for(std::size_t i = 0; i < ks.size(); ++i)
+        for(std::size_t j = 0; j < c.movable.size(); ++j) {
+          const U a = c.movable[j];
+          if(slot(a, ks[i]) != NONE) continue;
+          slot(a, ks[i]) = base + Mesh_node_index(extra.size());
+          extra.push_back(pos[i][j]);
+        }
+    };
+    // inside the slabs
     for(std::size_t s = 0; s + 1 < iv.transitions.size(); ++s) {
-      const std::size_t t0 = iv.transitions[s], t1 = iv.transitions[s + 1];
-      // nodes at t1 used by the slab above are placed there
-      std::vector<char> above(iv.uv.size(), 0);
-      if(t1 < K)
-        for(std::size_t q = 0; q < iv.quads.size(); ++q)
-          if(iv.occupied[iv.quad_face[q]][t1])
-            for(U a : iv.quads[q]) above[a] = 1;
-      for(const Slab_component& c : slab_components(iv, s)) {
-        if(c.movable.empty()) continue;
-        std::vector<std::size_t> ks;
-        for(std::size_t k = t0; k <= t1; ++k) ks.push_back(k);
-        const std::vector<std::vector<SPoint_3>> pos = morph_slab_component(iv, c, mesh, ks);
-        for(std::size_t i = 0; i < ks.size(); ++i)
-          for(std::size_t j = 0; j < c.movable.size(); ++j) {
-            const U a = c.movable[j];
-            if(slot(a, ks[i]) != NONE || (ks[i] == t1 && above[a])) continue;
-            slot(a, ks[i]) = base + Mesh_node_index(extra.size());
-            extra.push_back(pos[i][j]);
-          }
-      }
+      std::vector<std::size_t> ks;
+      for(std::size_t k = iv.transitions[s] + 1; k < iv.transitions[s + 1]; ++k) ks.push_back(k);
+      for(const Slab_component& c : slab_components(iv, s)) place(c, ks);
     }
+    // on the cap layers, inside the volume (the caps' own nodes are in the mesh already)
+    for(std::size_t t : iv.transitions)
+      for(const Slab_component& c : transition_components(iv, t, 0)) place(c, std::vector<std::size_t>(1, t));
   } catch(const std::exception& e) {
     r.status = Hex_status::PLACEMENT_FAILED;
     r.reason = std::string("interior nodes not placed: ") + e.what();
