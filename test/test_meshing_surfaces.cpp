@@ -425,3 +425,217 @@ BOOST_AUTO_TEST_CASE(msh_and_vtu_written_and_read_back)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// Submapped surfaces (White & Tautges 2000, §2 "Submapped mesh"; Whiteley et al. 1996): L, U and T
+// shaped planar faces (linking surfaces of a sweep whose side is split by a staircase curve, and
+// the sources of extruded profiles), L-shaped faces on a cylinder (linking surfaces of a rotational
+// sweep), and rectangular frames (sources with a hole).
+BOOST_AUTO_TEST_SUITE(submapped_surfaces)
+
+// Cells of the (i, j) lattice inside a submapped surface, from the interval counts and the curve
+// directions alone: the signed (shoelace) area of each loop walked with one lattice step per
+// interval; holes run clockwise and subtract.
+long lattice_cells(const Meshed& M, SW::Index s)
+{
+  const auto& S = M.brep.surfaces[s];
+  const auto& sc = M.detection.detection.surfaces[s];
+  long twice = 0;
+  for(SW::Index l = 0; l < S.loops.size(); ++l) {
+    long x = 0, y = 0;
+    for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) {
+      const long n = M.result.intervals.curve_intervals[S.loops[l].uses[k].curve];
+      const int d = sc.directions[l][k];
+      const long nx = x + (d == 0 ? n : d == 2 ? -n : 0), ny = y + (d == 1 ? n : d == 3 ? -n : 0);
+      twice += x * ny - nx * y;
+      x = nx;
+      y = ny;
+    }
+    BOOST_CHECK_MESSAGE(x == 0 && y == 0, "surface " << S.id << ", loop " << l << " does not close");
+  }
+  return twice / 2;
+}
+
+// One submapped surface of a meshed model: all quads, one per lattice cell, every node on the
+// surface's triangulation, oriented like the surface without fold (corner scaled Jacobian against
+// the nearest triangle's normal) and at least `min_quality`, its boundary edges exactly the edges
+// of its curve meshes (conformal with its neighbours), every inner edge on two quads. Returns the
+// minimum corner scaled Jacobian.
+double check_submap(const std::string& file, int sid, double min_quality, bool structured_source = false)
+{
+  double min_sj = 1;
+  BOOST_TEST_CONTEXT(file << ", surface " << sid)
+  {
+    const Meshed& M = meshed(file);
+    const SW::Faceted_brep& b = M.brep;
+    const SW::Index s = b.surface_index(sid);
+    BOOST_REQUIRE(s != SW::invalid_index);
+    BOOST_REQUIRE(M.detection.detection.surfaces[s].scheme == SW::Surface_scheme::SUBMAP);
+    const SW::Surface_mesh_report* rep = M.result.report(sid);
+    BOOST_REQUIRE(rep != nullptr);
+    BOOST_REQUIRE_MESSAGE(rep->meshed, rep->reason);
+    BOOST_CHECK(rep->method == SW::Surface_mesh_method::SUBMAP);
+    const SW::Structured_surface_mesh* g = M.result.structured_mesh(sid);
+    BOOST_REQUIRE(g != nullptr);
+    BOOST_CHECK(g->submap);
+    const SW::Sweep_mesh& mesh = M.result.mesh;
+    const SW::Sweep_mesh::Surface_patch* p = mesh.surface(sid);
+    BOOST_REQUIRE(p != nullptr);
+    const long cells = lattice_cells(M, s);
+    BOOST_CHECK(cells > 0);
+    BOOST_CHECK_EQUAL(long(p->quads.size()), cells);
+    BOOST_CHECK_EQUAL(g->number_of_cells(), p->quads.size());
+    SW::internal::Meshed_surface_geometry geo(b, s);
+    const double tol = 1e-6 * diagonal(b);
+    std::map<std::pair<SW::Mesh_node_index, SW::Mesh_node_index>, int> uses;
+    double far = 0;
+    for(const auto& q : p->quads) {
+      BOOST_CHECK_EQUAL(std::set<SW::Mesh_node_index>(q.begin(), q.end()).size(), 4u);
+      for(int k = 0; k < 4; ++k) {
+        const SW::Mesh_node_index a = q[k], c = q[(k + 1) % 4];
+        ++uses[std::make_pair((std::min)(a, c), (std::max)(a, c))];
+        const auto& x = mesh.nodes[a];
+        far = (std::max)(far, geo.distance(x));
+        const auto e1 = mesh.nodes[q[(k + 1) % 4]] - x, e2 = mesh.nodes[q[(k + 3) % 4]] - x;
+        const double l = std::sqrt(e1.squared_length() * e2.squared_length());
+        min_sj = (std::min)(min_sj, l > 0 ? CGAL::cross_product(e1, e2) * geo.normal_at(x) / l : -1.0);
+      }
+    }
+    BOOST_CHECK_LE(far, tol);
+    BOOST_CHECK_MESSAGE(min_sj > 0, "folded or inverted quad (scaled Jacobian " << min_sj << ")");
+    BOOST_CHECK_MESSAGE(min_sj >= min_quality, "min scaled Jacobian " << min_sj << " < " << min_quality);
+    std::set<std::pair<SW::Mesh_node_index, SW::Mesh_node_index>> boundary, curves;
+    for(const auto& u : uses) {
+      BOOST_CHECK(u.second == 1 || u.second == 2);
+      if(u.second == 1) boundary.insert(u.first);
+    }
+    for(const auto& L : b.surfaces[s].loops)
+      for(const auto& cu : L.uses) {
+        const auto n = M.result.curves.use_nodes(cu);
+        for(std::size_t k = 0; k + 1 < n.size(); ++k) curves.insert(std::make_pair((std::min)(n[k], n[k + 1]), (std::max)(n[k], n[k + 1])));
+      }
+    BOOST_CHECK(boundary == curves);
+    // a submapped source is submapped, not paved (no warning that it fell back to paving)
+    if(structured_source)
+      for(const auto& w : M.result.warnings) BOOST_CHECK(w.find("surface " + std::to_string(sid) + ":") == std::string::npos);
+    BOOST_TEST_MESSAGE(file << " surface " << sid << ": " << p->quads.size() << " quads, " << g->ni << " x " << g->nj
+                            << " lattice box, min scaled Jacobian " << min_sj);
+  }
+  return min_sj;
+}
+
+// Thresholds: the measured minimum (0.80, 0.89, 0.98, 0.91, 1.00, 0.97; 0.96, 0.92; 1.00, 0.88,
+// 0.94) less about 0.05.
+BOOST_AUTO_TEST_CASE(planar_l_u_and_t_faces)
+{
+  check_submap("geo/meshing/stair_box.msh", 3, 0.75);  // L, linking
+  check_submap("geo/meshing/stair_box.msh", 4, 0.85);  // L, linking
+  check_submap("geo/meshing/u_profile.msh", 1, 0.93, true);
+  check_submap("geo/meshing/t_profile.msh", 1, 0.86, true);
+  check_submap("geo/meshing/l_profile.msh", 1, 0.95, true);
+  check_submap("geo/stairs/stair3.msh", 2, 0.92, true);  // a three-step staircase
+}
+
+BOOST_AUTO_TEST_CASE(l_faces_on_a_cylinder)
+{
+  check_submap("geo/meshing/stair_sector.msh", 1, 0.9);
+  check_submap("geo/meshing/stair_sector.msh", 2, 0.87);
+}
+
+BOOST_AUTO_TEST_CASE(frames_with_a_hole)
+{
+  check_submap("cad/meshkit/msh/brickHole.msh", 5, 0.95, true);
+  check_submap("cad/meshkit/msh/assygen_default.msh", 3, 0.83, true);  // off-centre hole
+  check_submap("geo/revolved_frame.msh", 3, 0.89, true);
+}
+
+BOOST_AUTO_TEST_CASE(models_with_submapped_surfaces_are_meshed_end_to_end)
+{
+  check_model("geo/meshing/stair_box.msh", 1);     // columns cross the staircase between the two L's
+  check_model("geo/meshing/stair_sector.msh", 1);
+  check_model("geo/meshing/u_profile.msh", 1);
+  check_model("geo/meshing/t_profile.msh", 1);
+  // the sweep's layers run through both linking L's: every source boundary node has a column
+  const Meshed& M = meshed("geo/meshing/stair_box.msh");
+  BOOST_REQUIRE_EQUAL(M.result.volumes.size(), 1u);
+  const auto& v = M.result.volumes[0];
+  std::size_t n = 0;
+  for(const auto& L : v.layer_loops[0]) n += L.size();
+  std::set<SW::Mesh_node_index> seen;
+  for(const auto& layer : v.layer_loops)
+    for(const auto& L : layer) seen.insert(L.begin(), L.end());
+  BOOST_CHECK_EQUAL(seen.size(), n * (v.layers + 1));  // no node on two layers or two columns
+}
+
+// Curve meshes that do not make a simple lattice polygon are refused with the surface and the
+// loop named, and leave the mesh as it was.
+BOOST_AUTO_TEST_CASE(bad_lattices_are_refused)
+{
+  const Meshed& M = meshed("geo/meshing/u_profile.msh");
+  const SW::Faceted_brep& b = M.brep;
+  const SW::Index s = b.surface_index(1);
+  const auto& sc = M.detection.detection.surfaces[s];
+  const auto& L = b.surfaces[s].loops[0];
+  SW::Sweep_mesh mesh = M.result.mesh;
+  const std::size_t nodes = mesh.nodes.size();
+  SW::Structured_surface_mesh g;
+  std::vector<SW::Sweep_mesh::Quad> quads;
+  std::string why;
+  // one more interval on one +j curve only: the loop does not close
+  SW::Curve_meshes cm = M.result.curves;
+  SW::Index up = SW::invalid_index, down = SW::invalid_index;
+  for(std::size_t k = 0; k < L.uses.size(); ++k) {
+    // the notch: the two j curves that do not touch the lattice's bounding box sides
+    const auto& c = b.curves[L.uses[k].curve];
+    const auto& p = b.points[c.nodes.front()];
+    const auto& q = b.points[c.nodes.back()];
+    if(std::abs(p.x() - q.x()) < 1e-9 && p.x() > 0.5 && p.x() < 2.5) (sc.directions[0][k] == 1 ? up : down) = L.uses[k].curve;
+  }
+  BOOST_REQUIRE(up != SW::invalid_index && down != SW::invalid_index);
+  auto lengthen = [&](SW::Curve_meshes& m, SW::Index c, int extra) {
+    auto& n = m.curve_nodes[c];
+    for(int e = 0; e < extra; ++e) n.insert(n.begin() + 1, mesh.add_node(mesh.nodes[n[1]], SW::Mesh_node_owner{1, b.curves[c].id}));
+  };
+  const std::size_t with_extra = nodes + 1;
+  lengthen(cm, up, 1);
+  BOOST_CHECK(!SW::mesh_submap_surface(b, s, sc, cm, mesh, g, quads, why));
+  BOOST_CHECK_MESSAGE(why.find("submapped surface 1, loop 0 does not close") != std::string::npos, why);
+  BOOST_CHECK(quads.empty());
+  BOOST_CHECK_EQUAL(mesh.nodes.size(), with_extra);
+  // the notch twice as deep (both its sides lengthened): the loop closes but crosses itself
+  SW::Curve_meshes deep = M.result.curves;
+  int depth = 0;  // more than the U is high
+  for(const auto& cu : L.uses) depth += M.result.intervals.curve_intervals[cu.curve];
+  lengthen(deep, up, depth);
+  lengthen(deep, down, depth);
+  BOOST_CHECK(!SW::mesh_submap_surface(b, s, sc, deep, mesh, g, quads, why));
+  BOOST_CHECK_MESSAGE(why.find("submapped surface 1") != std::string::npos && why.find("touch or cross") != std::string::npos, why);
+  BOOST_CHECK_EQUAL(mesh.nodes.size(), with_extra + 2 * std::size_t(depth));
+  // the real curve meshes give the U
+  SW::Sweep_mesh again = M.result.mesh;
+  BOOST_CHECK(SW::mesh_submap_surface(b, s, sc, M.result.curves, again, g, quads, why));
+  BOOST_CHECK_EQUAL(long(quads.size()), lattice_cells(M, s));
+  // a frame whose hole is made as wide as the outer loop (its two i curves lengthened): no room
+  const Meshed& F = meshed("cad/meshkit/msh/brickHole.msh");
+  const SW::Index fs = F.brep.surface_index(5);
+  const auto& fc = F.detection.detection.surfaces[fs];
+  BOOST_REQUIRE_EQUAL(F.brep.surfaces[fs].loops.size(), 2u);
+  const SW::Index hole = fc.outer_loop == 0 ? 1 : 0;
+  SW::Sweep_mesh fm = F.result.mesh;
+  SW::Curve_meshes wide = F.result.curves;
+  int width = 0;
+  for(const auto& cu : F.brep.surfaces[fs].loops[fc.outer_loop].uses) width += F.result.intervals.curve_intervals[cu.curve];
+  const auto& H = F.brep.surfaces[fs].loops[hole];
+  for(std::size_t k = 0; k < H.uses.size(); ++k)
+    if(fc.directions[hole][k] % 2 == 0) {
+      auto& n = wide.curve_nodes[H.uses[k].curve];
+      for(int e = 0; e < width; ++e) n.insert(n.begin() + 1, fm.add_node(fm.nodes[n[1]], SW::Mesh_node_owner{1, 0}));
+    }
+  const std::size_t before = fm.nodes.size();
+  BOOST_CHECK(!SW::mesh_submap_surface(F.brep, fs, fc, wide, fm, g, quads, why));
+  BOOST_CHECK_MESSAGE(why.find("submapped surface 5, loop " + std::to_string(hole) + ": the hole") != std::string::npos &&
+                          why.find("does not fit") != std::string::npos,
+                      why);
+  BOOST_CHECK_EQUAL(fm.nodes.size(), before);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -566,6 +566,20 @@ void check_volume(const Model_run& r, const Volume_hexahedra& vr, const internal
   BOOST_TEST(vr.min_scaled_jacobian() > 0);
 }
 
+// The model's whole triangulation in `input`; returns its bounding-box diagonal.
+double input_triangulation(const Faceted_brep& b, internal::Triangle_projector& input)
+{
+  std::vector<internal::SK::Triangle_3> tris;
+  CGAL::Bbox_3 box;
+  for(const auto& t : b.triangles) {
+    tris.emplace_back(b.points[t[0]], b.points[t[1]], b.points[t[2]]);
+    box += tris.back().bbox();
+  }
+  input.build(tris);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
+}
+
 struct Expected_model
 {
   std::string file;
@@ -603,16 +617,8 @@ BOOST_AUTO_TEST_CASE(every_one_to_one_volume_of_the_models_is_swept_validly)
     BOOST_TEST_CONTEXT(em.file)
     {
       const auto r = run_model(em.file, Sweep_placement::HARMONIC);
-      std::vector<internal::SK::Triangle_3> tris;
-      CGAL::Bbox_3 box;
-      for(const auto& t : r->brep.triangles) {
-        tris.emplace_back(r->brep.points[t[0]], r->brep.points[t[1]], r->brep.points[t[2]]);
-        box += tris.back().bbox();
-      }
       internal::Triangle_projector input;
-      input.build(tris);
-      const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+      const double diag = input_triangulation(r->brep, input);
       BOOST_TEST(r->hex.volumes.size() == r->brep.volumes.size());
       for(int id : em.meshed) {
         const Volume_hexahedra* v = r->hex.volume(id);
@@ -639,6 +645,32 @@ BOOST_AUTO_TEST_CASE(every_one_to_one_volume_of_the_models_is_swept_validly)
       }
     }
   BOOST_TEST(total > 20000u);
+}
+
+// Sweeps with submapped surfaces (White & Tautges 2000, §2 "Submapped mesh"): linking surfaces
+// that are two planar L's, the columns of the sweep crossing the staircase curve between them, or
+// two L's on a cylinder (a rotational sweep); sources that are a submapped U, T or L.
+BOOST_AUTO_TEST_CASE(sweeps_with_submapped_surfaces_are_valid)
+{
+  for(const std::string f : {"geo/meshing/stair_box.msh", "geo/meshing/stair_sector.msh", "geo/meshing/u_profile.msh",
+                             "geo/meshing/t_profile.msh", "geo/meshing/l_profile.msh"})
+    BOOST_TEST_CONTEXT(f)
+    {
+      const auto r = run_model(f, Sweep_placement::HARMONIC);
+      internal::Triangle_projector input;
+      const double diag = input_triangulation(r->brep, input);
+      std::size_t submapped = 0;
+      for(const auto& rep : r->surfaces.surfaces) submapped += rep.meshed && rep.method == Surface_mesh_method::SUBMAP;
+      BOOST_TEST(submapped >= 1u);
+      BOOST_REQUIRE(r->hex.volumes.size() == 1u);
+      const Volume_hexahedra& v = r->hex.volumes[0];
+      BOOST_TEST_CONTEXT("volume " << v.volume << " " << v.reason)
+      {
+        BOOST_REQUIRE(v.meshed());
+        check_volume(*r, v, input, diag);
+        BOOST_TEST_MESSAGE(f << ": " << v.hexahedra << " hexahedra, min scaled Jacobian " << v.min_scaled_jacobian());
+      }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(twisted_and_revolved_models_with_least_squares_and_threads)

@@ -3,13 +3,15 @@
 #define CGAL_SWEEP_MESH_MAPPED_SURFACES_H
 
 /// \file mesh_mapped_surfaces.h
-/// Structured quad meshes of mapped and periodic surfaces (the linking surfaces of sweeps;
-/// White & Tautges 2000, §2 "Map", "Link"): the boundary nodes come from the curve meshes, the
-/// interior nodes from transfinite interpolation in the (i, j) space of the scheme, each projected
-/// onto the surface's triangulation (closest point on this surface's triangles only), then
-/// smoothed with the grid structure kept (Laplacian in index space, projected after each sweep,
-/// an iteration kept only when the minimum scaled Jacobian does not drop). The result is checked
-/// for folds (scaled Jacobian <= 0 against the surface normal).
+/// Structured quad meshes of mapped, submapped and periodic surfaces (the linking surfaces of
+/// sweeps; White & Tautges 2000, §2 "Map", "Submapped mesh", "Link"): the boundary nodes come from
+/// the curve meshes, the interior nodes from transfinite interpolation in the (i, j) space of the
+/// scheme (map), or from the discrete Laplace equation on the (i, j) lattice of a rectilinear
+/// polygon (submap; Whiteley, White, Benzley & Blacker 1996), each projected onto the surface's
+/// triangulation (closest point on this surface's triangles only), then smoothed with the grid
+/// structure kept (Laplacian in index space, projected after each sweep, an iteration kept only
+/// when the minimum scaled Jacobian does not drop). The result is checked for folds (scaled
+/// Jacobian <= 0 against the surface normal).
 ///
 /// Periodic surfaces (two loops, e.g. a cylinder side) are meshed as rings of columns between the
 /// loops; the rows are marched from one loop to the other (each row moves a fraction of the
@@ -18,9 +20,13 @@
 #include <CGAL_sweep/assign_surface_schemes.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <functional>
 #include <queue>
 #include <string>
@@ -35,15 +41,34 @@ namespace Sweep {
 /// loop's +i side; for a periodic surface i = 0..ni-1 wraps around (column ni is column 0), row
 /// 0 is loop `first_loop` and row nj the other loop. Quads (i, j), (i+1, j), (i+1, j+1), (i, j+1)
 /// follow the surface's orientation unless `flipped`.
+///
+/// A submapped surface (`submap`) is a rectilinear polygon of the (i, j) lattice, possibly with
+/// rectilinear holes: the grid is the lattice's bounding box, i = 0..ni, j = 0..nj, with
+/// `nodes` = `none` at the lattice points outside the surface and `cells[j * ni + i]` = 1 for the
+/// lattice cells inside it (each one quad). A cell whose four corners are nodes may still lie
+/// outside (a notch one interval wide), hence the cell mask. Its rows and columns may hold `none`:
+/// the layers of a sweep across submapped linking surfaces are read from the quads
+/// (internal::linking_columns() of mesh_surfaces.h), not from grid rows.
 struct Structured_surface_mesh
 {
+  static constexpr Mesh_node_index none = Mesh_node_index(-1);
+
   int surface = 0;
   bool periodic = false;
+  bool submap = false;
   std::size_t ni = 0, nj = 0;
   int first_loop = 0;
   bool flipped = false;
   std::vector<Mesh_node_index> nodes;
+  std::vector<char> cells;  ///< submapped surfaces only: ni * nj, 1 inside
 
+  /// Whether lattice cell (i, j) (corners (i, j) .. (i+1, j+1)) is a quad of the surface.
+  bool has_cell(std::size_t i, std::size_t j) const { return cells.empty() || cells[j * ni + i] != 0; }
+  std::size_t number_of_cells() const
+  {
+    if(cells.empty()) return ni * nj;
+    return std::size_t(std::count(cells.begin(), cells.end(), char(1)));
+  }
   std::size_t columns() const { return periodic ? ni : ni + 1; }
   Mesh_node_index at(std::size_t i, std::size_t j) const { return nodes[j * columns() + (periodic ? i % ni : i)]; }
   std::vector<Mesh_node_index> row(std::size_t j) const
@@ -66,7 +91,8 @@ inline std::vector<Sweep_mesh::Quad> grid_quads(const Sweep_mesh& m, Structured_
   std::vector<Sweep_mesh::Quad> q;
   const std::size_t ci = g.periodic ? g.ni : g.ni;
   for(std::size_t j = 0; j < g.nj; ++j)
-    for(std::size_t i = 0; i < ci; ++i) q.push_back({g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1), g.at(i, j + 1)});
+    for(std::size_t i = 0; i < ci; ++i)
+      if(g.has_cell(i, j)) q.push_back({g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1), g.at(i, j + 1)});
   // orientation vote against the surface normal
   double s = 0;
   for(const auto& f : q) {
@@ -80,39 +106,50 @@ inline std::vector<Sweep_mesh::Quad> grid_quads(const Sweep_mesh& m, Structured_
   return q;
 }
 
-// Laplacian smoothing of the grid's interior nodes in index space, projected onto the surface.
-// Each iteration is kept only while the minimum quality does not decrease.
-inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const std::vector<Sweep_mesh::Quad>& quads,
-                        const Meshed_surface_geometry& geo, int iterations)
+// One interior node of a structured mesh and its four lattice neighbours (-i, +i, -j, +j).
+typedef std::array<Mesh_node_index, 5> Lattice_stencil;
+
+// Laplacian smoothing of structured interior nodes in index space (each node to the mean of its
+// four lattice neighbours), projected onto the surface. Each iteration is kept only while the
+// minimum quality does not decrease.
+inline void smooth_stencils(Sweep_mesh& m, const std::vector<Lattice_stencil>& st, const std::vector<Sweep_mesh::Quad>& quads,
+                            const Meshed_surface_geometry& geo, int iterations)
 {
-  if(g.nj < 2 || (!g.periodic && g.ni < 2)) return;
+  if(st.empty()) return;
   double best = min_quad_quality(m, quads, geo);
-  const std::size_t i0 = g.periodic ? 0 : 1, i1 = g.periodic ? g.ni : g.ni;
   std::vector<SPoint_3> save, next;
   for(int it = 0; it < iterations; ++it) {
     save.clear();
     next.clear();
-    for(std::size_t j = 1; j < g.nj; ++j)
-      for(std::size_t i = i0; i < i1; ++i) {
-        std::size_t im = g.periodic ? (i + g.ni - 1) % g.ni : i - 1;
-        const SPoint_3 &a = m.nodes[g.at(im, j)], &b = m.nodes[g.at(i + 1, j)], &c = m.nodes[g.at(i, j - 1)],
-                       &d = m.nodes[g.at(i, j + 1)];
-        SPoint_3 avg((a.x() + b.x() + c.x() + d.x()) / 4, (a.y() + b.y() + c.y() + d.y()) / 4, (a.z() + b.z() + c.z() + d.z()) / 4);
-        save.push_back(m.nodes[g.at(i, j)]);
-        next.push_back(geo.project(avg));
-      }
-    std::size_t k = 0;
-    for(std::size_t j = 1; j < g.nj; ++j)
-      for(std::size_t i = i0; i < i1; ++i) m.nodes[g.at(i, j)] = next[k++];
+    for(const Lattice_stencil& c : st) {
+      const SPoint_3 &a = m.nodes[c[1]], &b = m.nodes[c[2]], &d = m.nodes[c[3]], &e = m.nodes[c[4]];
+      SPoint_3 avg((a.x() + b.x() + d.x() + e.x()) / 4, (a.y() + b.y() + d.y() + e.y()) / 4, (a.z() + b.z() + d.z() + e.z()) / 4);
+      save.push_back(m.nodes[c[0]]);
+      next.push_back(geo.project(avg));
+    }
+    for(std::size_t k = 0; k < st.size(); ++k) m.nodes[st[k][0]] = next[k];
     double q = min_quad_quality(m, quads, geo);
     if(q + 1e-9 < best) {
-      k = 0;
-      for(std::size_t j = 1; j < g.nj; ++j)
-        for(std::size_t i = i0; i < i1; ++i) m.nodes[g.at(i, j)] = save[k++];
+      for(std::size_t k = 0; k < st.size(); ++k) m.nodes[st[k][0]] = save[k];
       break;
     }
     best = q;
   }
+}
+
+// smooth_stencils() on the interior nodes of a map or periodic grid.
+inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const std::vector<Sweep_mesh::Quad>& quads,
+                        const Meshed_surface_geometry& geo, int iterations)
+{
+  if(g.nj < 2 || (!g.periodic && g.ni < 2)) return;
+  const std::size_t i0 = g.periodic ? 0 : 1, i1 = g.ni;
+  std::vector<Lattice_stencil> st;
+  for(std::size_t j = 1; j < g.nj; ++j)
+    for(std::size_t i = i0; i < i1; ++i) {
+      const std::size_t im = g.periodic ? (i + g.ni - 1) % g.ni : i - 1;
+      st.push_back({{g.at(i, j), g.at(im, j), g.at(i + 1, j), g.at(i, j - 1), g.at(i, j + 1)}});
+    }
+  smooth_stencils(m, st, quads, geo, iterations);
 }
 
 } // namespace internal
@@ -190,6 +227,287 @@ inline bool mesh_map_surface(const Faceted_brep& brep, Index s, const Surface_cl
   std::size_t folded = 0;
   internal::min_quad_quality(mesh, quads, geo, &folded);
   if(folded) { reason = std::to_string(folded) + " folded quad(s) after transfinite interpolation"; return false; }
+  return true;
+}
+
+/// Meshes a submapped surface (White & Tautges 2000, §2 "Submapped mesh"; Whiteley, White, Benzley
+/// & Blacker 1996, "submapping"): every boundary node gets integer (i, j) coordinates by walking
+/// each loop with one lattice step per curve interval along the curve's direction in `sc` (+i, +j,
+/// -i, -j); the surface is then a rectilinear polygon of the lattice (with rectilinear holes), and
+/// every lattice cell inside it is one quad. A hole's place in the lattice is not fixed by the
+/// interval counts: it is where the least-squares affine map from the outer loop's pseudo-area plane
+/// (Cai & Tautges 2014, eqs. 3-4) to its lattice coordinates sends the hole's nodes, rounded; so
+/// holes need a surface that projects one-to-one onto that plane (planar or mildly curved). The
+/// cuts along i from the reflex lattice points split the polygon into logical rectangles; their
+/// nodes go on the straight line between the cut's ends, the other interior lattice points solve
+/// the discrete Laplace equation on the lattice graph (each the mean of its four neighbours,
+/// boundary and cuts fixed, solved in 3-D); all are projected onto the surface's triangulation,
+/// then smoothed with the lattice kept (smooth_stencils()). Fails with `reason`
+/// (naming the surface and the loop) and leaves `mesh` as it was when a loop does not close in
+/// (i, j) space (the + and - interval sums of a direction differ), when the loops are not a simple
+/// rectilinear polygon (they touch, cross or overlap, or a hole falls outside), or when a quad
+/// folds.
+inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface_classification& sc, const Curve_meshes& cm,
+                                Sweep_mesh& mesh, Structured_surface_mesh& out, std::vector<Sweep_mesh::Quad>& quads,
+                                std::string& reason, int smoothing_iterations = 20)
+{
+  typedef internal::SPoint_3 P3;
+  typedef std::array<long, 2> IJ;
+  const Mesh_node_index none = Structured_surface_mesh::none;
+  const auto& S = brep.surfaces[s];
+  out = Structured_surface_mesh();
+  out.surface = S.id;
+  out.submap = true;
+  quads.clear();
+  const std::size_t first_new = mesh.nodes.size();
+  const std::string name = "submapped surface " + std::to_string(S.id);
+  auto fail = [&](const std::string& why) {
+    reason = why;
+    mesh.nodes.resize(first_new);
+    mesh.node_owners.resize(first_new);
+    quads.clear();
+    out.nodes.clear();
+    out.cells.clear();
+    return false;
+  };
+  const Index outer = sc.outer_loop;
+  if(outer >= S.loops.size() || sc.directions.size() != S.loops.size()) return fail(name + ": no outer loop");
+  // 1. lattice coordinates of the boundary nodes, loop by loop
+  static const long step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  std::vector<std::vector<Mesh_node_index>> ln(S.loops.size());
+  std::vector<std::vector<IJ>> lc(S.loops.size());
+  for(Index l = 0; l < S.loops.size(); ++l) {
+    const auto& L = S.loops[l];
+    const std::string lname = name + ", loop " + std::to_string(l);
+    long sum[4] = {0, 0, 0, 0};
+    IJ p = {{0, 0}};
+    for(std::size_t k = 0; k < L.uses.size(); ++k) {
+      const int d = sc.directions[l][k];
+      if(d < 0 || d > 3) return fail(lname + ": curve " + std::to_string(brep.curves[L.uses[k].curve].id) + " has no i/j direction");
+      const std::vector<Mesh_node_index> n = cm.use_nodes(L.uses[k]);
+      sum[d] += long(n.size()) - 1;
+      for(std::size_t t = 0; t + 1 < n.size(); ++t) {
+        ln[l].push_back(n[t]);
+        lc[l].push_back(p);
+        p[0] += step[d][0];
+        p[1] += step[d][1];
+      }
+    }
+    if(sum[0] != sum[2] || sum[1] != sum[3])
+      return fail(lname + " does not close in (i, j) space: +i " + std::to_string(sum[0]) + ", -i " + std::to_string(sum[2]) +
+                  ", +j " + std::to_string(sum[1]) + ", -j " + std::to_string(sum[3]) + " intervals");
+  }
+  // winding numbers of the lattice cells (i0 + i, j0 + j), i < wi, j < wj, about the loops `which`:
+  // a ray from a cell's centre towards +i crosses the loops' +j steps with +1, their -j steps with -1
+  auto windings = [&](const std::vector<Index>& which, long i0, long j0, std::size_t wi, std::size_t wj) {
+    std::vector<int> w(wi * wj, 0), crossings((wi + 1) * wj, 0);
+    for(Index l : which)
+      for(std::size_t k = 0; k < lc[l].size(); ++k) {
+        const IJ &p = lc[l][k], &q = lc[l][(k + 1) % lc[l].size()];
+        if(p[0] == q[0]) crossings[std::size_t((std::min)(p[1], q[1]) - j0) * (wi + 1) + std::size_t(p[0] - i0)] += q[1] > p[1] ? 1 : -1;
+      }
+    for(std::size_t j = 0; j < wj; ++j) {
+      int acc = 0;
+      for(std::size_t i = wi; i-- > 0;) {
+        acc += crossings[j * (wi + 1) + i + 1];
+        w[j * wi + i] = acc;
+      }
+    }
+    return w;
+  };
+  auto box_of = [&](Index l, long* lo, long* hi) {
+    lo[0] = hi[0] = lc[l][0][0];
+    lo[1] = hi[1] = lc[l][0][1];
+    for(const IJ& c : lc[l])
+      for(int d = 0; d < 2; ++d) { lo[d] = (std::min)(lo[d], c[d]); hi[d] = (std::max)(hi[d], c[d]); }
+  };
+  auto point_name = [](long i, long j) { return "(" + std::to_string(i) + ", " + std::to_string(j) + ")"; };
+  long lo[2], hi[2];
+  box_of(outer, lo, hi);
+  // 2. the holes' places. The interval counts do not fix them: the least-squares affine map from
+  //    the outer loop's plane to its lattice coordinates predicts each hole's offset, and the hole
+  //    goes to the nearest offset where all its nodes are lattice points strictly inside the outer
+  //    loop, apart from the holes placed before it.
+  if(S.loops.size() > 1) {
+    const Loop_plane_3<internal::SK> pl = internal::loop_plane(mesh, ln[outer]);
+    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 2> R = Eigen::Matrix<double, 3, 2>::Zero();
+    for(std::size_t k = 0; k < ln[outer].size(); ++k) {
+      const internal::SPoint_2 q = pl.to_2(mesh.nodes[ln[outer][k]]);
+      const Eigen::Vector3d x(q.x(), q.y(), 1);
+      N += x * x.transpose();
+      R += x * Eigen::RowVector2d(double(lc[outer][k][0]), double(lc[outer][k][1]));
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(N);
+    if(!lu.isInvertible()) return fail(name + ": its outer loop is degenerate (no plane to place the holes in)");
+    const Eigen::Matrix<double, 3, 2> C = lu.solve(R);
+    const std::size_t wi = std::size_t(hi[0] - lo[0]), wj = std::size_t(hi[1] - lo[1]);
+    const std::vector<int> w = windings(std::vector<Index>(1, outer), lo[0], lo[1], wi, wj);
+    // taken[p]: 1 on the outer loop or outside it, 2 on a hole placed before
+    std::vector<char> taken((wi + 1) * (wj + 1), 0);
+    for(std::size_t j = 0; j <= wj; ++j)
+      for(std::size_t i = 0; i <= wi; ++i) {
+        bool in = i > 0 && j > 0 && i < wi && j < wj;
+        for(std::size_t c = 0; in && c < 4; ++c) in = w[(j - c / 2) * wi + (i - c % 2)] == 1;
+        taken[j * (wi + 1) + i] = in ? 0 : 1;
+      }
+    for(Index l = 0; l < S.loops.size(); ++l) {
+      if(l == outer) continue;
+      double o[2] = {0, 0};
+      for(std::size_t k = 0; k < ln[l].size(); ++k) {
+        const internal::SPoint_2 q = pl.to_2(mesh.nodes[ln[l][k]]);
+        const Eigen::RowVector2d x = Eigen::RowVector3d(q.x(), q.y(), 1) * C;
+        o[0] += (x[0] - double(lc[l][k][0])) / double(ln[l].size());
+        o[1] += (x[1] - double(lc[l][k][1])) / double(ln[l].size());
+      }
+      long hlo[2], hhi[2];
+      box_of(l, hlo, hhi);
+      std::vector<std::pair<double, IJ>> candidates;
+      for(long oj = lo[1] + 1 - hlo[1]; oj + hhi[1] <= hi[1] - 1; ++oj)
+        for(long oi = lo[0] + 1 - hlo[0]; oi + hhi[0] <= hi[0] - 1; ++oi)
+          candidates.push_back({CGAL::square(double(oi) - o[0]) + CGAL::square(double(oj) - o[1]), IJ{{oi, oj}}});
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const std::pair<double, IJ>& x, const std::pair<double, IJ>& y) { return x.first < y.first; });
+      bool placed = false;
+      for(const auto& cand : candidates) {
+        bool free = true;
+        for(std::size_t k = 0; free && k < lc[l].size(); ++k)
+          free = !taken[std::size_t(lc[l][k][1] + cand.second[1] - lo[1]) * (wi + 1) + std::size_t(lc[l][k][0] + cand.second[0] - lo[0])];
+        if(!free) continue;
+        for(IJ& c : lc[l]) {
+          c[0] += cand.second[0];
+          c[1] += cand.second[1];
+          taken[std::size_t(c[1] - lo[1]) * (wi + 1) + std::size_t(c[0] - lo[0])] = 2;
+        }
+        placed = true;
+        break;
+      }
+      if(!placed)
+        return fail(name + ", loop " + std::to_string(l) + ": the hole (" + std::to_string(hhi[0] - hlo[0]) + " x " +
+                    std::to_string(hhi[1] - hlo[1]) + " intervals) does not fit inside the outer loop (" +
+                    std::to_string(wi) + " x " + std::to_string(wj) + ") in (i, j) space");
+    }
+  }
+  // 3. the lattice's bounding box; every boundary node at its own lattice point
+  for(auto& v : lc)
+    for(IJ& c : v) { c[0] -= lo[0]; c[1] -= lo[1]; }
+  const std::size_t ni = std::size_t(hi[0] - lo[0]), nj = std::size_t(hi[1] - lo[1]);
+  if(ni < 1 || nj < 1) return fail(name + ": its lattice polygon is flat (" + std::to_string(ni) + " x " + std::to_string(nj) + ")");
+  out.ni = ni;
+  out.nj = nj;
+  out.nodes.assign((ni + 1) * (nj + 1), none);
+  auto id = [&](std::size_t i, std::size_t j) { return j * (ni + 1) + i; };
+  for(Index l = 0; l < S.loops.size(); ++l)
+    for(std::size_t k = 0; k < ln[l].size(); ++k) {
+      Mesh_node_index& slot = out.nodes[id(std::size_t(lc[l][k][0]), std::size_t(lc[l][k][1]))];
+      if(slot != none)
+        return fail(name + ", loop " + std::to_string(l) + ": its loops touch or cross at lattice point " +
+                    point_name(lc[l][k][0], lc[l][k][1]) + " (the interval counts do not make a simple rectilinear polygon)");
+      slot = ln[l][k];
+    }
+  // 4. cells inside: winding number 1; 0 outside; anything else an overlap
+  std::vector<Index> all(S.loops.size());
+  for(Index l = 0; l < S.loops.size(); ++l) all[l] = l;
+  const std::vector<int> w = windings(all, 0, 0, ni, nj);
+  out.cells.assign(ni * nj, 0);
+  for(std::size_t c = 0; c < w.size(); ++c) {
+    if(w[c] != 0 && w[c] != 1)
+      return fail(name + ": its loops overlap in (i, j) space at cell " + point_name(long(c % ni), long(c / ni)) +
+                  " (loops turning the wrong way)");
+    out.cells[c] = char(w[c]);
+  }
+  if(out.number_of_cells() == 0) return fail(name + ": no lattice cell inside its loops");
+  // 5. interior lattice points: all four cells around them inside; reflex boundary points: three
+  std::vector<IJ> inner, reflex;
+  auto cell = [&](long ci, long cj) {
+    return ci >= 0 && cj >= 0 && ci < long(ni) && cj < long(nj) && out.cells[std::size_t(cj) * ni + std::size_t(ci)] != 0;
+  };
+  for(std::size_t j = 0; j <= nj; ++j)
+    for(std::size_t i = 0; i <= ni; ++i) {
+      const long li = long(i), lj = long(j);
+      const int around = int(cell(li - 1, lj - 1)) + int(cell(li, lj - 1)) + int(cell(li - 1, lj)) + int(cell(li, lj));
+      const bool boundary = out.nodes[id(i, j)] != none;
+      if(boundary && around == 0)
+        return fail(name + ": boundary lattice point " + point_name(li, lj) + " is on no cell inside the surface");
+      if(!boundary && around != 0 && around != 4)
+        return fail(name + ": lattice point " + point_name(li, lj) + " is on the border of the surface but on no loop");
+      if(boundary && around == 3) reflex.push_back({{li, lj}});
+      if(!boundary && around == 4) inner.push_back({{li, lj}});
+    }
+  // 6. placement. The cuts along i from every reflex point to the boundary split the polygon into
+  //    logical rectangles (the submap's decomposition, Whiteley et al. 1996); their nodes are
+  //    placed on the straight line between the two ends, projected. The other interior points
+  //    solve the discrete Laplace equation on the lattice graph (each the mean of its four
+  //    neighbours) with the boundary and the cuts fixed, in 3-D, then are projected; in a
+  //    rectangle with evenly spaced sides this is its bilinear grid.
+  internal::Meshed_surface_geometry geo(brep, s);
+  std::vector<P3> cut_point(out.nodes.size());
+  std::vector<char> on_cut(out.nodes.size(), 0);
+  for(const IJ& r : reflex)
+    for(long di : {-1L, 1L}) {
+      const long ci = di > 0 ? r[0] : r[0] - 1;
+      if(!cell(ci, r[1] - 1) || !cell(ci, r[1])) continue;  // the edge towards di is not inside
+      long e = r[0] + di;
+      while(out.nodes[id(std::size_t(e), std::size_t(r[1]))] == none) e += di;
+      const P3 &a = mesh.nodes[out.nodes[id(std::size_t(r[0]), std::size_t(r[1]))]], &b = mesh.nodes[out.nodes[id(std::size_t(e), std::size_t(r[1]))]];
+      const double m = double(std::labs(e - r[0]));
+      for(long i = r[0] + di; i != e; i += di) {
+        const std::size_t v = id(std::size_t(i), std::size_t(r[1]));
+        if(on_cut[v]) continue;
+        on_cut[v] = 1;
+        cut_point[v] = geo.project(a + (double(std::labs(i - r[0])) / m) * (b - a));
+      }
+    }
+  static const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  std::vector<long> unk(out.nodes.size(), -1);
+  std::vector<IJ> free_points;
+  for(const IJ& c : inner)
+    if(!on_cut[id(std::size_t(c[0]), std::size_t(c[1]))]) {
+      unk[id(std::size_t(c[0]), std::size_t(c[1]))] = long(free_points.size());
+      free_points.push_back(c);
+    }
+  Eigen::MatrixXd x;
+  if(!free_points.empty()) {
+    const Eigen::Index nu = Eigen::Index(free_points.size());
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, 3);
+    for(Eigen::Index u = 0; u < nu; ++u) {
+      trip.emplace_back(u, u, 4.0);
+      for(const auto& d : nb) {
+        const std::size_t v = id(std::size_t(free_points[std::size_t(u)][0] + d[0]), std::size_t(free_points[std::size_t(u)][1] + d[1]));
+        if(unk[v] >= 0) trip.emplace_back(u, Eigen::Index(unk[v]), -1.0);
+        else {
+          const P3& q = on_cut[v] ? cut_point[v] : mesh.nodes[out.nodes[v]];
+          rhs(u, 0) += q.x();
+          rhs(u, 1) += q.y();
+          rhs(u, 2) += q.z();
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> A(nu, nu);
+    A.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    if(solver.info() != Eigen::Success) return fail(name + ": the lattice Laplacian could not be factorised");
+    x = solver.solve(rhs);
+  }
+  for(const IJ& c : inner) {  // in lattice order
+    const std::size_t v = id(std::size_t(c[0]), std::size_t(c[1]));
+    const P3 p = on_cut[v] ? cut_point[v]
+                           : geo.project(P3(x(unk[v], 0), x(unk[v], 1), x(unk[v], 2)));
+    out.nodes[v] = mesh.add_node(p, Mesh_node_owner{2, S.id});
+  }
+  quads = internal::grid_quads(mesh, out, geo);
+  std::vector<internal::Lattice_stencil> st;
+  for(const IJ& c : inner) {
+    internal::Lattice_stencil t;
+    t[0] = out.nodes[id(std::size_t(c[0]), std::size_t(c[1]))];
+    for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = out.nodes[id(std::size_t(c[0] + nb[k][0]), std::size_t(c[1] + nb[k][1]))];
+    st.push_back(t);
+  }
+  internal::smooth_stencils(mesh, st, quads, geo, smoothing_iterations);
+  std::size_t folded = 0;
+  internal::min_quad_quality(mesh, quads, geo, &folded);
+  if(folded) return fail(name + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
   return true;
 }
 

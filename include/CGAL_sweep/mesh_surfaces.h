@@ -6,11 +6,14 @@
 /// The surface meshes of a whole model or assembly, ready to be swept: interval assignment (one
 /// integer program), curve meshes, then the volumes in the meshing order of their sweep groups
 /// (White & Tautges 2000, §5; Shepherd et al. 2000, §3.2). For each one-to-one volume:
-///  1. its linking surfaces get structured meshes (map or periodic; mesh_mapped_surfaces.h);
-///  2. its source gets an all-quad mesh (structured when the source is a map or periodic surface,
-///     otherwise mesh_paved_surface()), unless an earlier volume meshed it already;
+///  1. its linking surfaces get structured meshes (map, submap or periodic; mesh_mapped_surfaces.h);
+///  2. its source gets an all-quad mesh (structured when the source is a map, submap or periodic
+///     surface; a submapped source that cannot be submapped, e.g. a hole that does not fit the
+///     lattice, is paved with a warning; otherwise mesh_paved_surface()), unless an earlier volume
+///     meshed it already;
 ///  3. its target gets the source mesh morphed by the harmonic cage (morph_source_mesh());
-///  4. the layers of the sweep are read off the linking meshes: `Swept_volume_surfaces::layer_loops`
+///  4. the layers of the sweep are read off the linking quads (internal::linking_columns(), which
+///     follows columns across submapped linking surfaces too): `Swept_volume_surfaces::layer_loops`
 ///     gives, for each layer k = 0 (source) .. L (target), the boundary loops of the layer, node m of
 ///     loop l at layer k above node m at layer k - 1. This is what the hexahedral sweep needs.
 /// A surface shared by volumes is meshed once: the target mesh of an earlier volume is the source
@@ -47,7 +50,7 @@ struct Surface_meshing_options
 };
 
 /// How a surface was meshed.
-enum class Surface_mesh_method { MAP, PERIODIC, PAVE, MORPH, IMPRINT };
+enum class Surface_mesh_method { MAP, PERIODIC, PAVE, MORPH, IMPRINT, SUBMAP };
 
 inline const char* to_string(Surface_mesh_method m)
 {
@@ -56,6 +59,7 @@ inline const char* to_string(Surface_mesh_method m)
     case Surface_mesh_method::PERIODIC: return "periodic";
     case Surface_mesh_method::PAVE: return "pave";
     case Surface_mesh_method::IMPRINT: return "imprint";
+    case Surface_mesh_method::SUBMAP: return "submap";
     default: return "morph";
   }
 }
@@ -217,7 +221,7 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     reports[rep.surface] = rep;
     state[s] = ok ? 1 : -1;
   };
-  // structured mesh of a map / periodic surface
+  // structured mesh of a map / submap / periodic surface
   auto mesh_structured = [&](Index s, int volume, std::string& why) {
     const Surface_classification& sc = det.surfaces[s];
     Structured_surface_mesh g;
@@ -229,8 +233,11 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       m = Surface_mesh_method::PERIODIC;
       ok = mesh_periodic_surface(brep, s, r.intervals.surface_layers[s], r.curves, r.mesh, g, quads[s], why,
                                  opt.smoothing_iterations);
+    } else if(sc.scheme == Surface_scheme::SUBMAP) {
+      m = Surface_mesh_method::SUBMAP;
+      ok = mesh_submap_surface(brep, s, sc, r.curves, r.mesh, g, quads[s], why, opt.smoothing_iterations);
     } else
-      why = std::string("structured meshes of ") + to_string(sc.scheme) + " surfaces are not implemented yet";
+      why = std::string("no structured mesh for ") + to_string(sc.scheme) + " surfaces";
     if(ok) {
       grid_of[s] = int(r.structured.size());
       r.structured.push_back(g);
@@ -289,7 +296,11 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     if(state[ss] == 0) {
       const Surface_scheme sch = det.surfaces[ss].scheme;
       if(sch == Surface_scheme::MAP || sch == Surface_scheme::PERIODIC) mesh_structured(ss, vid, why);
-      else {
+      else if(!(sch == Surface_scheme::SUBMAP && mesh_structured(ss, vid, why))) {
+        if(sch == Surface_scheme::SUBMAP) {  // mesh_submap_surface() left the mesh as it was
+          r.warnings.push_back("source surface " + std::to_string(sw.sources[0]) + ": " + why + "; paved instead");
+          why.clear();
+        }
         bool done = mesh_paved_surface(brep, ss, r.curves, r.mesh, quads[ss], why, opt.paving);
         record(ss, vid, Surface_mesh_method::PAVE, done, why);
       }
