@@ -523,29 +523,29 @@ double check_submap(const std::string& file, int sid, double min_quality, bool s
   return min_sj;
 }
 
-// Thresholds: the measured minimum (0.80, 0.89, 0.98, 0.91, 1.00, 0.97; 0.96, 0.92; 1.00, 0.88,
-// 0.94) less about 0.05.
+// Thresholds: the measured minimum (0.92, 0.98, 0.98, 0.95, 1.00, 0.97; 0.97, 0.94; 1.00, 0.91,
+// 0.97) less about 0.05.
 BOOST_AUTO_TEST_CASE(planar_l_u_and_t_faces)
 {
-  check_submap("geo/meshing/stair_box.msh", 3, 0.75);  // L, linking
-  check_submap("geo/meshing/stair_box.msh", 4, 0.85);  // L, linking
+  check_submap("geo/meshing/stair_box.msh", 3, 0.87);  // L, linking
+  check_submap("geo/meshing/stair_box.msh", 4, 0.93);  // L, linking
   check_submap("geo/meshing/u_profile.msh", 1, 0.93, true);
-  check_submap("geo/meshing/t_profile.msh", 1, 0.86, true);
+  check_submap("geo/meshing/t_profile.msh", 1, 0.9, true);
   check_submap("geo/meshing/l_profile.msh", 1, 0.95, true);
   check_submap("geo/stairs/stair3.msh", 2, 0.92, true);  // a three-step staircase
 }
 
 BOOST_AUTO_TEST_CASE(l_faces_on_a_cylinder)
 {
-  check_submap("geo/meshing/stair_sector.msh", 1, 0.9);
-  check_submap("geo/meshing/stair_sector.msh", 2, 0.87);
+  check_submap("geo/meshing/stair_sector.msh", 1, 0.92);
+  check_submap("geo/meshing/stair_sector.msh", 2, 0.89);
 }
 
 BOOST_AUTO_TEST_CASE(frames_with_a_hole)
 {
   check_submap("cad/meshkit/msh/brickHole.msh", 5, 0.95, true);
-  check_submap("cad/meshkit/msh/assygen_default.msh", 3, 0.83, true);  // off-centre hole
-  check_submap("geo/revolved_frame.msh", 3, 0.89, true);
+  check_submap("cad/meshkit/msh/assygen_default.msh", 3, 0.85, true);  // off-centre hole
+  check_submap("geo/revolved_frame.msh", 3, 0.92, true);
 }
 
 BOOST_AUTO_TEST_CASE(models_with_submapped_surfaces_are_meshed_end_to_end)

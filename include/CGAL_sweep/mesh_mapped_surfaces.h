@@ -238,8 +238,8 @@ inline bool mesh_map_surface(const Faceted_brep& brep, Index s, const Surface_cl
 /// interval counts: it is where the least-squares affine map from the outer loop's pseudo-area plane
 /// (Cai & Tautges 2014, eqs. 3-4) to its lattice coordinates sends the hole's nodes, rounded; so
 /// holes need a surface that projects one-to-one onto that plane (planar or mildly curved). The
-/// cuts along i from the reflex lattice points split the polygon into logical rectangles; their
-/// nodes go on the straight line between the cut's ends, the other interior lattice points solve
+/// cuts along i, then along j, from the reflex lattice points split the polygon into logical
+/// rectangles; their nodes go on the straight line between the cut's ends, the other interior lattice points solve
 /// the discrete Laplace equation on the lattice graph (each the mean of its four neighbours,
 /// boundary and cuts fixed, solved in 3-D); all are projected onto the surface's triangulation,
 /// then smoothed with the lattice kept (smooth_stencils()). Fails with `reason`
@@ -435,9 +435,10 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
       if(!boundary && around == 4) inner.push_back({{li, lj}});
     }
   // 6. placement. The cuts along i from every reflex point to the boundary split the polygon into
-  //    logical rectangles (the submap's decomposition, Whiteley et al. 1996); their nodes are
-  //    placed on the straight line between the two ends, projected. The other interior points
-  //    solve the discrete Laplace equation on the lattice graph (each the mean of its four
+  //    logical rectangles (the submap's decomposition, Whiteley et al. 1996), the cuts along j from
+  //    every reflex point to the boundary or the first i cut split them further; cut nodes are
+  //    placed on the straight line between the cut's two ends, projected. The other interior
+  //    points solve the discrete Laplace equation on the lattice graph (each the mean of its four
   //    neighbours) with the boundary and the cuts fixed, in 3-D, then are projected; in a
   //    rectangle with evenly spaced sides this is its bilinear grid.
   internal::Meshed_surface_geometry geo(brep, s);
@@ -456,6 +457,22 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
         if(on_cut[v]) continue;
         on_cut[v] = 1;
         cut_point[v] = geo.project(a + (double(std::labs(i - r[0])) / m) * (b - a));
+      }
+    }
+  // then along j, from every reflex point to the boundary or to the first cut point along i
+  auto fixed_point = [&](std::size_t v) -> const P3& { return on_cut[v] ? cut_point[v] : mesh.nodes[out.nodes[v]]; };
+  for(const IJ& r : reflex)
+    for(long dj : {-1L, 1L}) {
+      const long cj = dj > 0 ? r[1] : r[1] - 1;
+      if(!cell(r[0] - 1, cj) || !cell(r[0], cj)) continue;
+      long e = r[1] + dj;
+      while(out.nodes[id(std::size_t(r[0]), std::size_t(e))] == none && !on_cut[id(std::size_t(r[0]), std::size_t(e))]) e += dj;
+      const P3 a = fixed_point(id(std::size_t(r[0]), std::size_t(r[1]))), b = fixed_point(id(std::size_t(r[0]), std::size_t(e)));
+      const double m = double(std::labs(e - r[1]));
+      for(long j = r[1] + dj; j != e; j += dj) {
+        const std::size_t v = id(std::size_t(r[0]), std::size_t(j));
+        on_cut[v] = 1;
+        cut_point[v] = geo.project(a + (double(std::labs(j - r[1])) / m) * (b - a));
       }
     }
   static const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
