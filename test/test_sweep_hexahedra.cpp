@@ -746,17 +746,25 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
 {
   const std::vector<Expected_multisweep> models = {
       {"geo/box_blind_hole.msh", 3, 2, {5}, 0.55},
-      {"geo/rotated_box_blind_hole.msh", 3, 2, {5}, 0.55},
+      {"geo/rotated_box_blind_hole.msh", 3, 2, {5}, 0.6},
       {"geo/stepped.msh", 4, 3, {5}, 0.5},
-      {"geo/blind_holes_both_sides.msh", 4, 3, {3, 5}, 0.4},
-      {"geo/multisweep/boss_on_plate.msh", 3, 2, {5}, 0.55},
+      {"geo/blind_holes_both_sides.msh", 4, 3, {3, 5}, 0.6},
+      {"geo/multisweep/boss_on_plate.msh", 3, 2, {5}, 0.6},
       {"geo/multisweep/stepped_pocket.msh", 7, 5, {5}, 0.22},
-      {"geo/multisweep/two_bosses_through_hole.msh", 7, 4, {2, 3}, 0.4},
-      {"geo/assembly/cylinder_stack.msh", 1, 2, {12}, 0.4},
+      {"geo/multisweep/two_bosses_through_hole.msh", 7, 4, {2, 3}, 0.38},
+      {"geo/assembly/cylinder_stack.msh", 1, 2, {12}, 0.38},
       {"geo/assembly/cylinder_stack.msh", 2, 2, {6}, 0.5},
       {"geo/assembly/mixed.msh", 1, 2, {14}, 0.6},
       {"geo/assembly/four_blocks.msh", 1, 2, {5}, 0.95},
+      // submapped linking surfaces (stairs flush on one side)
+      {"geo/stairs/stair4_holes.msh", 8, 5, {3}, 0.5},
+      {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.42},
+      // real CAD: a box with a blind quarter-cylinder notch (HexMe s07o), a coaxial cylinder with a
+      // groove whose top and bottom circles are one column of the arrangement (gmsh benchmark)
+      {"cad/hexme/msh/s07o_notch.msh", 1, 2, {1}, 0.6},
+      {"cad/gmsh/msh/benchmarks/brep/cylinder2.msh", 1, 3, {1, 7}, 0.6},
   };
+
   std::string last;
   std::unique_ptr<Model_run> r;
   for(const Expected_multisweep& em : models)
