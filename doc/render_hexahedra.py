@@ -1,42 +1,14 @@
 import sys, math
-sys.path.insert(0, '/work/shared/tools/meshcheck')
 import matplotlib
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-nodes = {}; quads = []; hexes = []
-with open(sys.argv[1]) as f:
-    lines = f.read().split('\n')
-i = 0
-while i < len(lines):
-    if lines[i] == '$Nodes':
-        nb = int(lines[i+1].split()[0]); i += 2
-        for b in range(nb):
-            d, e, p, n = map(int, lines[i].split()); i += 1
-            tags = [int(x) for x in lines[i:i+n]]; i += n
-            for t in tags:
-                nodes[t] = tuple(map(float, lines[i].split())); i += 1
-        continue
-    if lines[i] == '$Elements':
-        nb = int(lines[i+1].split()[0]); i += 2
-        for b in range(nb):
-            d, e, t, n = map(int, lines[i].split()); i += 1
-            for k in range(n):
-                v = list(map(int, lines[i].split()))[1:]; i += 1
-                (quads if t == 3 else hexes if t == 5 else []).append(v)
-        continue
-    i += 1
-def sub(a,b): return (a[0]-b[0],a[1]-b[1],a[2]-b[2])
-def cross(a,b): return (a[1]*b[2]-a[2]*b[1],a[2]*b[0]-a[0]*b[2],a[0]*b[1]-a[1]*b[0])
-def dot(a,b): return a[0]*b[0]+a[1]*b[1]+a[2]*b[2]
-def norm(a): return math.sqrt(dot(a,a))
-F = [[0,1,3,4],[1,2,0,5],[2,3,1,6],[3,0,2,7],[4,7,5,0],[5,4,6,1],[6,5,7,2],[7,6,4,3]]
-def sj(h):
-    x = [nodes[n] for n in h]; m = 1e9
-    for f in F:
-        a,b,c = sub(x[f[1]],x[f[0]]), sub(x[f[2]],x[f[0]]), sub(x[f[3]],x[f[0]])
-        l = norm(a)*norm(b)*norm(c); m = min(m, dot(cross(a,b),c)/l if l > 0 else 0)
-    return m
+import os
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from read_msh41 import read_msh41, scaled_jacobian
+nodes, by_surface, hexes = read_msh41(sys.argv[1])
+quads = [q for s in by_surface for q in by_surface[s]]
+def sj(h): return scaled_jacobian(nodes, h)
 q = [sj(h) for h in hexes]
 fig = plt.figure(figsize=(11,4.6))
 ax = fig.add_subplot(1,2,1, projection='3d')
