@@ -639,3 +639,43 @@ BOOST_AUTO_TEST_CASE(bad_lattices_are_refused)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// The planar all-quad mesher: the split of the coarse triangulation needs loops of 6 nodes or more
+// and folds where a corner falls on a skipped node; the triangle-pair matching takes over there.
+BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
+{
+  namespace I = SW::internal;
+  auto run = [](const std::vector<I::SPoint_2>& loop, I::Chart_quad_mesh& cq, std::string& why) {
+    cq = I::Chart_quad_mesh();
+    std::vector<std::vector<std::size_t>> loops(1);
+    for(const auto& p : loop) {
+      loops[0].push_back(cq.uv.size());
+      cq.uv.push_back(p);
+      cq.fixed.push_back(1);
+    }
+    return I::pave_chart(cq, loops, 1., SW::Paving_options(), why);
+  };
+  I::Chart_quad_mesh cq;
+  std::string why;
+  // a unit square with its four corners only: one quad, the square itself
+  BOOST_REQUIRE(run({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, cq, why));
+  BOOST_CHECK_EQUAL(cq.quads.size(), 1u);
+  BOOST_CHECK_EQUAL(cq.uv.size(), 4u);
+  BOOST_CHECK_CLOSE(I::min_chart_quality(cq), 1., 1e-9);
+  // an L of six unit edges around a reflex corner, with every other node a corner: the split
+  // would skip three corners; the result is all quads, no fold, the boundary nodes unchanged
+  const std::vector<I::SPoint_2> L = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}, {0, 1}};
+  BOOST_REQUIRE(run(L, cq, why));
+  BOOST_CHECK_GT(I::min_chart_quality(cq), 0.3);
+  for(std::size_t k = 0; k < L.size(); ++k) BOOST_CHECK(cq.uv[k] == L[k]);
+  double area = 0;
+  for(const auto& q : cq.quads)
+    for(int k = 0; k < 4; ++k) {
+      const auto &a = cq.uv[q[std::size_t(k)]], &b = cq.uv[q[std::size_t((k + 1) % 4)]];
+      area += 0.5 * (a.x() * b.y() - a.y() * b.x());
+    }
+  BOOST_CHECK_CLOSE(area, 3., 1e-9);
+  // an odd loop has no all-quad mesh: refused by both, with both reasons
+  BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
+  BOOST_CHECK(why.find("by triangle pairs") != std::string::npos);
+}

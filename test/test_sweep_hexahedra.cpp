@@ -758,6 +758,8 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/assembly/four_blocks.msh", 1, 2, {5}, 0.95},
       // submapped linking surfaces (stairs flush on one side)
       {"geo/stairs/stair4_holes.msh", 8, 5, {3}, 0.5},
+      // a corner of a face on a skipped node: meshed by the triangle-pair fallback
+      {"geo/stairs/stair3_inverted.msh", 7, 4, {5}, 0.32},
       {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.42},
       // real CAD: a box with a blind quarter-cylinder notch (HexMe s07o), a coaxial cylinder with a
       // groove whose top and bottom circles are one column of the arrangement (gmsh benchmark)

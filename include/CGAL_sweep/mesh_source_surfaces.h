@@ -21,7 +21,9 @@
 /// node), then the nodes are mapped onto the triangulation (barycentric in the chart).
 /// Compared with matching triangle pairs (Blossom-quad, gmsh's recombination), the split needs no
 /// matching and cannot leave a triangle; its quads are smaller (3 per triangle), so the triangles
-/// are made twice as large.
+/// are made twice as large. Where the split fails (a loop of fewer than 6 nodes, or a corner on a
+/// skipped node whose quad folds), pave_chart_by_matching() pairs the triangles of a triangulation
+/// of every boundary node instead.
 ///
 /// **Targets.** The target of a one-to-one sweep gets the source mesh: its interior nodes are moved
 /// by the harmonic cage from the source loops to the target loops (Cai & Tautges 2014, §3.3,
@@ -38,8 +40,12 @@
 #include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/max_cardinality_matching.hpp>
+
 #include <cmath>
 #include <list>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -173,13 +179,8 @@ inline std::size_t outer_loop_index(const Sweep_mesh& mesh, const std::vector<st
   return best;
 }
 
-/// The all-quad mesher of a planar domain (see the file comment): `loops` are the boundary loops as
-/// indices of `cq.uv` (those nodes fixed), each with an even number of nodes, at least 6;
-/// `orientation` is +1 when they run counter-clockwise around the domain (outer loop
-/// counter-clockwise, holes clockwise), -1 for the reverse. The new nodes are appended to `cq`
-/// (not fixed), the quads run counter-clockwise in the chart. Returns false with `reason`.
-inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
-                       const Paving_options& opt, std::string& reason)
+// The constrained Delaunay triangulation of the planar meshers (vertex info: the chart node).
+struct Chart_triangulation
 {
   typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, SK> Vbi;
   typedef CGAL::Delaunay_mesh_vertex_base_2<SK, Vbi> Vb;
@@ -187,6 +188,310 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
   typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
   typedef CGAL::Constrained_Delaunay_triangulation_2<SK, Tds, CGAL::Exact_predicates_tag> CDT;
   typedef CGAL::Delaunay_mesh_size_criteria_2<CDT> Criteria;
+};
+
+// Marks the faces of a constrained triangulation inside the domain: those at an odd nesting level
+// of the constrained loops (the infinite face at level 0).
+template <class CDT>
+void mark_domain_by_nesting(CDT& cdt)
+{
+  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
+  std::unordered_map<typename CDT::Face_handle, int> lev;
+  std::list<typename CDT::Edge> border;
+  auto flood = [&](typename CDT::Face_handle start, int index) {
+    if(lev.count(start)) return;
+    std::list<typename CDT::Face_handle> queue;
+    queue.push_back(start);
+    while(!queue.empty()) {
+      typename CDT::Face_handle fh = queue.front();
+      queue.pop_front();
+      if(lev.count(fh)) continue;
+      lev[fh] = index;
+      for(int i = 0; i < 3; ++i) {
+        typename CDT::Edge e(fh, i);
+        typename CDT::Face_handle n = fh->neighbor(i);
+        if(!lev.count(n)) {
+          if(cdt.is_constrained(e)) border.push_back(e);
+          else queue.push_back(n);
+        }
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while(!border.empty()) {
+    typename CDT::Edge e = border.front();
+    border.pop_front();
+    typename CDT::Face_handle n = e.first->neighbor(e.second);
+    if(!lev.count(n)) flood(n, lev[e.first] + 1);
+  }
+  for(auto& p : lev)
+    if(p.second % 2 == 1) p.first->set_in_domain(true);
+}
+
+// The smallest scaled Jacobian of the quads of a chart mesh (<= 0: a fold).
+inline double min_chart_quality(const Chart_quad_mesh& m)
+{
+  double w = 1;
+  SPoint_2 x[4];
+  for(const auto& q : m.quads) {
+    for(int k = 0; k < 4; ++k) x[k] = m.uv[q[std::size_t(k)]];
+    w = (std::min)(w, quad_sj_2(x));
+  }
+  return w;
+}
+
+// One step of join_leftover_triangles(): the path from triangle `start` to the nearest other
+// triangle; false (nothing changed but new nodes, which the caller drops) when it cannot be cut.
+inline bool join_triangle_pair(Chart_quad_mesh& cq, std::vector<std::vector<std::size_t>>& elem,
+                               std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>>& on, std::size_t start)
+{
+  auto key = [](std::size_t a, std::size_t b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
+  // breadth-first search to the nearest other triangle through at least one quad
+  std::vector<std::size_t> from(elem.size(), std::size_t(-1));
+  std::vector<std::pair<std::size_t, std::size_t>> via(elem.size());
+  std::vector<std::size_t> queue(1, start);
+  from[start] = start;
+  std::size_t goal = std::size_t(-1);
+  for(std::size_t qi = 0; qi < queue.size() && goal == std::size_t(-1); ++qi) {
+    const std::size_t e = queue[qi];
+    for(std::size_t i = 0; i < elem[e].size() && goal == std::size_t(-1); ++i) {
+      const auto k = key(elem[e][i], elem[e][(i + 1) % elem[e].size()]);
+      const auto& nb = on[k];
+      if(nb.size() != 2) continue;
+      const std::size_t n = nb[0] == e ? nb[1] : nb[0];
+      if(from[n] != std::size_t(-1) || (elem[n].size() == 3 && e == start)) continue;
+      from[n] = e;
+      via[n] = k;
+      if(elem[n].size() == 3) goal = n;
+      else queue.push_back(n);
+    }
+  }
+  if(goal == std::size_t(-1)) return false;
+  std::vector<std::size_t> path;  // start ... goal
+  for(std::size_t e = goal; e != start; e = from[e]) path.push_back(e);
+  path.push_back(start);
+  std::reverse(path.begin(), path.end());
+  // middle nodes on the edges between successive elements of the path
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+  std::vector<std::size_t> mids;  // mids[i]: between path[i] and path[i + 1]
+  for(std::size_t i = 1; i < path.size(); ++i) {
+    const auto k = via[path[i]];
+    mid[k] = cq.uv.size();
+    mids.push_back(cq.uv.size());
+    cq.uv.push_back(CGAL::midpoint(cq.uv[k.first], cq.uv[k.second]));
+    cq.fixed.push_back(0);
+  }
+  // every middle node needs an edge into the elements (else its two corners sum to 360 degrees).
+  // The two triangles take their middle node as a fourth corner (no edge), so the first and the
+  // last quads of the path must cut from them; a quad crossed through opposite edges is cut from
+  // middle to middle, one crossed through two neighbouring edges from one middle node to the
+  // corner opposite it: the entry's when it is not joined yet, else the exit's.
+  std::vector<char> joined(cq.uv.size(), 0);
+  std::vector<std::vector<std::size_t>> split;
+  for(std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const auto& E = elem[path[i]];
+    std::vector<std::size_t> poly, at;
+    for(std::size_t v = 0; v < E.size(); ++v) {
+      poly.push_back(E[v]);
+      auto it = mid.find(key(E[v], E[(v + 1) % E.size()]));
+      if(it != mid.end() && (it->second == mids[i - 1] || it->second == mids[i])) { at.push_back(poly.size()); poly.push_back(it->second); }
+    }
+    if(poly.size() != 6 || at.size() != 2) return false;
+    const std::size_t entry = poly[at[0]] == mids[i - 1] ? at[0] : at[1];
+    const std::size_t exit = entry == at[0] ? at[1] : at[0];
+    std::size_t from_at, to_at;
+    if((at[1] - at[0]) == 3) { from_at = at[0]; to_at = at[1]; joined[poly[at[0]]] = joined[poly[at[1]]] = 1; }
+    else {
+      const bool last = i + 2 == path.size();
+      if(!joined[poly[entry]] && last) return false;  // both need this quad
+      const std::size_t pick = joined[poly[entry]] ? exit : entry;
+      from_at = pick;
+      to_at = (pick + 3) % 6;
+      joined[poly[pick]] = 1;
+    }
+    std::vector<std::size_t> x, y;
+    for(std::size_t v = from_at;; v = (v + 1) % 6) { x.push_back(poly[v]); if(v == to_at) break; }
+    for(std::size_t v = to_at;; v = (v + 1) % 6) { y.push_back(poly[v]); if(v == from_at) break; }
+    split.push_back(x);
+    split.push_back(y);
+  }
+  for(std::size_t m : mids)
+    if(!joined[m]) return false;
+  for(std::size_t e : {path.front(), path.back()}) {
+    const auto& E = elem[e];
+    std::vector<std::size_t> poly;
+    for(std::size_t v = 0; v < 3; ++v) {
+      poly.push_back(E[v]);
+      auto it = mid.find(key(E[v], E[(v + 1) % 3]));
+      if(it != mid.end()) poly.push_back(it->second);
+    }
+    if(poly.size() != 4) return false;
+    split.push_back(poly);
+  }
+  std::vector<char> on_path(elem.size(), 0);
+  for(std::size_t e : path) on_path[e] = 1;
+  std::vector<std::vector<std::size_t>> out;
+  for(std::size_t e = 0; e < elem.size(); ++e)
+    if(!on_path[e]) out.push_back(elem[e]);
+  out.insert(out.end(), split.begin(), split.end());
+  elem.swap(out);
+  return true;
+}
+
+// Removes the triangles a maximum matching leaves over, two at a time: a shortest path of elements
+// between two of them (across interior edges, through at least one quad) gets a node in the middle
+// of every edge it crosses; each quad along the path is split into two quads by an edge from a
+// middle node (to the other one, or to the opposite corner) and the two triangles take their
+// middle node as a fourth corner, so that every new node has three edges. Elements
+// counter-clockwise. False when a triangle is left that no path reaches.
+inline bool join_leftover_triangles(Chart_quad_mesh& cq, std::vector<std::vector<std::size_t>>& elem)
+{
+  auto key = [](std::size_t a, std::size_t b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
+  for(int guard = 0; guard < 100000; ++guard) {
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> on;
+    std::vector<std::size_t> starts;
+    for(std::size_t e = 0; e < elem.size(); ++e) {
+      if(elem[e].size() == 3) starts.push_back(e);
+      for(std::size_t i = 0; i < elem[e].size(); ++i) on[key(elem[e][i], elem[e][(i + 1) % elem[e].size()])].push_back(e);
+    }
+    if(starts.empty()) return true;
+    const std::size_t nodes_before = cq.uv.size();
+    bool done = false;
+    for(std::size_t start : starts) {
+      cq.uv.resize(nodes_before);
+      cq.fixed.resize(nodes_before);
+      if(join_triangle_pair(cq, elem, on, start)) { done = true; break; }
+    }
+    if(!done) {
+      cq.uv.resize(nodes_before);
+      cq.fixed.resize(nodes_before);
+      return false;
+    }
+  }
+  return false;
+}
+
+/// The second all-quad mesher of a planar domain, for the domains the split of pave_chart() cannot
+/// mesh (a loop of 4 nodes, or a corner on a skipped node, whose quad then folds): a constrained
+/// Delaunay triangulation of *every* boundary node, refined to the boundary spacing, whose
+/// triangles are paired into quads by a maximum cardinality matching of its dual graph (Edmonds'
+/// algorithm, `boost::edmonds_augmenting_path_finder`, from a greedy matching of the best quads
+/// first: the triangle-pair recombination of Blossom-quad, Remacle et al. 2012, without the
+/// subdivision). Succeeds only when the matching is perfect and no quad folds. Same contract as
+/// pave_chart().
+inline bool pave_chart_by_matching(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, const Paving_options& opt,
+                                   std::string& reason)
+{
+  typedef Chart_triangulation::CDT CDT;
+  typedef Chart_triangulation::Criteria Criteria;
+  const std::size_t nboundary = cq.uv.size();
+  CDT cdt;
+  double mean_edge = 0;
+  std::size_t nedges = 0;
+  for(const auto& L : loops) {
+    if(L.size() % 2 || L.size() < 4) {
+      reason = "a loop has " + std::to_string(L.size()) + " intervals; an all-quad mesh needs an even number, at least 4";
+      return false;
+    }
+    std::vector<CDT::Vertex_handle> vh;
+    for(std::size_t k : L) {
+      vh.push_back(cdt.insert(cq.uv[k]));
+      vh.back()->info() = k;
+    }
+    for(std::size_t k = 0; k < vh.size(); ++k) {
+      cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
+      mean_edge += std::sqrt(CGAL::squared_distance(cq.uv[L[k]], cq.uv[L[(k + 1) % L.size()]]));
+      ++nedges;
+    }
+  }
+  if(cdt.number_of_vertices() != nboundary) { reason = "coincident or crossing boundary in the chart"; return false; }
+  mean_edge /= double(nedges);
+  mark_domain_by_nesting(cdt);
+  {
+    Criteria crit(opt.shape_bound, 1.25 * mean_edge);
+    CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria> mesher(cdt, crit);
+    mesher.init(true);
+    mesher.refine_mesh();
+  }
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if(!(v->info() < nboundary && cq.uv[v->info()] == v->point())) {
+      v->info() = cq.uv.size();
+      cq.uv.push_back(v->point());
+      cq.fixed.push_back(0);
+    }
+  // the dual graph, its edges by decreasing quality of the quad the pair makes
+  std::unordered_map<CDT::Face_handle, std::size_t> index;
+  std::vector<CDT::Face_handle> tris;
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if(f->is_in_domain()) { index[f] = tris.size(); tris.push_back(f); }
+  if(tris.empty() || tris.size() % 2) { reason = "an odd number of triangles"; return false; }
+  struct Pair { double q; std::size_t a, b; std::array<std::size_t, 4> quad; };
+  std::vector<Pair> pairs;
+  for(std::size_t t = 0; t < tris.size(); ++t)
+    for(int i = 0; i < 3; ++i) {
+      CDT::Face_handle n = tris[t]->neighbor(i);
+      if(cdt.is_constrained(CDT::Edge(tris[t], i)) || !n->is_in_domain()) continue;
+      const std::size_t u = index.at(n);
+      if(u < t) continue;
+      // t = (c, a, b) with a, b the shared edge: quad (a, d, b, c), counter-clockwise
+      const std::size_t c = tris[t]->vertex(i)->info(), a = tris[t]->vertex(CDT::ccw(i))->info(),
+                        b = tris[t]->vertex(CDT::cw(i))->info(), d = n->vertex(n->index(tris[t]))->info();
+      std::array<std::size_t, 4> q = {{a, d, b, c}};
+      SPoint_2 x[4] = {cq.uv[a], cq.uv[d], cq.uv[b], cq.uv[c]};
+      const double w = quad_sj_2(x);
+      // a folded pair last (the smoothing may open it), unless its fold is at a boundary node
+      // between two boundary nodes, which no smoothing moves
+      bool stuck = false;
+      for(int k = 0; k < 4 && w <= 0; ++k) {
+        const std::size_t p0 = q[std::size_t(k)], p1 = q[std::size_t((k + 1) % 4)], p3 = q[std::size_t((k + 3) % 4)];
+        if(!(cq.fixed[p0] && cq.fixed[p1] && cq.fixed[p3])) continue;
+        const double ax = cq.uv[p1].x() - cq.uv[p0].x(), ay = cq.uv[p1].y() - cq.uv[p0].y();
+        const double bx = cq.uv[p3].x() - cq.uv[p0].x(), by = cq.uv[p3].y() - cq.uv[p0].y();
+        stuck = stuck || !(ax * by - ay * bx > 1e-12 * (ax * ax + ay * ay + bx * bx + by * by));
+      }
+      if(!stuck) pairs.push_back(Pair{w, t, u, q});
+    }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.q > y.q; });
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
+  Graph g(tris.size());
+  for(const Pair& p : pairs) boost::add_edge(p.a, p.b, g);
+  std::vector<boost::graph_traits<Graph>::vertex_descriptor> mate(tris.size());
+  boost::matching<Graph, boost::graph_traits<Graph>::vertex_descriptor*, boost::property_map<Graph, boost::vertex_index_t>::type,
+                  boost::edmonds_augmenting_path_finder, boost::greedy_matching, boost::no_matching_verifier>(
+      g, mate.data(), boost::get(boost::vertex_index, g));
+  std::map<std::pair<std::size_t, std::size_t>, const Pair*> by_pair;
+  for(const Pair& p : pairs) by_pair.emplace(std::make_pair(p.a, p.b), &p);
+  // elements: the matched pairs, and the triangles left over
+  std::vector<std::vector<std::size_t>> elem;
+  for(std::size_t t = 0; t < tris.size(); ++t) {
+    const auto m = mate[t];
+    if(m == boost::graph_traits<Graph>::null_vertex()) {
+      elem.push_back({tris[t]->vertex(0)->info(), tris[t]->vertex(1)->info(), tris[t]->vertex(2)->info()});
+      continue;
+    }
+    if(std::size_t(m) > t) {
+      const auto& q = by_pair.at(std::make_pair(t, std::size_t(m)))->quad;
+      elem.push_back({q[0], q[1], q[2], q[3]});
+    }
+  }
+  if(!join_leftover_triangles(cq, elem)) { reason = "the triangles left over by the matching could not be joined"; return false; }
+  cq.quads.clear();
+  for(const auto& e : elem) cq.quads.push_back({{e[0], e[1], e[2], e[3]}});
+  smooth_chart_mesh(cq, opt.smoothing_iterations);
+  if(!(min_chart_quality(cq) > 0)) { reason = "a quad of the matched triangles folds"; return false; }
+  return true;
+}
+
+/// The split all-quad mesher of a planar domain (see the file comment): `loops` are the boundary loops as
+/// indices of `cq.uv` (those nodes fixed), each with an even number of nodes, at least 6;
+/// `orientation` is +1 when they run counter-clockwise around the domain (outer loop
+/// counter-clockwise, holes clockwise), -1 for the reverse. The new nodes are appended to `cq`
+/// (not fixed), the quads run counter-clockwise in the chart. Returns false with `reason`.
+inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
+                                const Paving_options& opt, std::string& reason)
+{
+  typedef Chart_triangulation::CDT CDT;
+  typedef Chart_triangulation::Criteria Criteria;
   for(std::size_t l = 0; l < loops.size(); ++l)
     if(loops[l].size() % 2 || loops[l].size() < 6) {
       reason = "loop " + std::to_string(l) + " has " + std::to_string(loops[l].size()) +
@@ -233,42 +538,7 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
   mean_edge /= double(nedges);
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if(v->info() >= cq.uv.size()) { reason = "coincident boundary nodes in the chart"; return false; }
-  // domain: nesting level of the constrained loops (odd = inside)
-  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
-  {
-    std::vector<int> level;
-    std::unordered_map<CDT::Face_handle, int> lev;
-    std::list<CDT::Edge> border;
-    auto flood = [&](CDT::Face_handle start, int index) {
-      if(lev.count(start)) return;
-      std::list<CDT::Face_handle> queue;
-      queue.push_back(start);
-      while(!queue.empty()) {
-        CDT::Face_handle fh = queue.front();
-        queue.pop_front();
-        if(lev.count(fh)) continue;
-        lev[fh] = index;
-        for(int i = 0; i < 3; ++i) {
-          CDT::Edge e(fh, i);
-          CDT::Face_handle n = fh->neighbor(i);
-          if(!lev.count(n)) {
-            if(cdt.is_constrained(e)) border.push_back(e);
-            else queue.push_back(n);
-          }
-        }
-      }
-    };
-    flood(cdt.infinite_face(), 0);
-    while(!border.empty()) {
-      CDT::Edge e = border.front();
-      border.pop_front();
-      CDT::Face_handle n = e.first->neighbor(e.second);
-      if(!lev.count(n)) flood(n, lev[e.first] + 1);
-    }
-    for(auto& p : lev)
-      if(p.second % 2 == 1) p.first->set_in_domain(true);
-  }
-  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) v->info() = v->info();
+  mark_domain_by_nesting(cdt);
   {
     Criteria crit(opt.shape_bound, opt.triangle_size_factor * mean_edge);
     CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria> mesher(cdt, crit);
@@ -328,6 +598,22 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
       if(!used[k]) { reason = "a boundary node is not used by the quads"; return false; }
   }
   return true;
+}
+
+/// All-quad mesh of a planar domain (see the file comment): the split of the coarse boundary
+/// triangulation (pave_chart_by_split()); where it fails or folds, the triangle pairs of a perfect
+/// matching (pave_chart_by_matching()). Same arguments; `cq` keeps its boundary nodes either way.
+inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
+                       const Paving_options& opt, std::string& reason)
+{
+  const Chart_quad_mesh boundary = cq;
+  if(pave_chart_by_split(cq, loops, orientation, opt, reason) && min_chart_quality(cq) > 0) return true;
+  const std::string first = reason.empty() ? "a quad folds" : reason;
+  cq = boundary;
+  if(pave_chart_by_matching(cq, loops, opt, reason)) return true;
+  cq = boundary;
+  reason = first + "; by triangle pairs: " + reason;
+  return false;
 }
 
 } // namespace internal
