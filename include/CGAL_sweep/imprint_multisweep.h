@@ -125,16 +125,25 @@ struct Slab_component
   std::vector<std::uint32_t> movable;
 };
 
+/// The face of the arrangement on the left of every directed loop edge (a, b).
+typedef std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> Loop_edge_faces;
+
+inline Loop_edge_faces loop_edge_faces(const Imprinted_volume& iv)
+{
+  Loop_edge_faces half;
+  for(std::size_t f = 0; f < iv.face_loops.size(); ++f)
+    for(const auto& L : iv.face_loops[f])
+      for(std::size_t i = 0; i < L.size(); ++i) half[std::make_pair(L[i], L[(i + 1) % L.size()])] = f;
+  return half;
+}
+
 /// The connected parts of the faces for which `in(f)` holds (faces touching along an edge), with
 /// the boundary loops of each part. `where` names the layer in messages.
 template <class In>
 std::vector<Slab_component> face_components(const Imprinted_volume& iv, const In& in, const std::string& where, int layer)
 {
   const std::size_t nf = iv.face_loops.size();
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> half;  // directed edge -> face
-  for(std::size_t f = 0; f < nf; ++f)
-    for(const auto& L : iv.face_loops[f])
-      for(std::size_t i = 0; i < L.size(); ++i) half[std::make_pair(L[i], L[(i + 1) % L.size()])] = f;
+  const Loop_edge_faces half = loop_edge_faces(iv);
   auto occ = [&](std::size_t f) { return f < nf && in(f); };
   std::vector<std::size_t> comp(nf, std::size_t(-1));
   std::vector<Slab_component> out;
@@ -630,10 +639,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     }
   // where two neighbouring faces differ, the edge between them is a linking surface
   {
-    std::map<std::pair<U, U>, std::size_t> half;
-    for(std::size_t f = 0; f < nf; ++f)
-      for(const auto& L : iv.face_loops[f])
-        for(std::size_t i = 0; i < L.size(); ++i) half[std::make_pair(L[i], L[(i + 1) % L.size()])] = f;
+    const Loop_edge_faces half = loop_edge_faces(iv);
     for(const auto& h : half) {
       auto tw = half.find(std::make_pair(h.first.second, h.first.first));
       for(std::size_t k = 0; k < K; ++k) {
