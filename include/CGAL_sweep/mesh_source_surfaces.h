@@ -16,9 +16,14 @@
 /// into three quads through its centroid and its edge midpoints; on a boundary edge the "midpoint"
 /// is the skipped curve node, so the boundary nodes are exactly the curve nodes and every quad
 /// corner angle is an angle of a triangle or of the split (scaled Jacobian >= sin 20.7 = 0.35
-/// before smoothing for a straight boundary). A guarded Laplacian smoothing in the chart follows
-/// (a move is kept only if it does not lower the worst scaled Jacobian of the quads around the
-/// node), then the nodes are mapped onto the triangulation (barycentric in the chart).
+/// before smoothing for a straight boundary). The triangulation is smoothed first (guarded
+/// Laplacian). A node with k quads shares its angle among them, which caps their scaled Jacobian
+/// at sin(angle / k) whatever the smoothing does (four quads on a straight boundary: 0.71), so
+/// the crowded nodes are relieved by quad edge rotations (relieve_crowded_nodes()). Then the quads
+/// are smoothed in the chart: a guarded Laplacian (a move is kept only if it does not lower the
+/// worst scaled Jacobian of the quads around the node), a descent of the corner condition numbers
+/// (Knupp 2001) and a pattern search on the worst quads; the nodes are then mapped onto the
+/// triangulation (barycentric in the chart).
 /// Compared with matching triangle pairs (Blossom-quad, gmsh's recombination), the split needs no
 /// matching and cannot leave a triangle; its quads are smaller (3 per triangle), so the triangles
 /// are made twice as large. Where the split fails (a loop of fewer than 6 nodes, or a corner on a
@@ -44,6 +49,7 @@
 #include <boost/graph/max_cardinality_matching.hpp>
 
 #include <cmath>
+#include <limits>
 #include <list>
 #include <map>
 #include <string>
@@ -125,6 +131,67 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       m.uv[v] = old;
     }
   }
+  // then the quads below 0.9: each of their free corners moves down the gradient of the sum of
+  // the condition numbers of the corner Jacobians of its quads, (|a|^2 + |b|^2) / (2 det[a b])
+  // for the edge vectors a, b of a corner (Knupp 2001, "Algebraic mesh quality metrics", §5): a
+  // barrier (no move inverts a corner) that is 1 for a square corner and grows with skew and with
+  // stretch, so that the angles a node's quads share open evenly and no edge collapses
+  auto energy = [&](std::size_t v, double& worst) {
+    double e = 0;
+    worst = 1;
+    SPoint_2 x[4];
+    for(std::size_t q : vq[v]) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
+      for(int k = 0; k < 4; ++k) {
+        const SPoint_2 &p = x[k], &a = x[(k + 1) % 4], &b = x[(k + 3) % 4];
+        const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
+        const double la = ax * ax + ay * ay, lb = bx * bx + by * by, det = ax * by - ay * bx;
+        const double l = std::sqrt(la * lb);
+        if(!(l > 0) || det < 1e-6 * l) return std::numeric_limits<double>::infinity();
+        worst = (std::min)(worst, det / l);
+        e += (la + lb) / (2 * det);
+      }
+    }
+    return e;
+  };
+  for(int it = 0; it < iterations; ++it) {
+    bool moved = false;
+    std::vector<char> cand(n, 0);
+    SPoint_2 x[4];
+    for(const auto& q : m.quads) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
+      if(quad_sj_2(x) < 0.9)
+        for(std::size_t v : q) cand[v] = !m.fixed[v];
+    }
+    for(std::size_t v = 0; v < n; ++v) {
+      if(!cand[v]) continue;
+      double len = 0;
+      for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
+      len /= double(nb[v].size());
+      double w0;
+      const SPoint_2 c = m.uv[v];
+      const double e0 = energy(v, w0);
+      if(!std::isfinite(e0)) continue;
+      const double d = 1e-4 * len;
+      double w, g[2];
+      for(int a = 0; a < 2; ++a) {
+        m.uv[v] = SPoint_2(c.x() + (a == 0 ? d : 0), c.y() + (a == 1 ? d : 0));
+        const double ep = energy(v, w);
+        m.uv[v] = SPoint_2(c.x() - (a == 0 ? d : 0), c.y() - (a == 1 ? d : 0));
+        const double em = energy(v, w);
+        g[a] = (std::isfinite(ep) && std::isfinite(em)) ? (ep - em) / (2 * d) : 0;
+      }
+      m.uv[v] = c;
+      const double gl = std::sqrt(g[0] * g[0] + g[1] * g[1]);
+      if(!(gl > 0)) continue;
+      for(double t = 0.25 * len; t > 0.004 * len; t /= 2) {
+        m.uv[v] = SPoint_2(c.x() - t * g[0] / gl, c.y() - t * g[1] / gl);
+        if(energy(v, w) < e0 - 1e-12) { moved = true; break; }
+        m.uv[v] = c;
+      }
+    }
+    if(!moved) break;
+  }
   // then the worst quads: a pattern search on each free corner of a quad below 0.7 maximises the
   // worst scaled Jacobian around the node (Laplacian smoothing alone cannot untangle or open a
   // squeezed quad next to a short boundary edge)
@@ -133,7 +200,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
       for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
-      if(quad_sj_2(x) < 0.7)
+      if(quad_sj_2(x) < 0.8)
         for(std::size_t v : q)
           if(!m.fixed[v]) cand.push_back(v);
     }
@@ -482,6 +549,161 @@ inline bool pave_chart_by_matching(Chart_quad_mesh& cq, const std::vector<std::v
   return true;
 }
 
+// The smallest angle (radians) of triangle (a, b, c); negative when it is clockwise or degenerate.
+inline double triangle_min_angle_2(const SPoint_2& a, const SPoint_2& b, const SPoint_2& c)
+{
+  const double area2 = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  if(!(area2 > 0)) return -1;
+  const SPoint_2* p[3] = {&a, &b, &c};
+  double m = CGAL_PI;
+  for(int k = 0; k < 3; ++k) {
+    const SPoint_2 &o = *p[k], &u = *p[(k + 1) % 3], &v = *p[(k + 2) % 3];
+    const double ux = u.x() - o.x(), uy = u.y() - o.y(), vx = v.x() - o.x(), vy = v.y() - o.y();
+    m = (std::min)(m, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy));
+  }
+  return m;
+}
+
+// Guarded Laplacian smoothing of the free nodes of the triangulation that pave_chart_by_split()
+// cuts into quads (each triangle angle becomes a quad corner): a node moves to the mean of its
+// neighbours when its triangles stay counter-clockwise and their smallest angle does not drop.
+inline void smooth_chart_triangulation(std::vector<SPoint_2>& uv, const std::vector<char>& fixed,
+                                       const std::vector<std::array<std::size_t, 3>>& tri, int iterations)
+{
+  const std::size_t n = uv.size();
+  std::vector<std::vector<std::size_t>> star(n), nb(n);
+  for(std::size_t t = 0; t < tri.size(); ++t)
+    for(int k = 0; k < 3; ++k) {
+      star[tri[t][k]].push_back(t);
+      nb[tri[t][k]].push_back(tri[t][(k + 1) % 3]);
+      nb[tri[t][k]].push_back(tri[t][(k + 2) % 3]);
+    }
+  for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
+  auto star_min = [&](std::size_t v) {
+    double m = CGAL_PI;
+    for(std::size_t t : star[v]) m = (std::min)(m, triangle_min_angle_2(uv[tri[t][0]], uv[tri[t][1]], uv[tri[t][2]]));
+    return m;
+  };
+  for(int it = 0; it < iterations; ++it)
+    for(std::size_t v = 0; v < n; ++v) {
+      if(fixed[v] || nb[v].empty()) continue;
+      double sx = 0, sy = 0;
+      for(std::size_t u : nb[v]) { sx += uv[u].x(); sy += uv[u].y(); }
+      const SPoint_2 old = uv[v];
+      const double q0 = star_min(v);
+      uv[v] = SPoint_2(sx / double(nb[v].size()), sy / double(nb[v].size()));
+      if(star_min(v) < q0) uv[v] = old;
+    }
+}
+
+// Relieves the crowded nodes of an all-quad chart mesh by edge rotations (the quad "edge swap"
+// of Bunin 2006 and of Canann et al. 1998's topological clean-up). A node with k quads shares its
+// angle t among them, so no smoothing lifts their scaled Jacobian there above sin(t / k): four
+// quads on a straight boundary (45 degrees) or eight around an interior node cap it at 0.71. The
+// two quads on one side of an interior edge a-m form a hexagon (a, p, x, m, y, r); rotating the
+// edge to p-y or to x-r leaves a (and m) with one quad fewer and p and y (or x and r) with one
+// more. A rotation is made when it raises, in lexicographic order, the sorted bounds sin(t / k)
+// of its four nodes, the two new quads are convex and m keeps at least three quads.
+// `angle[v]` is the domain's angle at node v (2 pi inside). Quads counter-clockwise.
+inline void relieve_crowded_nodes(Chart_quad_mesh& m, const std::vector<double>& angle)
+{
+  const std::size_t n = m.uv.size();
+  std::vector<std::vector<std::size_t>> vq(n);
+  for(std::size_t q = 0; q < m.quads.size(); ++q)
+    for(int k = 0; k < 4; ++k) vq[m.quads[q][k]].push_back(q);
+  auto bound = [&](std::size_t v, int d) {
+    const double a = angle[v] / double(vq[v].size() + d);
+    return a < CGAL_PI ? std::sin(a) : 0.;
+  };
+  auto convex = [&](const std::array<std::size_t, 4>& q) {
+    SPoint_2 x[4] = {m.uv[q[0]], m.uv[q[1]], m.uv[q[2]], m.uv[q[3]]};
+    return quad_sj_2(x);
+  };
+  auto detach = [&](std::size_t q) {
+    for(std::size_t v : m.quads[q]) vq[v].erase(std::find(vq[v].begin(), vq[v].end(), q));
+  };
+  auto attach = [&](std::size_t q) {
+    for(std::size_t v : m.quads[q]) vq[v].push_back(q);
+  };
+  auto replace = [&](std::size_t qa, std::size_t qb, const std::array<std::size_t, 4>& na, const std::array<std::size_t, 4>& nb) {
+    detach(qa);
+    detach(qb);
+    m.quads[qa] = na;
+    m.quads[qb] = nb;
+    attach(qa);
+    attach(qb);
+  };
+  const double crowded = std::sin(50 * CGAL_PI / 180);
+  for(int pass = 0; pass < 4; ++pass) {
+    bool rotated = false;
+    for(std::size_t a = 0; a < n; ++a) {
+      if(vq[a].size() < 3 || bound(a, 0) >= crowded) continue;
+      // the best rotation of an edge a-m, judged after m moves to the mean of its new neighbours
+      double best = 0.15;
+      std::size_t bqa = 0, bqb = 0, bm = 0;
+      std::array<std::size_t, 4> b1{}, b2{};
+      SPoint_2 bpos;
+      for(std::size_t qa : std::vector<std::size_t>(vq[a])) {
+        const auto A = m.quads[qa];
+        int i = 0;
+        while(A[i] != a) ++i;
+        // qa = (a, p, x, mm): the edge mm -> a; qb holds a -> mm
+        const std::size_t p = A[(i + 1) % 4], x = A[(i + 2) % 4], mm = A[(i + 3) % 4];
+        if(m.fixed[mm] || vq[mm].size() < 4) continue;
+        std::size_t qb = qa;
+        for(std::size_t c : vq[a]) {
+          const auto& B = m.quads[c];
+          for(int k = 0; k < 4; ++k)
+            if(B[k] == a && B[(k + 1) % 4] == mm) qb = c;
+        }
+        if(qb == qa) continue;
+        const auto B = m.quads[qb];
+        int j = 0;
+        while(B[j] != a) ++j;
+        const std::size_t y = B[(j + 2) % 4], r = B[(j + 3) % 4];
+        // hexagon a, p, x, mm, y, r: the diagonal p-y or x-r
+        for(int opt = 0; opt < 2; ++opt) {
+          const std::size_t u = opt ? x : p, w = opt ? r : y;
+          if(u == w) continue;
+          std::array<double, 4> q0 = {bound(a, 0), bound(mm, 0), bound(u, 0), bound(w, 0)};
+          std::array<double, 4> q1 = {bound(a, -1), bound(mm, -1), bound(u, 1), bound(w, 1)};
+          std::sort(q0.begin(), q0.end());
+          std::sort(q1.begin(), q1.end());
+          int better = 0;
+          for(int k = 0; k < 4 && better == 0; ++k)
+            if(q1[k] > q0[k] + 1e-9) better = 1;
+            else if(q1[k] < q0[k] - 1e-9) better = -1;
+          if(better <= 0) continue;
+          const std::array<std::size_t, 4> n1 = opt ? std::array<std::size_t, 4>{x, mm, y, r} : std::array<std::size_t, 4>{p, x, mm, y};
+          const std::array<std::size_t, 4> n2 = opt ? std::array<std::size_t, 4>{x, r, a, p} : std::array<std::size_t, 4>{p, y, r, a};
+          replace(qa, qb, n1, n2);  // try it
+          const SPoint_2 old = m.uv[mm];
+          double sx = 0, sy = 0;
+          int ns = 0;
+          for(std::size_t q : vq[mm]) {
+            const auto& Q = m.quads[q];
+            int k = 0;
+            while(Q[k] != mm) ++k;
+            for(int e : {1, 3}) { sx += m.uv[Q[(k + e) % 4]].x(); sy += m.uv[Q[(k + e) % 4]].y(); ++ns; }
+          }
+          m.uv[mm] = SPoint_2(sx / ns, sy / ns);
+          double c = 1;
+          for(std::size_t v : {a, mm, u, w})
+            for(std::size_t q : vq[v]) c = (std::min)(c, convex(m.quads[q]));
+          if(c > best) { best = c; bqa = qa; bqb = qb; b1 = n1; b2 = n2; bm = mm; bpos = m.uv[mm]; }
+          m.uv[mm] = old;
+          replace(qa, qb, A, B);
+        }
+      }
+      if(best <= 0.15) continue;
+      m.uv[bm] = bpos;
+      replace(bqa, bqb, b1, b2);
+      rotated = true;
+    }
+    if(!rotated) break;
+  }
+}
+
 /// The split all-quad mesher of a planar domain (see the file comment): `loops` are the boundary loops as
 /// indices of `cq.uv` (those nodes fixed), each with an even number of nodes, at least 6;
 /// `orientation` is +1 when they run counter-clockwise around the domain (outer loop
@@ -501,6 +723,7 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
   double mean_edge = 0;
   std::size_t nedges = 0;
   CDT cdt;
+  std::vector<double> node_angle(cq.uv.size(), 2 * CGAL_PI);  // the domain's angle at each node
   std::unordered_map<std::uint64_t, std::size_t> fine_mid;  // coarse pair (local ids) -> skipped node
   auto key = [](std::size_t a, std::size_t b) {
     if(a > b) std::swap(a, b);
@@ -519,6 +742,11 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
       score[k % 2] += w;
     }
     const std::size_t par = score[1] > score[0] ? 1 : 0;
+    for(std::size_t k = 0; k < n; ++k) {
+      const SPoint_2 &p = cq.uv[(L[(k + n - 1) % n])], &c = cq.uv[(L[k])], &q = cq.uv[(L[(k + 1) % n])];
+      const double ax = c.x() - p.x(), ay = c.y() - p.y(), bx = q.x() - c.x(), by = q.y() - c.y();
+      node_angle[L[k]] = CGAL_PI - orientation * std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+    }
     std::vector<CDT::Vertex_handle> vh;
     for(std::size_t k = par; k < n; k += 2) {
       CDT::Vertex_handle h = cdt.insert(cq.uv[(L[k])]);
@@ -560,6 +788,11 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
     std::size_t a = e->first->vertex(cdt.cw(e->second))->info(), b = e->first->vertex(cdt.ccw(e->second))->info();
     if(!fine_mid.count(key(a, b))) { reason = "the refinement split a boundary edge"; return false; }
   }
+  std::vector<std::array<std::size_t, 3>> tri;
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if(f->is_in_domain()) tri.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  if(tri.empty()) { reason = "empty domain"; return false; }
+  smooth_chart_triangulation(cq.uv, cq.fixed, tri, opt.smoothing_iterations);
   // split each triangle into three quads
   std::unordered_map<std::uint64_t, std::size_t> mid;
   auto midpoint = [&](std::size_t a, std::size_t b) {
@@ -574,11 +807,7 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
     mid[k] = m;
     return m;
   };
-  std::size_t nfaces = 0;
-  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if(!f->is_in_domain()) continue;
-    ++nfaces;
-    std::size_t v[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+  for(const auto& v : tri) {
     std::size_t m01 = midpoint(v[0], v[1]), m12 = midpoint(v[1], v[2]), m20 = midpoint(v[2], v[0]);
     std::size_t g = cq.uv.size();
     cq.uv.push_back(CGAL::centroid(cq.uv[v[0]], cq.uv[v[1]], cq.uv[v[2]]));
@@ -587,7 +816,8 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
     cq.quads.push_back({v[1], m12, g, m01});
     cq.quads.push_back({v[2], m20, g, m12});
   }
-  if(nfaces == 0) { reason = "empty domain"; return false; }
+  node_angle.resize(cq.uv.size(), 2 * CGAL_PI);
+  relieve_crowded_nodes(cq, node_angle);
   smooth_chart_mesh(cq, opt.smoothing_iterations);
   // every fine boundary node must be used (else the refinement lost a boundary edge)
   {
