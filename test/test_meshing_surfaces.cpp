@@ -548,6 +548,75 @@ BOOST_AUTO_TEST_CASE(frames_with_a_hole)
   check_submap("geo/revolved_frame.msh", 3, 0.92, true);
 }
 
+// Does every loop of submapped surface s walk a simple polygon of the (i, j) lattice with the
+// solved counts (each lattice point visited once)?
+bool simple_lattice_loops(const Meshed& M, SW::Index s)
+{
+  const auto& S = M.brep.surfaces[s];
+  const auto& sc = M.detection.detection.surfaces[s];
+  for(SW::Index l = 0; l < S.loops.size(); ++l) {
+    std::set<std::pair<long, long>> seen;
+    long x = 0, y = 0;
+    for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) {
+      const int d = sc.directions[l][k];
+      for(long t = 0; t < M.result.intervals.curve_intervals[S.loops[l].uses[k].curve]; ++t) {
+        if(!seen.insert({x, y}).second) return false;
+        x += d == 0 ? 1 : d == 2 ? -1 : 0;
+        y += d == 1 ? 1 : d == 3 ? -1 : 0;
+      }
+    }
+  }
+  return true;
+}
+
+// Sums of the solved counts of the curves with the given ids.
+int count_of(const Meshed& M, std::initializer_list<int> ids)
+{
+  int n = 0;
+  for(int id : ids) n += M.result.intervals.intervals(M.brep, id);
+  return n;
+}
+
+// Notches whose depth rounds to the height of the part at the default size (u_deep_notch: one
+// notch 1.42 deep in a profile 1.55 high, both 4 intervals by rounding; meander: two notches from
+// opposite sides, 3.9 and 4.45 sizes): the facing sides (each notch's bottom and the opposite
+// side) stay one interval apart, so the sources stay submapped (a touching lattice polygon used to
+// fall back to paving) and the sweep is meshed. HexMe i15o_s8's linking surface 2 (a notch 12.4
+// deep in a side 38.4 high whose counts the sweep pulls down to 2) likewise.
+BOOST_AUTO_TEST_CASE(facing_sides_of_notches_stay_apart)
+{
+  for(const char* f : {"geo/meshing/u_deep_notch.msh", "geo/meshing/meander.msh", "geo/meshing/u_profile.msh",
+                       "geo/meshing/t_profile.msh", "geo/meshing/l_profile.msh", "geo/meshing/stair_box.msh",
+                       "geo/meshing/stair_sector.msh", "geo/stairs/stair3.msh", "cad/hexme/msh/i15o_s8.msh"}) {
+    const Meshed& M = meshed(f);
+    BOOST_REQUIRE_MESSAGE(M.result.intervals.feasible, f << ": " << M.result.intervals.message);
+    for(SW::Index s = 0; s < M.brep.surfaces.size(); ++s)
+      if(M.detection.detection.surfaces[s].scheme == SW::Surface_scheme::SUBMAP)
+        BOOST_CHECK_MESSAGE(simple_lattice_loops(M, s), f << ": submapped surface " << M.brep.surfaces[s].id
+                                                          << " walks a lattice polygon that touches itself");
+  }
+  // the floor under the notch (u_deep_notch: height curves 2 and 8, notch walls 4 and 6) and the
+  // bar on the other side of each notch (meander: height 6 and 12, walls 2, 4, 8, 10)
+  const Meshed& U = meshed("geo/meshing/u_deep_notch.msh");
+  BOOST_CHECK_GE(count_of(U, {2}) - count_of(U, {4}), 1);
+  BOOST_CHECK_GE(count_of(U, {8}) - count_of(U, {6}), 1);
+  const Meshed& Z = meshed("geo/meshing/meander.msh");
+  for(int wall : {2, 4, 8, 10}) BOOST_CHECK_GE(count_of(Z, {6}) - count_of(Z, {wall}), 1);
+  // thresholds: the measured 0.98 and 0.38 less about 0.05 (the meander's floors are a third of
+  // the size thick)
+  check_submap("geo/meshing/u_deep_notch.msh", 1, 0.93, true);
+  check_submap("geo/meshing/meander.msh", 1, 0.33, true);
+  check_model("geo/meshing/u_deep_notch.msh", 1);
+  check_model("geo/meshing/meander.msh", 1);
+  // i15o_s8: surface 2 (the notched side, linking) is a 5 x 4 lattice box less its 1 x 2 notch
+  const Meshed& H = meshed("cad/hexme/msh/i15o_s8.msh");
+  BOOST_CHECK_GE(count_of(H, {5}) - count_of(H, {7}), 1);  // side height, notch wall
+  check_submap("cad/hexme/msh/i15o_s8.msh", 2, 0.85);
+  const SW::Sweep_mesh::Surface_patch* p = H.result.mesh.surface(2);
+  BOOST_REQUIRE(p != nullptr);
+  BOOST_CHECK_EQUAL(p->quads.size(), 18u);
+}
+
 BOOST_AUTO_TEST_CASE(models_with_submapped_surfaces_are_meshed_end_to_end)
 {
   check_model("geo/meshing/stair_box.msh", 1);     // columns cross the staircase between the two L's

@@ -14,7 +14,14 @@
 /// Constraints, grouped by the entity they come from (for the conflict report):
 ///  - map and submap surfaces: on every loop, for i and for j, the + side sum equals the - side
 ///    sum (a loop closes in the (i, j) space of White & Tautges, Figure 3; for a map this is
-///    "opposite sides equal");
+///    "opposite sides equal"); on a submapped loop, the lattice polygon walked from the counts must
+///    also be simple (Whiteley, White, Benzley & Blacker 1996): every two parallel sides that face
+///    each other, across the inside or across a notch outside, in the loop walked with the goal
+///    lengths stay at least one interval apart in the same order (facing_lattice_sides(): a partial
+///    sum of the perpendicular sides' signed counts >= 1). These rows are a group of their own per
+///    surface and are added only to components whose solution without them has a submapped loop
+///    that touches itself (then solved again), so the solutions that are already simple do not
+///    change;
 ///  - periodic surfaces: the two loops have equal sums;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
@@ -151,6 +158,102 @@ struct Iv_program
     return rows.back();
   }
 };
+
+// The sides of a loop of a map / submap surface: maximal runs of curve uses with one direction
+// (0 = +i, 1 = +j, 2 = -i, 3 = -j), in loop order; empty when a use has no direction, when the
+// loop has one direction only, or when two consecutive sides run in opposite directions (a
+// reversal: no simple lattice polygon has one).
+struct Lattice_side { int d; std::vector<std::size_t> uses; };
+
+inline std::vector<Lattice_side> lattice_sides(const std::vector<int>& dir)
+{
+  std::vector<Lattice_side> sides;
+  const std::size_t n = dir.size();
+  for(int d : dir) if(d < 0 || d > 3) return sides;
+  std::size_t k0 = n;
+  for(std::size_t k = 0; k < n; ++k)
+    if(dir[k] != dir[(k + n - 1) % n]) { k0 = k; break; }
+  if(k0 == n) return sides;
+  for(std::size_t t = 0; t < n; ++t) {
+    const std::size_t k = (k0 + t) % n;
+    if(sides.empty() || sides.back().d != dir[k]) sides.push_back(Lattice_side{dir[k], {}});
+    sides.back().uses.push_back(k);
+  }
+  for(std::size_t r = 0; r < sides.size(); ++r)
+    if((sides[r].d + 2) % 4 == sides[(r + 1) % sides.size()].d) return std::vector<Lattice_side>();
+  return sides;
+}
+
+// Pairs of parallel sides of a rectilinear loop that face each other (Whiteley, White, Benzley &
+// Blacker 1996, submapping: the loop must stay a simple polygon of the (i, j) lattice). The
+// reference polygon is the loop walked with real side lengths `len` (the goals, scaled per
+// direction so that the loop closes). For the sides along one parameter, the line perpendicular
+// to them through any point of their common range crosses them in a fixed order; two sides that
+// are consecutive on such a line see each other (across the interior or across a notch outside),
+// and their lattice distance must stay >= 1 in the same order. Consecutive pairs imply the
+// distance of every pair with a common range (their distance is a sum of consecutive ones), so a
+// lattice walk that keeps them has no two parallel sides collinear and overlapping, and no side's
+// end on a facing side: the notch and step cases of a submapped surface. Returns (lower, upper)
+// side indices; empty when the reference polygon is itself not simple (then no order is trusted).
+inline std::vector<std::pair<std::size_t, std::size_t>>
+facing_lattice_sides(const std::vector<Lattice_side>& sides, std::vector<double> len)
+{
+  typedef std::pair<std::size_t, std::size_t> Pair;
+  std::vector<Pair> pairs;
+  const std::size_t m = sides.size();
+  if(m < 4) return pairs;
+  static const double step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  double total = 0;
+  for(int a = 0; a < 2; ++a) {
+    double plus = 0, minus = 0;
+    for(std::size_t r = 0; r < m; ++r) {
+      if(sides[r].d == a) plus += len[r];
+      else if(sides[r].d == a + 2) minus += len[r];
+    }
+    if(plus <= 0 || minus <= 0) return pairs;
+    for(std::size_t r = 0; r < m; ++r) {
+      if(sides[r].d == a) len[r] *= (plus + minus) / (2 * plus);
+      else if(sides[r].d == a + 2) len[r] *= (plus + minus) / (2 * minus);
+    }
+    total += plus + minus;
+  }
+  const double eps = 1e-9 * total;
+  std::vector<std::array<double, 2>> v(m + 1, std::array<double, 2>{{0, 0}});
+  for(std::size_t r = 0; r < m; ++r)
+    for(int c = 0; c < 2; ++c) v[r + 1][c] = v[r][c] + step[sides[r].d][c] * len[r];
+  auto lo = [&](std::size_t r, int c) { return (std::min)(v[r][c], v[r + 1][c]); };
+  auto hi = [&](std::size_t r, int c) { return (std::max)(v[r][c], v[r + 1][c]); };
+  // the reference polygon must be simple: non-adjacent sides disjoint
+  for(std::size_t r = 0; r < m; ++r)
+    for(std::size_t s = r + 2; s < m; ++s) {
+      if(r == 0 && s == m - 1) continue;
+      if(lo(r, 0) <= hi(s, 0) + eps && lo(s, 0) <= hi(r, 0) + eps && lo(r, 1) <= hi(s, 1) + eps && lo(s, 1) <= hi(r, 1) + eps)
+        return pairs;
+    }
+  for(int a = 0; a < 2; ++a) {  // sides along parameter a, at a fixed value of parameter 1 - a
+    std::vector<std::size_t> par;
+    std::vector<double> cuts;
+    for(std::size_t r = 0; r < m; ++r)
+      if(sides[r].d % 2 == a) {
+        par.push_back(r);
+        cuts.push_back(lo(r, a));
+        cuts.push_back(hi(r, a));
+      }
+    std::sort(cuts.begin(), cuts.end());
+    for(std::size_t t = 0; t + 1 < cuts.size(); ++t) {
+      if(cuts[t + 1] - cuts[t] <= eps) continue;
+      const double x = 0.5 * (cuts[t] + cuts[t + 1]);
+      std::vector<std::pair<double, std::size_t>> on;
+      for(std::size_t r : par)
+        if(lo(r, a) < x && x < hi(r, a)) on.push_back({v[r][1 - a], r});
+      std::sort(on.begin(), on.end());
+      for(std::size_t q = 0; q + 1 < on.size(); ++q) pairs.push_back(Pair(on[q].second, on[q + 1].second));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
 
 // Solves the component given by `vars` / `rows` with the groups flagged in `off` disabled.
 // Hard groups that are off relax their variable to [1, inf). Writes the values on success.
@@ -318,7 +421,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     return cnt ? sum / cnt : 0.0;
   };
   // surface constraints
-  std::vector<std::size_t> surface_group(ns, 0);
+  std::vector<std::size_t> surface_group(ns, 0), simple_group(ns, std::size_t(-1));
   for(Index s = 0; s < ns; ++s) {
     const auto& S = brep.surfaces[s];
     const Surface_classification& sc = det.surfaces[s];
@@ -335,6 +438,35 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             else if(d == p + 2) row.terms.emplace_back(S.loops[l].uses[k].curve, -1.0);
           }
           if(row.terms.empty()) P.rows.pop_back();
+        }
+      // submap: every loop a simple lattice polygon (facing_lattice_sides()); a map's four sides
+      // are simple with any counts >= 1. These rows form a group of their own, enabled only
+      // where the solution without them leaves a loop that touches itself (see below)
+      if(sc.scheme == Surface_scheme::SUBMAP)
+        for(Index l = 0; l < S.loops.size(); ++l) {
+          if(simple_group[s] == std::size_t(-1)) simple_group[s] = P.add_group(P_t::SURFACE, S.id);
+          const std::size_t gs = simple_group[s];
+          const auto& L = S.loops[l];
+          const std::vector<internal::Lattice_side> sides = internal::lattice_sides(sc.directions[l]);
+          std::vector<double> len(sides.size(), 0);
+          for(std::size_t t = 0; t < sides.size(); ++t)
+            for(std::size_t k : sides[t].uses) len[t] += r.curve_goals[L.uses[k].curve];
+          for(const auto& pq : internal::facing_lattice_sides(sides, len)) {
+            // distance from side p to side q (p below q along the other parameter): the signed
+            // counts of the sides between them along the loop, p + 1 .. q - 1
+            const int a = sides[pq.first].d % 2, b = 1 - a;
+            P_t::Row& row = P.add_row(1, 1e301, gs);
+            std::size_t from = pq.first, to = pq.second;
+            double sign = 1;
+            if(from > to) { std::swap(from, to); sign = -1; }
+            for(std::size_t t = from + 1; t < to; ++t)
+              if(sides[t].d % 2 == b)
+                for(std::size_t k : sides[t].uses) row.terms.emplace_back(L.uses[k].curve, sides[t].d == b ? sign : -sign);
+            // a distance of positive counts only is >= 1 already
+            bool implied = true;
+            for(const auto& q : row.terms) implied = implied && q.second > 0;
+            if(implied) P.rows.pop_back();
+          }
         }
     } else if(sc.scheme == Surface_scheme::PERIODIC && S.loops.size() == 2) {
       P_t::Row& row = P.add_row(0, 0, g);
@@ -505,6 +637,33 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   r.number_of_components = comp_vars.size();
   std::vector<double> value(nv, 0);
   std::vector<char> off(P.groups.size(), 0);
+  for(Index s = 0; s < ns; ++s)
+    if(simple_group[s] != std::size_t(-1)) off[simple_group[s]] = 1;
+  // the submapped surfaces of each component, for the check that their loops are simple
+  std::vector<std::vector<Index>> comp_submaps(comp_vars.size());
+  for(Index s = 0; s < ns; ++s)
+    if(simple_group[s] != std::size_t(-1) && !brep.surfaces[s].loops.empty() && !brep.surfaces[s].loops[0].uses.empty())
+      comp_submaps[comp_of[brep.surfaces[s].loops[0].uses[0].curve]].push_back(s);
+  // does the lattice walk of every loop of submapped surface s visit each lattice point once?
+  auto simple_loops = [&](Index s) {
+    static const long step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    const auto& S = brep.surfaces[s];
+    for(Index l = 0; l < S.loops.size(); ++l) {
+      std::set<std::pair<long, long>> seen;
+      long i = 0, j = 0;
+      for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) {
+        const int d = det.surfaces[s].directions[l][k];
+        if(d < 0 || d > 3) return true;  // not a lattice polygon: the mesher says why
+        const long n = std::lround(value[S.loops[l].uses[k].curve]);
+        for(long t = 0; t < n; ++t) {
+          if(!seen.insert({i, j}).second) return false;
+          i += step[d][0];
+          j += step[d][1];
+        }
+      }
+    }
+    return true;
+  };
   bool all_ok = true;
   std::set<std::size_t> conflict_groups;
   for(std::size_t k = 0; k < comp_vars.size(); ++k) {
@@ -522,7 +681,17 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     break;
 #else
     bool timed_out = false;
-    if(internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out, opt.time_limit)) continue;
+    bool solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out, opt.time_limit);
+    // submapped loops that touch themselves: enable their surfaces' simplicity rows and solve
+    // again (at most once per submapped surface of the component)
+    while(solved) {
+      bool added = false;
+      for(Index s : comp_submaps[k])
+        if(off[simple_group[s]] && !simple_loops(s)) { off[simple_group[s]] = 0; added = true; }
+      if(!added) break;
+      solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out, opt.time_limit);
+    }
+    if(solved) continue;
     all_ok = false;
     if(timed_out) {
       if(!opt.even_paved_curves) {
@@ -545,13 +714,14 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       if(hard_group_of_var[v] != std::size_t(-1)) groups.push_back(hard_group_of_var[v]);
     std::sort(groups.begin(), groups.end());
     groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+    groups.erase(std::remove_if(groups.begin(), groups.end(), [&](std::size_t g) { return off[g] != 0; }), groups.end());
     // the filter keeps an irreducible set that depends on the order of deletion: run it forwards
     // and backwards and keep the smaller set
     std::vector<double> tmp(nv, 0);
     std::size_t solves = 0;
     std::vector<std::size_t> best_set;
     for(int pass = 0; pass < 2; ++pass) {
-      std::vector<char> toff(P.groups.size(), 0);
+      std::vector<char> toff = off;
       std::vector<std::size_t> order = groups;
       if(pass) std::reverse(order.begin(), order.end());
       for(std::size_t g : order) {
@@ -579,7 +749,10 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   }
   for(std::size_t g : conflict_groups) {
     const auto& G = P.groups[g];
-    if(G.kind == P_t::SURFACE) r.conflict_surfaces.push_back(G.a);
+    if(G.kind == P_t::SURFACE) {  // a submapped surface has two groups (closing, simple loops)
+      if(std::find(r.conflict_surfaces.begin(), r.conflict_surfaces.end(), G.a) == r.conflict_surfaces.end())
+        r.conflict_surfaces.push_back(G.a);
+    }
     else if(G.kind == P_t::SWEEP) r.conflict_sweeps.emplace_back(G.a, G.b);
     else r.conflict_curves.push_back(G.a);
   }
