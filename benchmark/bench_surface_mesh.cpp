@@ -1,5 +1,6 @@
 // bench_surface_mesh quality                       min scaled Jacobian: ours vs gmsh's all-quad meshes
-// bench_surface_mesh intervals MODEL.msh [--repeat N]  interval assignment time (e.g. the lattice)
+// bench_surface_mesh intervals MODEL.msh [--repeat N] [--even-curves] [--node-limit N]
+//                                                      interval assignment time (e.g. the lattice)
 // bench_surface_mesh paving [QUADS] [--no-gmsh]    all-quad meshing of about QUADS quads (default
 //                                                  1 000 000) on a plate with three holes, vs gmsh 2-D
 //
@@ -147,7 +148,7 @@ static int quality()
   return 0;
 }
 
-static int intervals(const std::string& file, int repeat)
+static int intervals(const std::string& file, int repeat, const SW::Interval_options& o)
 {
   Clock::time_point t0 = Clock::now();
   SW::Faceted_brep b = SW::read_gmsh(file);
@@ -159,7 +160,7 @@ static int intervals(const std::string& file, int repeat)
   SW::Interval_assignment ia;
   for(int k = 0; k < repeat; ++k) {
     t0 = Clock::now();
-    ia = SW::assign_intervals(b, a.detection);
+    ia = SW::assign_intervals(b, a.detection, o);
     t.push_back(seconds_since(t0));
   }
   std::sort(t.begin(), t.end());
@@ -169,7 +170,9 @@ static int intervals(const std::string& file, int repeat)
             << b.curves.size() << " curves; read " << tread << " s, detection " << tdet << " s\n"
             << "interval assignment: " << (ia.feasible ? "feasible" : "INFEASIBLE") << ", " << ia.number_of_variables
             << " variables, " << ia.number_of_constraints << " constraints, " << ia.number_of_components
-            << " components; time median " << t[t.size() / 2] << " s, min " << t.front() << " s, max " << t.back() << " s ("
+            << " components (" << ia.number_of_stopped_components << " stopped at the node limit, "
+            << ia.number_of_improved_starts << " kept the improved even start), objective " << std::setprecision(10) << ia.objective
+            << std::setprecision(6) << "; time median " << t[t.size() / 2] << " s, min " << t.front() << " s, max " << t.back() << " s ("
             << repeat << " runs)\n";
   return ia.feasible ? 0 : 1;
 }
@@ -231,9 +234,13 @@ int main(int argc, char** argv)
     if(mode == "quality") return quality();
     if(mode == "intervals" && argc > 2) {
       int repeat = 5;
-      for(int i = 3; i + 1 < argc; ++i)
-        if(std::string(argv[i]) == "--repeat") repeat = std::atoi(argv[i + 1]);
-      return intervals(argv[2], (std::max)(1, repeat));
+      SW::Interval_options o;
+      for(int i = 3; i < argc; ++i) {
+        if(std::string(argv[i]) == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[i + 1]);
+        if(std::string(argv[i]) == "--even-curves") o.even_paved_curves = true;
+        if(std::string(argv[i]) == "--node-limit" && i + 1 < argc) o.node_limit = std::atoi(argv[i + 1]);
+      }
+      return intervals(argv[2], (std::max)(1, repeat), o);
     }
     if(mode == "paving") {
       std::size_t n = 1000000;
@@ -245,7 +252,7 @@ int main(int argc, char** argv)
       }
       return paving(n, g);
     }
-    std::cerr << "usage: bench_surface_mesh quality | intervals MODEL.msh [--repeat N] | paving [QUADS] [--no-gmsh]\n";
+    std::cerr << "usage: bench_surface_mesh quality | intervals MODEL.msh [--repeat N] [--even-curves] [--node-limit N] | paving [QUADS] [--no-gmsh]\n";
     return 2;
   } catch(const std::exception& e) {
     std::cerr << "bench_surface_mesh: " << e.what() << "\n";

@@ -617,6 +617,26 @@ BOOST_AUTO_TEST_CASE(facing_sides_of_notches_stay_apart)
   BOOST_CHECK_EQUAL(p->quads.size(), 18u);
 }
 
+// Hard counts that make a notch as deep as its profile: the conflict names the submapped source (its
+// simple-loop rows) and both hard counts.
+BOOST_AUTO_TEST_CASE(a_notch_that_must_touch_is_a_conflict)
+{
+  const Meshed& U = meshed("geo/meshing/u_deep_notch.msh");
+  SW::Interval_options o;
+  o.hard_counts[2] = 4;  // the profile's right side
+  o.hard_counts[4] = 4;  // the notch's wall next to it
+  const SW::Interval_assignment a = SW::assign_intervals(U.brep, U.detection.detection, o);
+  BOOST_CHECK(!a.feasible);
+  BOOST_CHECK(std::count(a.conflict_curves.begin(), a.conflict_curves.end(), 2) == 1);
+  BOOST_CHECK(std::count(a.conflict_curves.begin(), a.conflict_curves.end(), 4) == 1);
+  BOOST_CHECK_MESSAGE(std::count(a.conflict_surfaces.begin(), a.conflict_surfaces.end(), 1) == 1, a.message);
+  // one interval of floor is enough
+  o.hard_counts[2] = 5;
+  const SW::Interval_assignment b = SW::assign_intervals(U.brep, U.detection.detection, o);
+  BOOST_REQUIRE_MESSAGE(b.feasible, b.message);
+  BOOST_CHECK_EQUAL(b.intervals(U.brep, 8) - b.intervals(U.brep, 6), 1);
+}
+
 BOOST_AUTO_TEST_CASE(models_with_submapped_surfaces_are_meshed_end_to_end)
 {
   check_model("geo/meshing/stair_box.msh", 1);     // columns cross the staircase between the two L's

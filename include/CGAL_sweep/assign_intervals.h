@@ -37,6 +37,7 @@
 /// irreducible set of conflicting constraint groups by a deletion filter (Chinneck), reported as
 /// surfaces, sweeps (volume + linking surface) and hard counts.
 
+#include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/internal/union_find.h>
 
@@ -80,6 +81,14 @@ struct Interval_options
   /// loop parity the program is nearly totally unimodular and solves at once). Set automatically
   /// for a retry when a component finds no solution within the time limit.
   bool even_paved_curves = false;
+  /// Work GLPK's branch and bound may spend per component before it stops, in subproblems times
+  /// columns of the (reduced) program: it stops after max(10, node_limit / columns) subproblems
+  /// (deterministic, unlike `time_limit`; 10 subproblems on the 1000-volume lattice's program of
+  /// about 1000 columns, hundreds on small ones). A component stopped by it or by the time limit
+  /// is solved again with every curve of a paved loop even, that solution improved by
+  /// parity-preserving moves (internal::improve_loop_parities()), and the better of the two kept.
+  /// 0: no limit.
+  int node_limit = 10000;
   /// Integer programs the deletion filter may solve per infeasible component.
   std::size_t max_conflict_solves = 300;
 };
@@ -101,6 +110,11 @@ struct Interval_assignment
   std::vector<int> conflict_curves;
   std::string message;
   std::size_t number_of_variables = 0, number_of_constraints = 0, number_of_components = 0;
+  /// The objective of the solution (sum over curves of |n - g| / g, plus the odd-side costs).
+  double objective = 0;
+  /// Components whose branch and bound stopped at the node or time limit (their solution may not
+  /// be optimal), and how many of them kept the even-curve start improved by moves.
+  std::size_t number_of_stopped_components = 0, number_of_improved_starts = 0;
 
   int intervals(const Faceted_brep& brep, int curve_id) const
   {
@@ -136,7 +150,9 @@ struct Iv_program
 {
   enum Group_kind { SURFACE = 0, SWEEP = 1, HARD = 2 };
   struct Var { double lo, hi; bool integer; double goal; double cost; };  // goal < 0: no goal; cost: linear objective
-  struct Row { std::vector<std::pair<std::size_t, double>> terms; double lo, hi; std::size_t group; };
+  // kind: PLAIN; LOOP_PARITY (a paved loop's sum - 2 half = 0); SIDE_PARITY (a side's sum - 2 half - odd = 0)
+  enum Row_kind { PLAIN = 0, LOOP_PARITY = 1, SIDE_PARITY = 2 };
+  struct Row { std::vector<std::pair<std::size_t, double>> terms; double lo, hi; std::size_t group; int kind; };
   struct Group { Group_kind kind; int a, b; };  // SURFACE: surface id; SWEEP: volume id, surface id; HARD: curve id
   std::vector<Var> vars;
   std::vector<Row> rows;
@@ -154,7 +170,7 @@ struct Iv_program
   }
   Row& add_row(double lo, double hi, std::size_t group)
   {
-    rows.push_back(Row{{}, lo, hi, group});
+    rows.push_back(Row{{}, lo, hi, group, PLAIN});
     return rows.back();
   }
 };
@@ -257,23 +273,144 @@ facing_lattice_sides(const std::vector<Lattice_side>& sides, std::vector<double>
 
 // Solves the component given by `vars` / `rows` with the groups flagged in `off` disabled.
 // Hard groups that are off relax their variable to [1, inf). Writes the values on success.
+//
+// The program GLPK gets is an exact reduction of the component (a presolve that GLPK's own does
+// not do): (1) variables tied by doubleton equalities a x - a y = 0 (the single-curve sides of a
+// mapped surface, a periodic surface's two one-curve loops, the vertices of a source on one
+// level) become one column, with the deviations of members of equal goals summed into one
+// term; (2) rows that are then identical up to their private variables (variables of one row
+// only, without goal: a loop's half-sum, a side's half and odd bit) are kept once, the private
+// variables' costs summed. On a stack of swept layers every cap's loops and sides repeat the
+// layer below, so this divides the program by about the number of layers (the 1000-volume
+// lattice: 14 740 columns to about 1 400) and leaves GLPK's branch and bound on the loop parities
+// a program it closes at once. The values are expanded back and every enabled row is checked.
 inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_t>& vars, const std::vector<std::size_t>& rows,
                                const std::vector<char>& off, const std::vector<std::size_t>& hard_group_of_var,
                                std::vector<double>& value, double gap = 0.02, bool* timed_out = nullptr,
-                               double time_limit = 10)
+                               double time_limit = 10, int node_limit = 0, bool* complete = nullptr,
+                               double* objective = nullptr)
 {
+  if(complete) *complete = false;
 #ifndef CGAL_USE_GLPK
   (void)P; (void)vars; (void)rows; (void)off; (void)hard_group_of_var; (void)value; (void)gap; (void)timed_out; (void)time_limit;
+  (void)node_limit; (void)objective;
   return false;
 #else
+  typedef std::vector<std::pair<std::size_t, double>> Terms;  // local variable, coefficient
+  struct Lrow { Terms t; double lo, hi; };
+  const std::size_t n = vars.size();
+  std::map<std::size_t, std::size_t> local;
+  std::vector<double> vlo(n), vhi(n), cost(n, 0);
+  for(std::size_t t = 0; t < n; ++t) {
+    const std::size_t v = vars[t];
+    local[v] = t;
+    vlo[t] = P.vars[v].lo;
+    vhi[t] = P.vars[v].hi;
+    if(hard_group_of_var[v] != std::size_t(-1) && off[hard_group_of_var[v]]) { vlo[t] = 1; vhi[t] = 1e301; }
+  }
+  auto merged = [](Terms t) {
+    std::sort(t.begin(), t.end());
+    Terms m;
+    for(const auto& q : t) {
+      if(!m.empty() && m.back().first == q.first) m.back().second += q.second;
+      else m.push_back(q);
+    }
+    m.erase(std::remove_if(m.begin(), m.end(), [](const std::pair<std::size_t, double>& q) { return q.second == 0; }), m.end());
+    return m;
+  };
+  std::vector<Lrow> er;
+  for(std::size_t r : rows) {
+    const Iv_program::Row& R = P.rows[r];
+    if(off[R.group]) continue;
+    Terms t;
+    for(const auto& q : R.terms) t.emplace_back(local[q.first], q.second);
+    er.push_back(Lrow{merged(t), R.lo, R.hi});
+  }
+  // (1) classes of variables tied by a x - a y = 0 (same kind, compatible bounds). Only on large
+  //     components: on small ones GLPK gets the program as it is (it solves them at once, and
+  //     their solutions, among equal objectives, stay what they were)
+  const bool reduce = n >= 1000;
+  Union_find uf(n);
+  std::vector<char> row_used(er.size(), 0);
+  for(std::size_t k = 0; reduce && k < er.size(); ++k) {
+    const Lrow& R = er[k];
+    if(R.lo != 0 || R.hi != 0 || R.t.size() != 2 || R.t[0].second != -R.t[1].second) continue;
+    const std::size_t x = uf.find(R.t[0].first), y = uf.find(R.t[1].first);
+    if(x == y) { row_used[k] = 1; continue; }
+    if(P.vars[vars[x]].integer != P.vars[vars[y]].integer) continue;
+    const double lo = (std::max)(vlo[x], vlo[y]), hi = (std::min)(vhi[x], vhi[y]);
+    if(lo > hi) continue;
+    uf.unite(x, y);
+    const std::size_t z = uf.find(x);
+    vlo[z] = lo;
+    vhi[z] = hi;
+    row_used[k] = 1;
+  }
+  std::vector<std::size_t> rep(n), members(n, 0);
+  for(std::size_t t = 0; t < n; ++t) { rep[t] = uf.find(t); ++members[rep[t]]; }
+  for(std::size_t t = 0; t < n; ++t) cost[rep[t]] += P.vars[vars[t]].cost;
+  std::vector<Lrow> kr;
+  for(std::size_t k = 0; k < er.size(); ++k) {
+    if(row_used[k]) continue;
+    Terms t;
+    for(const auto& q : er[k].t) t.emplace_back(rep[q.first], q.second);
+    Lrow R{merged(t), er[k].lo, er[k].hi};
+    if(R.t.empty() && reduce) {
+      if(R.lo > 0 || R.hi < 0) return false;
+      continue;
+    }
+    kr.push_back(R);
+  }
+  // (2) rows identical up to their private variables
+  std::vector<int> occurrences(n, 0);
+  for(const Lrow& R : kr)
+    for(const auto& q : R.t) ++occurrences[q.first];
+  auto is_private = [&](std::size_t x) {
+    return occurrences[x] == 1 && members[x] == 1 && P.vars[vars[x]].goal < 0;
+  };
+  std::vector<std::size_t> same_as(n, std::size_t(-1));  // a dropped row's private variable -> the kept one's
+  std::map<std::vector<double>, std::size_t> key_row;
+  std::vector<Lrow> fr;
+  std::vector<std::vector<std::size_t>> fr_private;
+  for(const Lrow& R : kr) {
+    std::vector<double> key{R.lo, R.hi};
+    std::vector<std::pair<std::vector<double>, std::size_t>> priv;
+    for(const auto& q : R.t) {
+      if(is_private(q.first))
+        priv.push_back({{q.second, vlo[q.first], vhi[q.first], double(P.vars[vars[q.first]].integer)}, q.first});
+      else { key.push_back(double(q.first)); key.push_back(q.second); }
+    }
+    std::sort(priv.begin(), priv.end());
+    key.push_back(-1);
+    for(const auto& p : priv) key.insert(key.end(), p.first.begin(), p.first.end());
+    auto it = reduce ? key_row.find(key) : key_row.end();
+    if(it == key_row.end()) {
+      key_row[key] = fr.size();
+      fr.push_back(R);
+      fr_private.emplace_back();
+      for(const auto& p : priv) fr_private.back().push_back(p.second);
+    } else
+      for(std::size_t p = 0; p < priv.size(); ++p) {
+        const std::size_t kept = fr_private[it->second][p];
+        same_as[priv[p].second] = kept;
+        cost[kept] += cost[priv[p].second];
+      }
+  }
+  // columns: the classes' representatives that are not a dropped row's private variable
   glp_term_out(GLP_OFF);
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MIN);
-  std::map<std::size_t, int> col;  // program var -> GLPK column (1-based)
-  std::size_t ngoal = 0;
-  for(std::size_t v : vars) if(P.vars[v].goal >= 0) ++ngoal;
-  const int ncols = int(vars.size() + ngoal);
-  glp_add_cols(lp, ncols);
+  std::vector<int> col(n, 0);
+  int ncols = 0;
+  for(std::size_t t = 0; t < n; ++t)
+    if(rep[t] == t && same_as[t] == std::size_t(-1)) col[t] = ++ncols;
+  // deviation terms d >= |x - g| of equal (class, goal) summed
+  std::map<std::pair<std::size_t, double>, double> dev;
+  for(std::size_t t = 0; t < n; ++t) {
+    const double g = P.vars[vars[t]].goal;
+    if(g >= 0) dev[{rep[t], g}] += 1.0 / (std::max)(g, 1e-3);
+  }
+  glp_add_cols(lp, ncols + int(dev.size()));
   auto set_bounds = [&](int j, double lo, double hi) {
     const bool flo = lo > -1e300, fhi = hi < 1e300;
     if(flo && fhi) glp_set_col_bnds(lp, j, lo == hi ? GLP_FX : GLP_DB, lo, hi);
@@ -281,78 +418,98 @@ inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_
     else if(fhi) glp_set_col_bnds(lp, j, GLP_UP, 0, hi);
     else glp_set_col_bnds(lp, j, GLP_FR, 0, 0);
   };
-  int j = 0;
-  for(std::size_t v : vars) {
-    col[v] = ++j;
-    double lo = P.vars[v].lo, hi = P.vars[v].hi;
-    if(hard_group_of_var[v] != std::size_t(-1) && off[hard_group_of_var[v]]) { lo = 1; hi = 1e301; }
-    set_bounds(j, lo, hi);
-    if(P.vars[v].integer) glp_set_col_kind(lp, j, GLP_IV);
-    if(P.vars[v].cost != 0) glp_set_obj_coef(lp, j, P.vars[v].cost);
-  }
-  // deviation variables d >= |x - g|, objective d / g
+  for(std::size_t t = 0; t < n; ++t)
+    if(col[t]) {
+      set_bounds(col[t], vlo[t], vhi[t]);
+      if(P.vars[vars[t]].integer) glp_set_col_kind(lp, col[t], GLP_IV);
+      if(cost[t] != 0) glp_set_obj_coef(lp, col[t], cost[t]);
+    }
   std::vector<int> ia(1, 0), ja(1, 0);
   std::vector<double> ar(1, 0);
-  std::vector<std::array<double, 3>> dev_rows;  // (x col, d col, g)
-  for(std::size_t v : vars) {
-    const double g = P.vars[v].goal;
-    if(g < 0) continue;
-    ++j;
-    glp_set_col_bnds(lp, j, GLP_LO, 0, 0);
-    glp_set_obj_coef(lp, j, 1.0 / (std::max)(g, 1e-3));
-    dev_rows.push_back({double(col[v]), double(j), g});
-  }
-  int nrows = 0;
-  for(std::size_t r : rows) if(!off[P.rows[r].group]) ++nrows;
-  nrows += int(2 * dev_rows.size());
-  if(nrows > 0) glp_add_rows(lp, nrows);
   int i = 0;
-  for(std::size_t r : rows) {
-    const Iv_program::Row& R = P.rows[r];
-    if(off[R.group]) continue;
+  const int nrows = int(fr.size() + 2 * dev.size());
+  if(nrows > 0) glp_add_rows(lp, nrows);
+  for(const Lrow& R : fr) {
     ++i;
     const bool flo = R.lo > -1e300, fhi = R.hi < 1e300;
     if(flo && fhi) glp_set_row_bnds(lp, i, R.lo == R.hi ? GLP_FX : GLP_DB, R.lo, R.hi);
     else if(flo) glp_set_row_bnds(lp, i, GLP_LO, R.lo, 0);
     else glp_set_row_bnds(lp, i, GLP_UP, 0, R.hi);
-    // merge repeated variables
-    std::map<int, double> t;
-    for(const auto& q : R.terms) t[col[q.first]] += q.second;
-    for(const auto& q : t)
-      if(q.second != 0) { ia.push_back(i); ja.push_back(q.first); ar.push_back(q.second); }
+    for(const auto& q : R.t) { ia.push_back(i); ja.push_back(col[q.first]); ar.push_back(q.second); }
   }
-  for(const auto& d : dev_rows) {
+  int j = ncols;
+  for(const auto& d : dev) {
     // d - x >= -g ; d + x >= g
+    const int x = col[d.first.first];
+    const double g = d.first.second;
+    ++j;
+    glp_set_col_bnds(lp, j, GLP_LO, 0, 0);
+    glp_set_obj_coef(lp, j, d.second);
     ++i;
-    glp_set_row_bnds(lp, i, GLP_LO, -d[2], 0);
-    ia.push_back(i); ja.push_back(int(d[1])); ar.push_back(1);
-    ia.push_back(i); ja.push_back(int(d[0])); ar.push_back(-1);
+    glp_set_row_bnds(lp, i, GLP_LO, -g, 0);
+    ia.push_back(i); ja.push_back(j); ar.push_back(1);
+    ia.push_back(i); ja.push_back(x); ar.push_back(-1);
     ++i;
-    glp_set_row_bnds(lp, i, GLP_LO, d[2], 0);
-    ia.push_back(i); ja.push_back(int(d[1])); ar.push_back(1);
-    ia.push_back(i); ja.push_back(int(d[0])); ar.push_back(1);
+    glp_set_row_bnds(lp, i, GLP_LO, g, 0);
+    ia.push_back(i); ja.push_back(j); ar.push_back(1);
+    ia.push_back(i); ja.push_back(x); ar.push_back(1);
   }
   glp_load_matrix(lp, int(ia.size() - 1), ia.data(), ja.data(), ar.data());
+  // the relaxation first: an infeasible one is answered at once (GLPK's integer presolve was seen
+  // not to return on some infeasible programs)
+  {
+    glp_smcp sp;
+    glp_init_smcp(&sp);
+    sp.msg_lev = GLP_MSG_OFF;
+    sp.presolve = GLP_ON;
+    const int sret = glp_simplex(lp, &sp);
+    if(sret != 0 || glp_get_status(lp) != GLP_OPT) {
+      if(timed_out) *timed_out = false;
+      glp_delete_prob(lp);
+      return false;
+    }
+  }
   glp_iocp parm;
   glp_init_iocp(&parm);
-  parm.presolve = GLP_ON;
+  parm.presolve = reduce ? GLP_OFF : GLP_ON;  // off: from the relaxation's optimal basis
   parm.msg_lev = GLP_MSG_OFF;
-  // the parity variables make the branch and bound long on large assemblies while a solution
-  // within a few percent of the optimum is found at once: accept a 2 % gap, with the feasibility
-  // pump and cuts; a time limit per component (the best solution found by then is kept)
+  // a solution within 2 % of the optimum is accepted, with the feasibility pump and cuts; a time
+  // limit per component (the best solution found by then is kept)
   parm.mip_gap = gap;
   parm.fp_heur = GLP_ON;
   parm.gmi_cuts = GLP_ON;
   parm.mir_cuts = GLP_ON;
   parm.tm_lim = int(1000 * time_limit);
+  // a node limit (deterministic, unlike the time limit): the branch and bound stops after that many
+  // subproblems, keeping the best solution found
+  struct Node_limit { int limit; bool hit; } nl{node_limit, false};
+  if(node_limit > 0) {
+    nl.limit = (std::max)(10, node_limit / (std::max)(1, glp_get_num_cols(lp)));
+    parm.cb_info = &nl;
+    parm.cb_func = [](glp_tree* T, void* info) {
+      Node_limit* n = static_cast<Node_limit*>(info);
+      if(glp_ios_reason(T) != GLP_ISELECT) return;
+      int a = 0, b = 0, t = 0;
+      glp_ios_tree_size(T, &a, &b, &t);
+      if(t > n->limit) { n->hit = true; glp_ios_terminate(T); }
+    };
+  }
   int ret = glp_intopt(lp, &parm);
   int st = glp_mip_status(lp);
-  bool ok = (ret == 0 || ret == GLP_ETMLIM || ret == GLP_EMIPGAP) && (st == GLP_OPT || st == GLP_FEAS);
-  if(timed_out) *timed_out = ret == GLP_ETMLIM && !ok;
+  bool ok = (ret == 0 || ret == GLP_ETMLIM || ret == GLP_EMIPGAP || ret == GLP_ESTOP) && (st == GLP_OPT || st == GLP_FEAS);
+  // stopped early (time or node limit): with a solution it is kept but not complete; without one,
+  // "timed out" (no answer about feasibility)
+  if(timed_out) *timed_out = (ret == GLP_ETMLIM || ret == GLP_ESTOP) && !ok;
+  if(complete) *complete = ok && ret != GLP_ETMLIM && ret != GLP_ESTOP;
+  if(objective) *objective = ok ? glp_mip_obj_val(lp) : 0;
   if(ok) {
-    for(std::size_t v : vars) {
-      double x = glp_mip_col_val(lp, col[v]);
-      value[v] = P.vars[v].integer ? std::round(x) : x;
+    std::vector<double> x(n, 0);
+    for(std::size_t t = 0; t < n; ++t)
+      if(col[t]) x[t] = glp_mip_col_val(lp, col[t]);
+    for(std::size_t t = 0; t < n; ++t) {
+      const std::size_t src = same_as[t] != std::size_t(-1) ? same_as[t] : rep[t];
+      const std::size_t v = vars[t];
+      value[v] = P.vars[v].integer ? std::round(x[src]) : x[src];
     }
     // GLPK may report success on a relaxation only: check every enabled row
     for(std::size_t r : rows) {
@@ -366,6 +523,161 @@ inline bool solve_iv_component(const Iv_program& P, const std::vector<std::size_
   glp_delete_prob(lp);
   return ok;
 #endif
+}
+
+// The objective of a component's solution: sum |x - g| / g over the variables with a goal, plus
+// the linear costs.
+inline double iv_objective(const Iv_program& P, const std::vector<std::size_t>& vars, const std::vector<double>& value)
+{
+  double f = 0;
+  for(std::size_t v : vars) {
+    const auto& V = P.vars[v];
+    if(V.goal >= 0) f += std::abs(value[v] - V.goal) / (std::max)(V.goal, 1e-3);
+    f += V.cost * value[v];
+  }
+  return f;
+}
+
+// Improves a solution of one component in which the loop parities hold (e.g. one with every
+// curve of a paved loop even) by moves of +-1 on classes of curves that the doubleton equalities
+// tie together (the single-curve sides of mapped surfaces): a move is kept when every other row
+// still holds, every paved loop stays even and the objective drops. A class that changes the
+// parity of some loops is paired with another that changes exactly the same loops (their two
+// changes cancel there): the paths of length one of a T-join on the loop graph, enough for the
+// loops that a short curve shares with a longer one (a paved corner whose two sides may both
+// become odd). Deterministic (classes by their smallest curve, moves in that order).
+inline void improve_loop_parities(const Iv_program& P, std::size_t nc, const std::vector<std::size_t>& vars,
+                                  const std::vector<std::size_t>& rows, const std::vector<char>& off, std::vector<double>& value)
+{
+  std::vector<std::size_t> R;
+  for(std::size_t r : rows)
+    if(!off[P.rows[r].group]) R.push_back(r);
+  std::vector<std::size_t> curves;
+  for(std::size_t v : vars)
+    if(v < nc) curves.push_back(v);
+  std::sort(curves.begin(), curves.end());
+  std::map<std::size_t, std::size_t> local;
+  for(std::size_t t = 0; t < curves.size(); ++t) local[curves[t]] = t;
+  std::map<std::size_t, std::vector<std::size_t>> rows_of;
+  Union_find uf(curves.size());
+  for(std::size_t r : R) {
+    const auto& Q = P.rows[r];
+    for(const auto& q : Q.terms)
+      if(q.first < nc) rows_of[q.first].push_back(r);
+    if(Q.kind == Iv_program::PLAIN && Q.lo == 0 && Q.hi == 0 && Q.terms.size() == 2 && Q.terms[0].first < nc &&
+       Q.terms[1].first < nc && Q.terms[0].second == -Q.terms[1].second)
+      uf.unite(local[Q.terms[0].first], local[Q.terms[1].first]);
+  }
+  for(auto& x : rows_of) {
+    std::sort(x.second.begin(), x.second.end());
+    x.second.erase(std::unique(x.second.begin(), x.second.end()), x.second.end());
+  }
+  std::vector<std::vector<std::size_t>> members;
+  {
+    std::map<std::size_t, std::size_t> cls;
+    for(std::size_t t = 0; t < curves.size(); ++t) {
+      const std::size_t root = uf.find(t);
+      if(!cls.count(root)) { cls[root] = members.size(); members.emplace_back(); }
+      members[cls[root]].push_back(curves[t]);
+    }
+  }
+  auto row_value = [&](std::size_t r, bool curves_only) {
+    double x = 0;
+    for(const auto& q : P.rows[r].terms)
+      if(!curves_only || q.first < nc) x += q.second * value[q.first];
+    return x;
+  };
+  typedef std::pair<std::size_t, int> Move;  // class, +-1
+  // exact evaluation of a set of moves: valid? objective change; applied when `apply`
+  auto evaluate = [&](const std::vector<Move>& moves, bool apply, std::vector<std::size_t>* flips) {
+    std::map<std::size_t, double> dx;
+    for(const Move& m : moves)
+      for(std::size_t c : members[m.first]) dx[c] += m.second;
+    double delta = 0;
+    std::set<std::size_t> touched;
+    for(const auto& d : dx) {
+      const auto& V = P.vars[d.first];
+      const double x = value[d.first] + d.second;
+      if(x < V.lo - 1e-9 || x > V.hi + 1e-9) return std::make_pair(false, 0.0);
+      delta += (std::abs(x - V.goal) - std::abs(value[d.first] - V.goal)) / (std::max)(V.goal, 1e-3);
+      auto it = rows_of.find(d.first);
+      if(it != rows_of.end()) touched.insert(it->second.begin(), it->second.end());
+    }
+    std::vector<std::pair<std::size_t, double>> private_changes;
+    for(std::size_t r : touched) {
+      const auto& Q = P.rows[r];
+      double s = 0;
+      for(const auto& q : Q.terms) {
+        auto it = dx.find(q.first);
+        if(it != dx.end()) s += q.second * it->second;
+      }
+      if(s == 0) continue;
+      if(Q.kind == Iv_program::PLAIN) {
+        const double x = row_value(r, false) + s;
+        if(x < Q.lo - 1e-6 || x > Q.hi + 1e-6) return std::make_pair(false, 0.0);
+        continue;
+      }
+      const double S = row_value(r, true) + s;  // the loop's or side's new sum
+      std::size_t half = std::size_t(-1), odd = std::size_t(-1);
+      for(const auto& q : Q.terms) {
+        if(q.first < nc) continue;
+        if(q.second == -2.0) half = q.first;
+        else if(q.second == -1.0) odd = q.first;
+      }
+      const long Si = std::lround(S);
+      if(Q.kind == Iv_program::LOOP_PARITY) {
+        if(Si % 2 != 0) {
+          if(!flips) return std::make_pair(false, 0.0);
+          flips->push_back(r);
+          continue;
+        }
+        if(half != std::size_t(-1)) private_changes.push_back({half, double(Si / 2)});
+      } else {
+        const long o = ((Si % 2) + 2) % 2;
+        if(odd != std::size_t(-1)) {
+          delta += P.vars[odd].cost * (double(o) - value[odd]);
+          private_changes.push_back({odd, double(o)});
+        }
+        if(half != std::size_t(-1)) private_changes.push_back({half, double((Si - o) / 2)});
+      }
+    }
+    for(const auto& pc : private_changes)
+      if(pc.second < P.vars[pc.first].lo - 1e-9 || pc.second > P.vars[pc.first].hi + 1e-9) return std::make_pair(false, 0.0);
+    if(flips && !flips->empty()) return std::make_pair(true, delta);
+    if(apply) {
+      for(const auto& d : dx) value[d.first] += d.second;
+      for(const auto& pc : private_changes) value[pc.first] = pc.second;
+    }
+    return std::make_pair(true, delta);
+  };
+  for(int pass = 0; pass < 20; ++pass) {
+    bool improved = false;
+    std::map<std::vector<std::size_t>, std::vector<Move>> by_flips;
+    for(std::size_t c = 0; c < members.size(); ++c)
+      for(int d : {-1, 1}) {
+        std::vector<std::size_t> flips;
+        const auto e = evaluate({Move(c, d)}, false, &flips);
+        if(!e.first) continue;
+        if(flips.empty()) {
+          if(e.second < -1e-9 && evaluate({Move(c, d)}, true, nullptr).first) improved = true;
+        } else {
+          std::sort(flips.begin(), flips.end());
+          by_flips[flips].push_back(Move(c, d));
+        }
+      }
+    for(const auto& group : by_flips) {
+      const std::vector<Move>& m = group.second;
+      const std::size_t n = (std::min<std::size_t>)(m.size(), 64);
+      bool done = false;
+      for(std::size_t a = 0; a < n && !done; ++a)
+        for(std::size_t b = a + 1; b < n && !done; ++b) {
+          if(m[a].first == m[b].first) continue;
+          const auto e = evaluate({m[a], m[b]}, false, nullptr);
+          if(e.first && e.second < -1e-9 && evaluate({m[a], m[b]}, true, nullptr).first) done = improved = true;
+        }
+    }
+    if(!improved) break;
+  }
 }
 
 } // namespace internal
@@ -492,6 +804,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           std::size_t k = P.add_var(0, 1e301, true);
           hard_group_of_var.push_back(std::size_t(-1));
           P_t::Row& row = P.add_row(0, 0, g);
+          row.kind = P_t::LOOP_PARITY;
           for(const auto& u : L.uses) row.terms.emplace_back(u.curve, 1.0);
           row.terms.emplace_back(k, -2.0);
         }
@@ -521,6 +834,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           hard_group_of_var.push_back(std::size_t(-1));
           P.rows.back().terms.emplace_back(half, -2.0);
           P.rows.back().terms.emplace_back(odd, -1.0);
+          P.rows.back().kind = P_t::SIDE_PARITY;
         }
       }
     }
@@ -673,6 +987,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         double x = V.goal >= 0 ? std::round(V.goal) : 0;
         value[v] = (std::min)(V.hi, (std::max)(V.lo, x));
       }
+      r.objective += internal::iv_objective(P, comp_vars[k], value);
       continue;
     }
 #ifndef CGAL_USE_GLPK
@@ -680,18 +995,71 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     r.message = "interval assignment needs GLPK (CGAL_USE_GLPK is not defined: link CGAL::GLPK_support)";
     break;
 #else
-    bool timed_out = false;
-    bool solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out, opt.time_limit);
-    // submapped loops that touch themselves: enable their surfaces' simplicity rows and solve
-    // again (at most once per submapped surface of the component)
-    while(solved) {
+    bool timed_out = false, complete = false, solved = false;
+    const int node_limit = opt.even_paved_curves ? 0 : opt.node_limit;
+    for(;;) {
+      solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out,
+                                            opt.time_limit, node_limit, &complete);
+      // stopped early (the loop parities make a branch and bound that GLPK does not close on large
+      // assemblies: their relaxation ignores the parities): solve the component with every curve of
+      // its paved loops even (each such curve 2 y, nearly totally unimodular, solved at once), which
+      // satisfies the loop parities, improve that by moves that keep them, and keep the better of
+      // it and GLPK's incumbent
+      if((solved && !complete) || (!solved && timed_out)) {
+        ++r.number_of_stopped_components;
+        std::vector<std::pair<std::size_t, std::size_t>> even_curves;  // curve, group of its loop
+        for(std::size_t rr : comp_rows[k])
+          if(P.rows[rr].kind == P_t::LOOP_PARITY && !off[P.rows[rr].group])
+            for(const auto& q : P.rows[rr].terms)
+              if(q.first < nc) even_curves.push_back({q.first, P.rows[rr].group});
+        std::sort(even_curves.begin(), even_curves.end());
+        even_curves.erase(std::unique(even_curves.begin(), even_curves.end(),
+                                      [](const std::pair<std::size_t, std::size_t>& a, const std::pair<std::size_t, std::size_t>& b) {
+                                        return a.first == b.first;
+                                      }), even_curves.end());
+        if(!even_curves.empty()) {
+          const std::size_t nv0 = P.vars.size(), nr0 = P.rows.size();
+          std::vector<std::size_t> ev_vars = comp_vars[k], ev_rows = comp_rows[k];
+          for(const auto& cg : even_curves) {
+            const std::size_t y = P.add_var(0, 1e301, true);
+            hard_group_of_var.push_back(std::size_t(-1));
+            ev_vars.push_back(y);
+            P_t::Row& row = P.add_row(0, 0, cg.second);
+            row.terms.emplace_back(cg.first, 1.0);
+            row.terms.emplace_back(y, -2.0);
+            ev_rows.push_back(P.rows.size() - 1);
+          }
+          std::vector<double> ev = value;
+          ev.resize(P.vars.size(), 0);
+          bool ev_timed_out = false;
+          if(internal::solve_iv_component(P, ev_vars, ev_rows, off, hard_group_of_var, ev, 0.02, &ev_timed_out,
+                                          (std::max)(opt.time_limit, 10.0))) {
+            internal::improve_loop_parities(P, nc, comp_vars[k], comp_rows[k], off, ev);
+            if(!solved || internal::iv_objective(P, comp_vars[k], ev) < internal::iv_objective(P, comp_vars[k], value) - 1e-9) {
+              for(std::size_t v : comp_vars[k]) value[v] = ev[v];
+              ++r.number_of_improved_starts;
+            }
+            solved = true;
+          }
+          P.vars.resize(nv0);
+          P.rows.resize(nr0);
+          hard_group_of_var.resize(nv0);
+        } else if(!solved)  // no loop parity: the limit only stopped it early; solve again without it
+          solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out,
+                                                opt.time_limit, 0, &complete);
+      }
+      // submapped loops that touch themselves: enable their surfaces' simplicity rows and solve
+      // again (at most once per submapped surface of the component)
+      if(!solved) break;
       bool added = false;
       for(Index s : comp_submaps[k])
         if(off[simple_group[s]] && !simple_loops(s)) { off[simple_group[s]] = 0; added = true; }
       if(!added) break;
-      solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out, opt.time_limit);
     }
-    if(solved) continue;
+    if(solved) {
+      r.objective += internal::iv_objective(P, comp_vars[k], value);
+      continue;
+    }
     all_ok = false;
     if(timed_out) {
       if(!opt.even_paved_curves) {
