@@ -33,7 +33,11 @@
 /// g_c = length_c / size, linearised with one continuous variable per absolute value.
 ///
 /// The integer program splits into independent components (curves tied by constraints); each is
-/// solved with GLPK (branch and cut, `glp_intopt`). An infeasible component is reduced to an
+/// solved with GLPK (branch and cut, `glp_intopt`), a large one after an exact reduction
+/// (solve_iv_component()). The loop parities make a branch and bound whose relaxation ignores
+/// them; one that stops at `Interval_options::node_limit` is answered by the component solved
+/// with every paved curve even, improved by parity-keeping moves (improve_loop_parities()), or by
+/// GLPK's incumbent where that is better. An infeasible component is reduced to an
 /// irreducible set of conflicting constraint groups by a deletion filter (Chinneck), reported as
 /// surfaces, sweeps (volume + linking surface) and hard counts.
 
