@@ -15,6 +15,7 @@
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/mesh_surfaces.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -167,6 +168,53 @@ BOOST_AUTO_TEST_CASE(cad_models)
   // a loft from an 80-degree to a 150-degree triangle corner: the corner quad of the morphed source
   // mesh cannot reach 0.3 there (sin 150 = 0.5 at best at that corner, less at its others)
   check_model("cad/hexme/msh/n04o_transition_prism.msh", 1, 0.2);
+}
+
+// Sweeps along curved paths: the layer count across a periodic linking surface follows the length
+// of the sweep path (area / mean loop length), not the straight distance between the end loops,
+// which is a fraction of it on a bent tube (one sixth on gmsh's helix pipe, a third on a ring
+// revolved 270 degrees); a quad measured against the surface under its corners, not the closest
+// point of its centroid, which lies inside a thin tube.
+void check_layers(const std::string& file, int volume, double path_length)
+{
+  BOOST_TEST_CONTEXT(file << ", volume " << volume)
+  {
+    const Meshed& M = meshed(file);
+    const SW::Swept_volume_surfaces* v = nullptr;
+    for(const auto& x : M.result.volumes)
+      if(x.volume == volume) v = &x;
+    BOOST_REQUIRE(v != nullptr);
+    const double goal = path_length / M.result.intervals.size;
+    BOOST_TEST(double(v->layers) >= 0.85 * goal);
+    BOOST_TEST(double(v->layers) <= 1.15 * goal);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(sweeps_along_curved_paths)
+{
+  // gmsh's pipe: a disk (radius 0.1) and a rounded rectangle swept along a helix (radius 1, one
+  // turn rising 1; its spline stops at 19/20 of the turn)
+  check_model("cad/gmsh/msh/examples/boolean/pipe.msh", 2);
+  check_layers("cad/gmsh/msh/examples/boolean/pipe.msh", 1, std::sqrt(std::pow(2 * M_PI * 0.95, 2) + 0.95 * 0.95));
+  // a tube revolved 270 degrees at 1.2 (two periodic torus walls), a square bar revolved 90
+  // degrees (mapped cylinder and annulus sectors)
+  check_model("geo/meshing/bent_tube.msh", 2);
+  check_layers("geo/meshing/bent_tube.msh", 1, 1.2 * 1.5 * M_PI);
+  // a round bar bent 90 degrees one way, 90 the other, then 60 out of the plane
+  check_model("geo/meshing/s_bend.msh", 3);
+  check_layers("geo/meshing/s_bend.msh", 1, M_PI / 2);
+  check_layers("geo/meshing/s_bend.msh", 3, 1.2 * M_PI / 3);
+  // a D-shaped bar revolved 270 degrees: its half-torus wall is one mapped surface, where the
+  // interpolation in 3-D folds and the one in the mean value map onto the square does not
+  check_model("geo/meshing/half_torus.msh", 1);
+  const Meshed& H = meshed("geo/meshing/half_torus.msh");
+  bool map_wall = false;
+  for(const auto& r : H.result.surfaces)
+    if(r.method == SW::Surface_mesh_method::MAP && r.meshed && r.quads >= 100) {
+      map_wall = true;
+      BOOST_TEST(r.min_scaled_jacobian > 0.9);
+    }
+  BOOST_TEST(map_wall);
 }
 
 BOOST_AUTO_TEST_CASE(multisweep_caps_are_imprinted_and_unsweepable_volumes_skipped)

@@ -611,6 +611,10 @@ BOOST_AUTO_TEST_CASE(every_one_to_one_volume_of_the_models_is_swept_validly)
       {"cad/hexme/msh/s02o_prism.msh", {1}},
       {"cad/hexme/msh/s03o_pentagon.msh", {1}},
       {"cad/gmsh/msh/examples/boolean/extrude.msh", {1, 2, 3, 4, 5}},
+      {"cad/gmsh/msh/examples/boolean/pipe.msh", {1, 2}},  // along a helix
+      {"geo/meshing/bent_tube.msh", {1, 2}},
+      {"geo/meshing/s_bend.msh", {1, 2, 3}},
+      {"geo/meshing/half_torus.msh", {1}},
   };
   std::size_t total = 0;
   for(const Expected_model& em : models)
@@ -760,7 +764,7 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/stairs/stair4_holes.msh", 8, 5, {3}, 0.5},
       // a corner of a face on a skipped node: meshed by the triangle-pair fallback
       {"geo/stairs/stair3_inverted.msh", 7, 4, {5}, 0.32},
-      {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.42},
+      {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.4},  // 0.41 (0.47 before the fold check measured quads against the normals at their corners)
       // real CAD: a box with a blind quarter-cylinder notch (HexMe s07o), a coaxial cylinder with a
       // groove whose top and bottom circles are one column of the arrangement (gmsh benchmark)
       {"cad/hexme/msh/s07o_notch.msh", 1, 2, {1}, 0.6},

@@ -301,21 +301,19 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   };
   std::vector<std::size_t> periodic_var(ns, std::size_t(-1));
   auto loop_distance = [&](Index s) {
-    // mean distance from samples of loop 0 to samples of loop 1
-    std::vector<Faceted_brep::Point_3> a, b;
-    for(int l = 0; l < 2; ++l)
-      for(const auto& u : brep.surfaces[s].loops[l].uses)
-        for(Node_index n : brep.curves[u.curve].nodes) (l ? b : a).push_back(brep.points[n]);
-    std::size_t sa = (std::max<std::size_t>)(1, a.size() / 64), sb = (std::max<std::size_t>)(1, b.size() / 256);
-    double sum = 0;
-    int cnt = 0;
-    for(std::size_t i = 0; i < a.size(); i += sa) {
-      double m = 1e300;
-      for(std::size_t j = 0; j < b.size(); j += sb) m = (std::min)(m, CGAL::squared_distance(a[i], b[j]));
-      sum += std::sqrt(m);
-      ++cnt;
+    // mean distance across the surface between its two loops: its area over the mean length of
+    // the loops, exact for a surface swept by a loop of constant length along a path (Pappus:
+    // cylinder, cone frustum, annulus, torus sector, bent tube). A straight-line distance between
+    // the loops is far too short on a bent tube, whose end loops can be close in space.
+    const auto& S = brep.surfaces[s];
+    double area = 0, len = 0;
+    for(Index t : S.triangles) {
+      const auto& tr = brep.triangles[t];
+      area += std::sqrt(CGAL::squared_area(brep.points[tr[0]], brep.points[tr[1]], brep.points[tr[2]]));
     }
-    return cnt ? sum / cnt : 0.0;
+    for(int l = 0; l < 2; ++l)
+      for(const auto& u : S.loops[l].uses) len += r.curve_lengths[u.curve];
+    return len > 0 ? area / (len / 2) : 0.0;
   };
   // surface constraints
   std::vector<std::size_t> surface_group(ns, 0);

@@ -11,7 +11,11 @@
 /// triangulation (closest point on this surface's triangles only), then smoothed with the grid
 /// structure kept (Laplacian in index space, projected after each sweep, an iteration kept only
 /// when the minimum scaled Jacobian does not drop). The result is checked for folds (scaled
-/// Jacobian <= 0 against the surface normal).
+/// Jacobian <= 0 against the surface normal under the quad: the mean of the normals at its
+/// corners, internal::quad_surface_normal()). Where the transfinite interpolation of a map in 3-D
+/// folds or is poor (a strongly curved surface such as a half torus, which the blend of its sides
+/// cuts through), it is done again in a one-to-one map of the surface onto the unit square (mean
+/// value weights, Floater 2003) and lifted back onto the triangulation; the better mesh is kept.
 ///
 /// Periodic surfaces (two loops, e.g. a cylinder side) are meshed as rings of columns between the
 /// loops; the rows are marched from one loop to the other (each row moves a fraction of the
@@ -23,6 +27,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <array>
@@ -98,7 +103,7 @@ inline std::vector<Sweep_mesh::Quad> grid_quads(const Sweep_mesh& m, Structured_
   for(const auto& f : q) {
     auto x = element_points(m, f);
     auto n = CGAL::cross_product(x[2] - x[0], x[3] - x[1]);
-    s += n * geo.normal_at(CGAL::centroid(x[0], x[1], x[2], x[3]));
+    s += n * quad_surface_normal(x, geo);
   }
   g.flipped = s < 0;
   if(g.flipped)
@@ -150,6 +155,141 @@ inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const s
       st.push_back({{g.at(i, j), g.at(im, j), g.at(i + 1, j), g.at(i, j - 1), g.at(i, j + 1)}});
     }
   smooth_stencils(m, st, quads, geo, iterations);
+}
+
+// A map of a disk-like surface onto the unit square (u, v) in [0, 1]^2: the loop's four sides
+// (the curve directions of its scheme: +i, +j, -i, -j) go to the square's sides by arc length,
+// the interior nodes of the surface's triangulation solve the linear system of Floater's mean
+// value weights (Floater 2003, "Mean value coordinates", eq. 5.1). With a convex boundary the map
+// is one-to-one (Tutte's theorem as extended by Floater), whatever the surface's curvature, so a
+// transfinite interpolation in (u, v) lifted back onto the triangulation stays on the surface and
+// keeps its order, where one in 3-D can fall through a strongly curved surface (a half torus).
+class Square_map
+{
+public:
+  // `sides[d]`: the triangulation nodes of side d in order (side 0 from (0,0) to (1,0), side 1
+  // from (1,0) to (1,1), side 2 from (1,1) to (0,1), side 3 from (0,1) to (0,0)).
+  bool build(const Faceted_brep& brep, Index s, const std::array<std::vector<Node_index>, 4>& sides)
+  {
+    brep_ = &brep;
+    s_ = s;
+    const auto& S = brep.surfaces[s];
+    std::unordered_map<Node_index, std::size_t> lid;
+    std::vector<Node_index> pts;
+    for(Index t : S.triangles)
+      for(Node_index q : brep.triangles[t])
+        if(lid.emplace(q, pts.size()).second) pts.push_back(q);
+    uv_.assign(pts.size(), SPoint_2(0, 0));
+    std::vector<char> fixed(pts.size(), 0);
+    for(int d = 0; d < 4; ++d) {
+      const auto& n = sides[std::size_t(d)];
+      if(n.size() < 2) return false;
+      std::vector<double> f(n.size(), 0);
+      for(std::size_t k = 1; k < n.size(); ++k) f[k] = f[k - 1] + std::sqrt(CGAL::squared_distance(brep.points[n[k - 1]], brep.points[n[k]]));
+      if(!(f.back() > 0)) return false;
+      for(std::size_t k = 0; k < n.size(); ++k) {
+        auto it = lid.find(n[k]);
+        if(it == lid.end()) return false;
+        const double t = f[k] / f.back();
+        const SPoint_2 q = d == 0 ? SPoint_2(t, 0) : d == 1 ? SPoint_2(1, t) : d == 2 ? SPoint_2(1 - t, 1) : SPoint_2(0, 1 - t);
+        if(!fixed[it->second]) uv_[it->second] = q;  // a corner keeps the first side's value (the same point)
+        fixed[it->second] = 1;
+      }
+    }
+    std::vector<std::size_t> unk(pts.size(), std::size_t(-1));
+    std::size_t nu = 0;
+    for(std::size_t k = 0; k < pts.size(); ++k)
+      if(!fixed[k]) unk[k] = nu++;
+    if(nu > 0) {
+      // mean value weight of the edge (i, j) in a triangle (i, j, o), from the angle at i
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(nu), 2);
+      for(Index t : S.triangles) {
+        const auto& tr = brep.triangles[t];
+        for(int k = 0; k < 3; ++k) {
+          const std::size_t i = lid[tr[k]];
+          if(unk[i] == std::size_t(-1)) continue;
+          const SPoint_3& xi = brep.points[tr[k]];
+          const SVector_3 a = brep.points[tr[(k + 1) % 3]] - xi, b = brep.points[tr[(k + 2) % 3]] - xi;
+          const double la = std::sqrt(a.squared_length()), lb = std::sqrt(b.squared_length());
+          if(!(la > 0) || !(lb > 0)) continue;
+          const double c = (std::max)(-1.0, (std::min)(1.0, (a * b) / (la * lb)));
+          const double th = std::tan(std::acos(c) / 2);  // tan(alpha / 2), alpha the angle at i
+          const std::pair<std::size_t, double> nb[2] = {{lid[tr[(k + 1) % 3]], th / la}, {lid[tr[(k + 2) % 3]], th / lb}};
+          for(const auto& e : nb) {
+            trip.emplace_back(Eigen::Index(unk[i]), Eigen::Index(unk[i]), e.second);
+            if(unk[e.first] != std::size_t(-1)) trip.emplace_back(Eigen::Index(unk[i]), Eigen::Index(unk[e.first]), -e.second);
+            else {
+              rhs(Eigen::Index(unk[i]), 0) += e.second * uv_[e.first].x();
+              rhs(Eigen::Index(unk[i]), 1) += e.second * uv_[e.first].y();
+            }
+          }
+        }
+      }
+      Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(nu), static_cast<Eigen::Index>(nu));
+      A.setFromTriplets(trip.begin(), trip.end());
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+      solver.analyzePattern(A);
+      solver.factorize(A);
+      if(solver.info() != Eigen::Success) return false;
+      const Eigen::MatrixXd x = solver.solve(rhs);
+      if(solver.info() != Eigen::Success) return false;
+      for(std::size_t k = 0; k < pts.size(); ++k)
+        if(unk[k] != std::size_t(-1)) uv_[k] = SPoint_2(x(Eigen::Index(unk[k]), 0), x(Eigen::Index(unk[k]), 1));
+    }
+    std::vector<SK::Triangle_3> t2;
+    for(Index t : S.triangles) {
+      const auto& tr = brep.triangles[t];
+      SPoint_2 q[3];
+      for(int k = 0; k < 3; ++k) q[k] = uv_[lid[tr[k]]];
+      t2.emplace_back(SPoint_3(q[0].x(), q[0].y(), 0), SPoint_3(q[1].x(), q[1].y(), 0), SPoint_3(q[2].x(), q[2].y(), 0));
+    }
+    chart_.build(std::move(t2));
+    return true;
+  }
+  // (u, v) -> point of the triangulation (barycentric in the (u, v) triangle nearest to it)
+  SPoint_3 lift(double u, double v) const
+  {
+    auto r = chart_.closest(SPoint_3(u, v, 0));
+    const SK::Triangle_3& T = chart_.triangle(r.second);
+    const double ax = T[0].x(), ay = T[0].y(), bx = T[1].x(), by = T[1].y(), cx = T[2].x(), cy = T[2].y();
+    const double d = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+    const auto& tr = brep_->triangles[brep_->surfaces[s_].triangles[r.second]];
+    if(std::abs(d) < 1e-300) return brep_->points[tr[0]];
+    const double px = r.first.x(), py = r.first.y();
+    const double l1 = ((px - ax) * (cy - ay) - (cx - ax) * (py - ay)) / d, l2 = ((bx - ax) * (py - ay) - (px - ax) * (by - ay)) / d;
+    const double l0 = 1 - l1 - l2;
+    const SPoint_3 &A = brep_->points[tr[0]], &B = brep_->points[tr[1]], &C = brep_->points[tr[2]];
+    return SPoint_3(l0 * A.x() + l1 * B.x() + l2 * C.x(), l0 * A.y() + l1 * B.y() + l2 * C.y(), l0 * A.z() + l1 * B.z() + l2 * C.z());
+  }
+
+private:
+  const Faceted_brep* brep_ = nullptr;
+  Index s_ = 0;
+  std::vector<SPoint_2> uv_;
+  Triangle_projector chart_;
+};
+
+// Arc-length fractions along the polyline `line` of points `p` lying on it, in order.
+inline std::vector<double> polyline_fractions(const std::vector<SPoint_3>& line, const std::vector<SPoint_3>& p)
+{
+  std::vector<double> cum(line.size(), 0);
+  for(std::size_t k = 1; k < line.size(); ++k) cum[k] = cum[k - 1] + std::sqrt(CGAL::squared_distance(line[k - 1], line[k]));
+  std::vector<double> f;
+  std::size_t seg = 0;
+  for(const SPoint_3& q : p) {
+    // the nearest segment at or after the previous one
+    double best = 1e300, at = 0;
+    for(std::size_t k = seg; k + 1 < line.size(); ++k) {
+      const SVector_3 e = line[k + 1] - line[k];
+      const double l2 = e.squared_length();
+      const double t = l2 > 0 ? (std::max)(0.0, (std::min)(1.0, ((q - line[k]) * e) / l2)) : 0;
+      const double d = CGAL::squared_distance(q, line[k] + t * e);
+      if(d < best) { best = d; at = cum[k] + t * std::sqrt(l2); seg = k; }
+    }
+    f.push_back(cum.back() > 0 ? at / cum.back() : 0);
+  }
+  return f;
 }
 
 } // namespace internal
@@ -209,11 +349,17 @@ inline bool mesh_map_surface(const Faceted_brep& brep, Index s, const Surface_cl
                       vl = fractions(side[3], true);
   const P3 P00 = mesh.nodes[out.at(0, 0)], P10 = mesh.nodes[out.at(ni, 0)], P01 = mesh.nodes[out.at(0, nj)],
            P11 = mesh.nodes[out.at(ni, nj)];
+  // the grid line intersection of transfinite interpolation in (u, v) for boundary fractions
+  auto tfi_uv = [](double b, double t, double l, double r, double& u, double& v) {
+    const double du = t - b, dv = r - l;
+    const double den = 1 - du * dv;
+    u = (b + l * du) / den;
+    v = (l + b * dv) / den;
+  };
   for(std::size_t j = 1; j < nj; ++j)
     for(std::size_t i = 1; i < ni; ++i) {
-      const double du = ut[i] - ub[i], dv = vr[j] - vl[j];
-      const double den = 1 - du * dv;
-      const double u = (ub[i] + vl[j] * du) / den, v = (vl[j] + ub[i] * dv) / den;
+      double u, v;
+      tfi_uv(ub[i], ut[i], vl[j], vr[j], u, v);
       const P3 &B = mesh.nodes[out.at(i, 0)], &T = mesh.nodes[out.at(i, nj)], &Lf = mesh.nodes[out.at(0, j)],
                &R = mesh.nodes[out.at(ni, j)];
       double c[3];
@@ -225,7 +371,55 @@ inline bool mesh_map_surface(const Faceted_brep& brep, Index s, const Surface_cl
   quads = internal::grid_quads(mesh, out, geo);
   internal::smooth_grid(mesh, out, quads, geo, smoothing_iterations);
   std::size_t folded = 0;
-  internal::min_quad_quality(mesh, quads, geo, &folded);
+  const double quality = internal::min_quad_quality(mesh, quads, geo, &folded);
+  // On a strongly curved surface (a half torus) the interpolation in 3-D falls through the
+  // surface and its projection folds: interpolate in a one-to-one map of the surface onto the
+  // unit square instead (internal::Square_map) and keep the better of the two meshes.
+  if((folded > 0 || quality < 0.3) && ni > 1 && nj > 1) {
+    std::array<std::vector<Node_index>, 4> tside;
+    for(std::size_t t = 0; t < nu; ++t) {
+      const std::size_t k = (start + t) % nu;
+      std::vector<Node_index> n = brep.curves[L.uses[k].curve].nodes;
+      if(L.uses[k].reversed) std::reverse(n.begin(), n.end());
+      auto& sd = tside[std::size_t(dir[k])];
+      sd.insert(sd.end(), sd.empty() ? n.begin() : n.begin() + 1, n.end());
+    }
+    internal::Square_map sq;
+    if(sq.build(brep, s, tside)) {
+      auto fr = [&](int d, const std::vector<Mesh_node_index>& v, bool rev) {
+        std::vector<P3> line, p;
+        for(Node_index q : tside[std::size_t(d)]) line.push_back(brep.points[q]);
+        for(Mesh_node_index q : v) p.push_back(mesh.nodes[q]);
+        std::vector<double> f = internal::polyline_fractions(line, p);
+        if(rev) { std::reverse(f.begin(), f.end()); for(double& x : f) x = 1 - x; }
+        return f;
+      };
+      const std::vector<double> ub2 = fr(0, side[0], false), ut2 = fr(2, side[2], true), vr2 = fr(1, side[1], false),
+                                vl2 = fr(3, side[3], true);
+      std::vector<P3> keep;
+      for(std::size_t j = 1; j < nj; ++j)
+        for(std::size_t i = 1; i < ni; ++i) {
+          keep.push_back(mesh.nodes[out.at(i, j)]);
+          double u, v;
+          tfi_uv(ub2[i], ut2[i], vl2[j], vr2[j], u, v);
+          mesh.nodes[out.at(i, j)] = sq.lift(u, v);
+        }
+      const bool keep_flipped = out.flipped;
+      std::vector<Sweep_mesh::Quad> keep_quads = quads;
+      quads = internal::grid_quads(mesh, out, geo);
+      internal::smooth_grid(mesh, out, quads, geo, smoothing_iterations);
+      std::size_t folded2 = 0;
+      const double quality2 = internal::min_quad_quality(mesh, quads, geo, &folded2);
+      if(folded2 < folded || (folded2 == folded && quality2 > quality)) folded = folded2;
+      else {
+        std::size_t k = 0;
+        for(std::size_t j = 1; j < nj; ++j)
+          for(std::size_t i = 1; i < ni; ++i) mesh.nodes[out.at(i, j)] = keep[k++];
+        out.flipped = keep_flipped;
+        quads = keep_quads;
+      }
+    }
+  }
   if(folded) { reason = std::to_string(folded) + " folded quad(s) after transfinite interpolation"; return false; }
   return true;
 }

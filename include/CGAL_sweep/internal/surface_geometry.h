@@ -18,6 +18,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <unordered_map>
@@ -154,7 +155,20 @@ private:
   int chart_orientation_ = 1;
 };
 
-// Minimum scaled Jacobian of quads against the surface normal at each quad's centre.
+// Normal of the surface under a quad: the normalised sum of the surface's normals at its four
+// corners (the corners lie on the surface; the centroid of a quad on a strongly curved surface,
+// e.g. one quarter of a thin tube, lies far inside it, where the closest triangle can be on the
+// opposite side).
+inline SVector_3 quad_surface_normal(const std::array<SPoint_3, 4>& x, const Meshed_surface_geometry& g)
+{
+  SVector_3 n(0, 0, 0);
+  for(const SPoint_3& p : x) n = n + g.normal_at(p);
+  const double l = std::sqrt(n.squared_length());
+  return l > 0 ? n / l : n;
+}
+
+// Minimum scaled Jacobian of quads against the surface normal under each quad
+// (quad_surface_normal()).
 inline double min_quad_quality(const Sweep_mesh& m, const std::vector<Sweep_mesh::Quad>& quads, const Meshed_surface_geometry& g,
                                std::size_t* folded = nullptr)
 {
@@ -162,8 +176,7 @@ inline double min_quad_quality(const Sweep_mesh& m, const std::vector<Sweep_mesh
   std::size_t nf = 0;
   for(const auto& f : quads) {
     auto x = element_points(m, f);
-    SPoint_3 c = CGAL::centroid(x[0], x[1], x[2], x[3]);
-    double j = quad_scaled_jacobian(x, g.normal_at(c));
+    double j = quad_scaled_jacobian(x, quad_surface_normal(x, g));
     if(j <= 0) ++nf;
     q = (std::min)(q, j);
   }
