@@ -17,9 +17,11 @@
 /// cuts through), it is done again in a one-to-one map of the surface onto the unit square (mean
 /// value weights, Floater 2003) and lifted back onto the triangulation; the better mesh is kept.
 ///
-/// Periodic surfaces (two loops, e.g. a cylinder side) are meshed as rings of columns between the
-/// loops; the rows are marched from one loop to the other (each row moves a fraction of the
-/// remaining way and is projected), which follows curved surfaces such as revolved hole walls.
+/// Periodic surfaces (two loops, e.g. a cylinder side or a bent tube) are meshed as rings of
+/// columns between the loops: each column traced from a node of loop 0 up the gradient of the
+/// harmonic function that is 0 on loop 0 and 1 on loop 1, paired with a node of loop 1, and its
+/// rows placed at equal arc-length fractions along it, which follows curved surfaces such as
+/// revolved hole walls and tubes swept along bent paths.
 
 #include <CGAL_sweep/assign_surface_schemes.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
@@ -807,10 +809,11 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
   double hmean = 0;
   for(std::size_t c = 0; c < n; ++c) hmean += std::sqrt(CGAL::squared_distance(mesh.nodes[A[c]], mesh.nodes[A[(c + 1) % n]]));
   hmean /= double(n);
-  std::vector<std::vector<P3>> rows_of(n);
+  std::vector<std::vector<P3>> rows_of(n), path(n);
   std::vector<P3> landing(n);
   for(std::size_t c = 0; c < n; ++c) {
     P3 p = mesh.nodes[A[c]];
+    path[c].push_back(p);
     double up = 0, uv;
     internal::SVector_3 g;
     std::vector<P3>& rc = rows_of[c];
@@ -832,6 +835,7 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
         rc.push_back(geo.project(p + w * (q - p)));
       }
       p = q;
+      path[c].push_back(p);
       up = uq;
     }
     (void)up;
@@ -844,6 +848,7 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
       P3 q = geo.project(p + (step / gl) * g);
       if(CGAL::squared_distance(q, p) < 1e-24) break;
       p = q;
+      path[c].push_back(p);
       if((1 - uv) / gl < 1e-3 * hmean) break;
     }
     landing[c] = p;
@@ -872,11 +877,24 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
   out.nodes.assign(n * (m + 1), 0);
   for(std::size_t c = 0; c < n; ++c) { out.nodes[c] = A[c]; out.nodes[m * n + c] = B[c]; }
   for(std::size_t c = 0; c < n; ++c) {
-    // spread the gap between the landing point and the paired node over the column
+    // The rows at equal arc-length fractions of the traced column (on a cylinder or a bent tube
+    // each row's nodes are then a fixed fraction of the way along their columns, which the level
+    // sets of the piecewise-linear harmonic function are only up to the triangulation's error:
+    // rows that wobble along a straight hole), then the gap between the column's landing point
+    // and its paired node of loop 1 spread over the rows.
+    std::vector<P3> col = path[c];
+    if(col.size() < 2) col.assign(2, mesh.nodes[A[c]]);
     const internal::SVector_3 gap = mesh.nodes[B[c]] - landing[c];
+    std::vector<double> cum(col.size(), 0);
+    for(std::size_t k = 1; k < col.size(); ++k) cum[k] = cum[k - 1] + std::sqrt(CGAL::squared_distance(col[k - 1], col[k]));
+    std::size_t seg = 0;
     for(std::size_t r = 1; r < m; ++r) {
-      P3 q = r - 1 < rows_of[c].size() ? rows_of[c][r - 1]
-                                      : mesh.nodes[A[c]] + (double(r) / double(m)) * (mesh.nodes[B[c]] - mesh.nodes[A[c]]);
+      const double at = cum.back() * double(r) / double(m);
+      while(seg + 2 < col.size() && cum[seg + 1] < at) ++seg;
+      const double len = cum[seg + 1] - cum[seg];
+      const double w = len > 0 ? (std::min)(1.0, (std::max)(0.0, (at - cum[seg]) / len)) : 0;
+      P3 q = cum.back() > 0 ? col[seg] + w * (col[seg + 1] - col[seg])
+                            : mesh.nodes[A[c]] + (double(r) / double(m)) * (mesh.nodes[B[c]] - mesh.nodes[A[c]]);
       q = geo.project(q + (double(r) / double(m)) * gap);
       out.nodes[r * n + c] = mesh.add_node(q, Mesh_node_owner{2, S.id});
     }
