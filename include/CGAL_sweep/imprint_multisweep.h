@@ -261,6 +261,144 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   return out;
 }
 
+/// The map of one cap layer into the arrangement's plane (Cai & Tautges 2014, Algorithm 2,
+/// SrcToTgt / TgtToSrc: the imprint of a loop on the next layer is its image under the harmonic
+/// cage that maps the boundary loops of one layer onto those of the next). It is built per slab
+/// from the slab's boundary loops at its upper cap layer (the columns' nodes there, projected
+/// across the sweep) and the positions of the same columns in the arrangement, which the slabs
+/// below have already mapped: composing the slab maps takes every layer into the frame of the
+/// lowest one. A point of the layer moves by the interpolated displacement of the loops: harmonic
+/// coordinates on the multiply-connected cage of the slab's cross-section (Cai & Tautges 2014,
+/// §3.3, eqs. 6-7) inside it, mean value coordinates of all its loops (Hormann & Floater 2006,
+/// eq. 11) outside it, where no cage holds the point (a cap facing down over the slab, a hole).
+/// Both interpolate the loops and reproduce affine maps. Where no column moves across the sweep
+/// (linking surfaces parallel to it) the map is the identity.
+class Layer_frame_map
+{
+public:
+  typedef std::vector<std::vector<SPoint_2>> Loops;
+
+  Layer_frame_map() {}
+
+  /// `loops`: the slab's boundary loops on the layer; `frame`: the same points in the arrangement.
+  /// Displacements up to `tolerance` are ignored (the identity). \throws Input_error for loops that
+  /// are no cage (crossing, touching).
+  Layer_frame_map(const Loops& loops, const Loops& frame, double tolerance)
+  {
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(std::size_t i = 0; i < loops[l].size(); ++i) drift_ = (std::max)(drift_, std::sqrt(CGAL::squared_distance(loops[l][i], frame[l][i])));
+    if(!(drift_ > tolerance)) return;
+    loops_ = loops;
+    shift_.resize(loops.size());
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(std::size_t i = 0; i < loops[l].size(); ++i)
+        shift_[l].push_back({{frame[l][i].x() - loops[l][i].x(), frame[l][i].y() - loops[l][i].y()}});
+    // nesting depth: even for outer loops (counter-clockwise), odd for holes (clockwise)
+    const std::size_t n = loops_.size();
+    std::vector<int> depth(n, 0);
+    for(std::size_t l = 0; l < n; ++l)
+      for(std::size_t m = 0; m < n; ++m)
+        if(m != l && inside(loops_[m], loops_[l][0])) ++depth[l];
+    for(std::size_t l = 0; l < n; ++l)
+      if((area(loops_[l]) > 0) != (depth[l] % 2 == 0)) {
+        std::reverse(loops_[l].begin(), loops_[l].end());
+        std::reverse(shift_[l].begin(), shift_[l].end());
+      }
+    for(std::size_t o = 0; o < n; ++o) {
+      if(depth[o] % 2) continue;
+      std::vector<std::size_t> ids(1, o);
+      for(std::size_t h = 0; h < n; ++h)
+        if(depth[h] == depth[o] + 1 && inside(loops_[o], loops_[h][0])) ids.push_back(h);
+      Loops cl;
+      for(std::size_t l : ids) cl.push_back(loops_[l]);
+      Cage c;
+      c.cage.reset(new Harmonic_cage_2<SK>(cl));
+      c.values.resize(Eigen::Index(c.cage->number_of_cage_vertices()), 2);
+      for(std::size_t j = 0; j < ids.size(); ++j)
+        for(std::size_t i = 0; i < loops_[ids[j]].size(); ++i) {
+          const Eigen::Index row = Eigen::Index(c.cage->cage_vertex_index(j, i));
+          c.values(row, 0) = shift_[ids[j]][i][0];
+          c.values(row, 1) = shift_[ids[j]][i][1];
+        }
+      cages_.push_back(std::move(c));
+    }
+  }
+
+  bool is_identity() const { return loops_.empty(); }
+  /// The largest displacement of a loop point (also when it is ignored).
+  double drift() const { return drift_; }
+
+  SPoint_2 operator()(const SPoint_2& p) const
+  {
+    if(is_identity()) return p;
+    for(const Cage& c : cages_)
+      if(c.cage->is_in_domain(p)) {
+        const Eigen::MatrixXd d = c.cage->interpolate(c.values, c.cage->locate(std::vector<SPoint_2>(1, p)));
+        return SPoint_2(p.x() + d(0, 0), p.y() + d(0, 1));
+      }
+    // mean value coordinates, signed angles (tan(a/2) = A / (r r' + D))
+    double W = 0, sx = 0, sy = 0;
+    for(std::size_t l = 0; l < loops_.size(); ++l) {
+      const auto& L = loops_[l];
+      const std::size_t m = L.size();
+      std::vector<double> r(m), t(m);
+      for(std::size_t i = 0; i < m; ++i) {
+        r[i] = std::sqrt(CGAL::squared_distance(L[i], p));
+        if(r[i] == 0) return SPoint_2(p.x() + shift_[l][i][0], p.y() + shift_[l][i][1]);
+      }
+      for(std::size_t i = 0; i < m; ++i) {
+        const std::size_t j = (i + 1) % m;
+        const double ax = L[i].x() - p.x(), ay = L[i].y() - p.y(), bx = L[j].x() - p.x(), by = L[j].y() - p.y();
+        const double den = r[i] * r[j] + ax * bx + ay * by;
+        t[i] = den > 1e-14 * r[i] * r[j] ? (ax * by - ay * bx) / den : 0;
+      }
+      for(std::size_t i = 0; i < m; ++i) {
+        const double w = (t[(i + m - 1) % m] + t[i]) / r[i];
+        W += w;
+        sx += w * shift_[l][i][0];
+        sy += w * shift_[l][i][1];
+      }
+    }
+    if(!(std::abs(W) > 1e-12)) {  // degenerate: inverse-distance weights
+      W = sx = sy = 0;
+      for(std::size_t l = 0; l < loops_.size(); ++l)
+        for(std::size_t i = 0; i < loops_[l].size(); ++i) {
+          const double w = 1. / CGAL::squared_distance(loops_[l][i], p);
+          W += w;
+          sx += w * shift_[l][i][0];
+          sy += w * shift_[l][i][1];
+        }
+    }
+    return SPoint_2(p.x() + sx / W, p.y() + sy / W);
+  }
+
+private:
+  static double area(const std::vector<SPoint_2>& L)
+  {
+    double a = 0;
+    for(std::size_t i = 0, j = L.size() - 1; i < L.size(); j = i++) a += L[j].x() * L[i].y() - L[i].x() * L[j].y();
+    return a / 2;
+  }
+  static bool inside(const std::vector<SPoint_2>& L, const SPoint_2& p)
+  {
+    bool in = false;
+    for(std::size_t i = 0, j = L.size() - 1; i < L.size(); j = i++)
+      if((L[i].y() > p.y()) != (L[j].y() > p.y()) &&
+         p.x() < (L[j].x() - L[i].x()) * (p.y() - L[i].y()) / (L[j].y() - L[i].y()) + L[i].x())
+        in = !in;
+    return in;
+  }
+  struct Cage
+  {
+    std::unique_ptr<Harmonic_cage_2<SK>> cage;
+    Eigen::MatrixXd values;  // displacement of every cage vertex
+  };
+  Loops loops_;
+  std::vector<std::vector<std::array<double, 2>>> shift_;
+  std::vector<Cage> cages_;
+  double drift_ = 0;
+};
+
 /// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
 /// of its linking surfaces (`surface_quads`, by surface index) and the curve meshes of its caps.
 /// Caps with quads already (`surface_quads` not empty) keep them. On success the new cap nodes
@@ -432,10 +570,102 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   // circle of the part on two levels not joined by a linking surface, e.g. a groove) are one node
   // (the position of a column is that of its lowest node, a curve node of a cap: on the input's
   // curve, where the column's other nodes may sit on the facets of a curved linking surface)
-  std::vector<SPoint_2> column_uv;
-  for(const auto& col : columns) {
-    const Vector_3 p = mesh.nodes[col[0]] - CGAL::ORIGIN;
-    column_uv.emplace_back(p * iv.e1, p * iv.e2);
+  // The sweep direction: the first target's normal, unless that cap is tilted against the linking
+  // surfaces (a cone or a chamfer as the target): then the direction to which the linking surfaces
+  // are most nearly parallel (the least eigenvector of their area-weighted normal tensor).
+  {
+    Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
+    for(const auto& Q : lquads) {
+      const Vector_3 n = CGAL::cross_product(mesh.nodes[Q[2]] - mesh.nodes[Q[0]], mesh.nodes[Q[3]] - mesh.nodes[Q[1]]);
+      const double len = std::sqrt(n.squared_length());
+      if(!(len > 0)) continue;
+      const Eigen::Vector3d e(n.x(), n.y(), n.z());
+      T += e * e.transpose() / len;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(T);
+    const Eigen::Vector3d d = es.eigenvectors().col(0);
+    Vector_3 axis(d(0), d(1), d(2));
+    const double cosine = (axis * iv.up) / std::sqrt(iv.up.squared_length());
+    if(es.eigenvalues()(0) < 0.25 * es.eigenvalues()(1) && std::abs(cosine) < std::cos(15 * CGAL_PI / 180)) {
+      iv.up = cosine > 0 ? axis : -axis;
+      const Vector_3 t = std::abs(iv.up.x()) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0);
+      iv.e1 = CGAL::cross_product(iv.up, t);
+      iv.e1 = iv.e1 / std::sqrt(iv.e1.squared_length());
+      iv.e2 = CGAL::cross_product(iv.up, iv.e1);
+    }
+  }
+  // Positions of the columns in the arrangement: the projection of the lowest node of each, mapped
+  // layer by layer into the frame of layer 0 by the cages of the slabs below it (Cai & Tautges 2014,
+  // Algorithm 2; Layer_frame_map). Where the linking surfaces are parallel to the sweep every map is
+  // the identity and a column is where its lowest node projects.
+  auto project = [&](Mesh_node_index n) {
+    const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
+    return SPoint_2(p * iv.e1, p * iv.e2);
+  };
+  std::vector<Layer_frame_map> frames(iv.transitions.size());
+  std::vector<SPoint_2> column_uv(columns.size());
+  {
+    double scale = 0;
+    {
+      CGAL::Bbox_3 box;
+      for(const auto& col : columns) box += mesh.nodes[col[0]].bbox();
+      scale = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) + CGAL::square(box.zmax() - box.zmin()));
+    }
+    std::vector<std::size_t> first_of_layer;  // columns by their lowest layer
+    std::vector<U> by_low(columns.size());
+    for(U c = 0; c < columns.size(); ++c) by_low[c] = c;
+    std::stable_sort(by_low.begin(), by_low.end(), [&](U x, U y) { return column_low[x] < column_low[y]; });
+    std::size_t next = 0;
+    for(std::size_t j = 0; j < iv.transitions.size(); ++j) {
+      const std::size_t t = iv.transitions[j];
+      if(j > 0) {
+        // the slab's boundary loops on layer t: the rows of the linking quads just below it
+        std::map<Mesh_node_index, std::vector<Mesh_node_index>> adj;
+        auto layer_of = [&](Mesh_node_index n) {
+          auto it = layer.find(n);
+          return it == layer.end() ? long(-1) : it->second - lo;
+        };
+        for(const auto& Q : lquads) {
+          std::vector<Mesh_node_index> top;
+          int bottom = 0;
+          for(Mesh_node_index n : Q) {
+            const long k = layer_of(n);
+            if(k == long(t)) top.push_back(n);
+            else if(k == long(t) - 1) ++bottom;
+          }
+          if(top.size() == 2 && bottom == 2) {
+            adj[top[0]].push_back(top[1]);
+            adj[top[1]].push_back(top[0]);
+          }
+        }
+        try {
+          Layer_frame_map::Loops loops, frame;
+          std::map<Mesh_node_index, char> done;
+          for(const auto& a : adj) {
+            if(done.count(a.first)) continue;
+            loops.emplace_back();
+            frame.emplace_back();
+            Mesh_node_index prev = NONE, v = a.first;
+            do {
+              const auto& nb = adj.at(v);
+              if(nb.size() != 2 || done.count(v)) throw Sweep_failure("the rows below layer " + std::to_string(t) + " are not loops");
+              done[v] = 1;
+              loops.back().push_back(project(v));
+              frame.back().push_back(column_uv[column_index.at(v)]);
+              const Mesh_node_index w = nb[0] != prev ? nb[0] : nb[1];
+              prev = v;
+              v = w;
+            } while(v != a.first);
+          }
+          frames[j] = Layer_frame_map(loops, frame, 1e-9 * scale);
+        } catch(const std::exception&) {
+          frames[j] = Layer_frame_map();  // no cage: the projection as it is
+        }
+      }
+      for(; next < by_low.size() && column_low[by_low[next]] <= t; ++next)
+        column_uv[by_low[next]] = frames[j](project(columns[by_low[next]][0]));
+    }
+    for(; next < by_low.size(); ++next) column_uv[by_low[next]] = project(columns[by_low[next]][0]);
   }
   double shortest = std::numeric_limits<double>::max();
   for(std::size_t c = 0; c < caps.size(); ++c)
@@ -687,9 +917,10 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         if(col != column_of.end()) { a[j] = col->second; continue; }
         auto it = local.find(n);
         if(it == local.end()) {
-          const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
           it = local.emplace(n, U(iv.uv.size())).first;
-          iv.uv.emplace_back(p * iv.e1, p * iv.e2);
+          const std::size_t j = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), std::size_t(cap_layer[c])) -
+                                            iv.transitions.begin());
+          iv.uv.push_back(frames[j](project(n)));
           premeshed.emplace_back(it->second, n);
           premeshed_layer.push_back(std::size_t(cap_layer[c]));
         }
