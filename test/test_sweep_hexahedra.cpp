@@ -765,6 +765,12 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       // groove whose top and bottom circles are one column of the arrangement (gmsh benchmark)
       {"cad/hexme/msh/s07o_notch.msh", 1, 2, {1}, 0.6},
       {"cad/gmsh/msh/benchmarks/brep/cylinder2.msh", 1, 3, {1, 7}, 0.6},
+      // linking surfaces not parallel to the sweep: the caps' loops placed in the arrangement by
+      // the slabs' cage maps. The block's outline overhangs the lower outline of the drafted plate
+      // (refused as a projection); drafted walls on three levels; a drafted blind hole
+      {"geo/multisweep/overhang_step.msh", 3, 2, {2}, 0.25},
+      {"geo/multisweep/drafted_steps.msh", 4, 3, {2}, 0.45},
+      {"geo/multisweep/drafted_hole.msh", 3, 2, {5}, 0.3},
   };
 
   std::string last;
@@ -810,6 +816,52 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
   const auto b = run_model("geo/multisweep/two_bosses_through_hole.msh", Sweep_placement::HARMONIC);
   BOOST_TEST(a->surfaces.mesh.nodes == b->surfaces.mesh.nodes);
   BOOST_TEST(a->surfaces.mesh.volumes[0].hexahedra == b->surfaces.mesh.volumes[0].hexahedra);
+}
+
+// The map of a layer into the arrangement (Cai & Tautges 2014, Algorithm 2): the identity where
+// no loop point moves; an affine motion of the loops is reproduced inside the cage (harmonic
+// coordinates), in its hole and outside it (mean value coordinates).
+BOOST_AUTO_TEST_CASE(layer_frame_maps_reproduce_affine_motions_of_the_loops)
+{
+  typedef internal::SPoint_2 P;
+  const internal::Layer_frame_map::Loops loops = {{P(0, 0), P(4, 0), P(4, 3), P(0, 3)}, {P(1.5, 1), P(2.5, 1), P(2.5, 2), P(1.5, 2)}};
+  auto affine = [](const P& p) { return P(1.1 * p.x() + 0.2 * p.y() - 0.3, -0.1 * p.x() + 0.9 * p.y() + 0.5); };
+  internal::Layer_frame_map::Loops image = loops;
+  for(auto& L : image)
+    for(auto& p : L) p = affine(p);
+  const internal::Layer_frame_map still(loops, loops, 1e-12);
+  BOOST_TEST(still.is_identity());
+  BOOST_TEST(still(P(0.7, 0.4)) == P(0.7, 0.4));
+  const internal::Layer_frame_map f(loops, image, 1e-12);
+  BOOST_TEST(!f.is_identity());
+  BOOST_TEST(f.drift() > 0.5);
+  BOOST_TEST(f.covers(P(0.5, 0.5)));
+  BOOST_TEST(!f.covers(P(2, 1.5)));  // in the hole
+  BOOST_TEST(!f.covers(P(5, 1)));
+  for(const P& p : {P(0.5, 0.5), P(3.2, 2.6), P(1, 1.5), P(2, 1.5), P(5, 1), P(-1, 4)}) {
+    const P q = f(p), e = affine(p);
+    BOOST_TEST(std::sqrt(CGAL::squared_distance(q, e)) < 1e-6, p << " -> " << q << ", expected " << e);
+  }
+}
+
+// gmsh's t20 (slabs of a hexagonal part with a conical bottom and a chamfered top): the sweep runs
+// along the linking surfaces, not along the first target's normal (a 30-degree cone); the columns
+// of the mapped walls lean, and the top caps' loops, mapped through the slab's cage, no longer
+// cross. The volumes are then refused for their tilted caps (31 degrees to the sweep).
+BOOST_AUTO_TEST_CASE(t20_slabs_are_refused_for_their_tilted_caps_not_for_crossing_imprints)
+{
+  const auto r = run_model("cad/gmsh/msh/tutorials/t20.msh", Sweep_placement::HARMONIC);
+  int seen = 0;
+  for(const auto& s : r->surfaces.skipped)
+    if(s.volume == 4 || s.volume == 6) {
+      ++seen;
+      BOOST_TEST_CONTEXT("volume " << s.volume)
+      {
+        BOOST_TEST(s.reason.find("a tilted cap") != std::string::npos, s.reason);
+        BOOST_TEST(s.reason.find("cross each other") == std::string::npos, s.reason);
+      }
+    }
+  BOOST_TEST(seen == 2);
 }
 
 // What imprinting refuses, with the reason: imprints that cross, caps that are not flat across the

@@ -16,11 +16,17 @@
 ///     linking surfaces). Every cap lies on one layer; layer 0 is the lowest cap, the layers grow
 ///     away from the first target.
 ///  2. **Edge patches and their propagation** (Algorithm 2): every column is one node of the
-///     *arrangement*, the plane across the sweep direction onto which the columns project; every
-///     boundary edge of a cap is one of its edges. A cap loop therefore appears in the arrangement
-///     at every layer, including those where it is not a curve of the model: that is the
-///     imprint of the loop on the other caps (target to source and source to target at once,
-///     Algorithm 3).
+///     *arrangement*, a plane across the sweep direction; every boundary edge of a cap is one of
+///     its edges. A cap loop therefore appears in the arrangement at every layer, including those
+///     where it is not a curve of the model: that is the imprint of the loop on the other caps
+///     (target to source and source to target at once, Algorithm 3). A column's position in the
+///     arrangement is propagated slab by slab (SrcToTgt and TgtToSrc): the slab its loop is
+///     imprinted on maps the column's end node there into the arrangement by the displacement of
+///     the slab's boundary loops (Layer_frame_map: harmonic coordinates inside the slab's cage, mean
+///     value coordinates outside it). Composed, the maps take every cap layer into one frame, so
+///     loops of caps on different layers keep their nesting where the linking surfaces taper,
+///     lean or are drafted. Where the linking surfaces are parallel to the sweep every map is the
+///     identity and a column sits where its lowest node projects.
 ///  3. **Intersection processing** (Algorithm 4): the faces of the arrangement are the regions
 ///     between the projected loops (a constrained Delaunay triangulation of the columns with the
 ///     edges as constraints, flooded between constraints). Nested and disjoint loops and loops
@@ -45,8 +51,10 @@
 /// by multisweep_hexahedra() (multisweep_hexahedra.h).
 ///
 /// The arrangement's plane is one plane for the whole volume, normal to the direction from the
-/// first target into the volume: multisweeps whose layers turn (revolved many-to-one volumes) are
-/// refused by the checks above rather than meshed wrongly.
+/// first target into the volume, or, where that cap is tilted against the linking surfaces by more
+/// than 15 degrees (a cone or a chamfer as the target), normal to the direction the linking
+/// surfaces are most nearly parallel to. Multisweeps whose layers turn (revolved many-to-one
+/// volumes) are refused by the checks above rather than meshed wrongly.
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Sweep_mesh.h>
@@ -287,8 +295,9 @@ public:
   {
     for(std::size_t l = 0; l < loops.size(); ++l)
       for(std::size_t i = 0; i < loops[l].size(); ++i) drift_ = (std::max)(drift_, std::sqrt(CGAL::squared_distance(loops[l][i], frame[l][i])));
-    if(!(drift_ > tolerance)) return;
     loops_ = loops;
+    if(!(drift_ > tolerance)) return;
+    identity_ = false;
     shift_.resize(loops.size());
     for(std::size_t l = 0; l < loops.size(); ++l)
       for(std::size_t i = 0; i < loops[l].size(); ++i)
@@ -324,7 +333,14 @@ public:
     }
   }
 
-  bool is_identity() const { return loops_.empty(); }
+  bool is_identity() const { return identity_; }
+  /// True when `p` is inside the slab's cross-section on the layer (inside an odd number of loops).
+  bool covers(const SPoint_2& p) const
+  {
+    bool in = false;
+    for(const auto& L : loops_) in = in != inside(L, p);
+    return in;
+  }
   /// The largest displacement of a loop point (also when it is ignored).
   double drift() const { return drift_; }
 
@@ -397,6 +413,7 @@ private:
   std::vector<std::vector<std::array<double, 2>>> shift_;
   std::vector<Cage> cages_;
   double drift_ = 0;
+  bool identity_ = true;
 };
 
 /// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
@@ -602,7 +619,10 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
     return SPoint_2(p * iv.e1, p * iv.e2);
   };
-  std::vector<Layer_frame_map> frames(iv.transitions.size());
+  // frames[2 s] and frames[2 s + 1]: slab s's maps on its lower and upper cap layers
+  const std::size_t nslabs = iv.transitions.size() - 1;
+  std::vector<Layer_frame_map> frames(2 * nslabs);
+  std::vector<char> frame_built(2 * nslabs, 0);
   std::vector<SPoint_2> column_uv(columns.size());
   {
     double scale = 0;
@@ -611,61 +631,127 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       for(const auto& col : columns) box += mesh.nodes[col[0]].bbox();
       scale = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) + CGAL::square(box.zmax() - box.zmin()));
     }
-    std::vector<std::size_t> first_of_layer;  // columns by their lowest layer
-    std::vector<U> by_low(columns.size());
-    for(U c = 0; c < columns.size(); ++c) by_low[c] = c;
-    std::stable_sort(by_low.begin(), by_low.end(), [&](U x, U y) { return column_low[x] < column_low[y]; });
-    std::size_t next = 0;
-    for(std::size_t j = 0; j < iv.transitions.size(); ++j) {
-      const std::size_t t = iv.transitions[j];
-      if(j > 0) {
-        // the slab's boundary loops on layer t: the rows of the linking quads just below it
-        std::map<Mesh_node_index, std::vector<Mesh_node_index>> adj;
-        auto layer_of = [&](Mesh_node_index n) {
-          auto it = layer.find(n);
-          return it == layer.end() ? long(-1) : it->second - lo;
-        };
-        for(const auto& Q : lquads) {
-          std::vector<Mesh_node_index> top;
-          int bottom = 0;
-          for(Mesh_node_index n : Q) {
-            const long k = layer_of(n);
-            if(k == long(t)) top.push_back(n);
-            else if(k == long(t) - 1) ++bottom;
-          }
-          if(top.size() == 2 && bottom == 2) {
-            adj[top[0]].push_back(top[1]);
-            adj[top[1]].push_back(top[0]);
-          }
+    auto layer_of = [&](Mesh_node_index n) {
+      auto it = layer.find(n);
+      return it == layer.end() ? long(-1) : it->second - lo;
+    };
+    auto slab_of = [&](std::size_t k) {  // the slab whose lower layer is k
+      return std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), k) - iv.transitions.begin());
+    };
+    // the boundary loops of slab s on its lower (side 0) or upper (side 1) layer: the rows of the
+    // linking quads of the slab there
+    auto slab_loops = [&](std::size_t s, int side, std::vector<std::vector<Mesh_node_index>>& out) {
+      const long t = long(iv.transitions[s + std::size_t(side)]), inner = side ? t - 1 : t + 1;
+      std::map<Mesh_node_index, std::vector<Mesh_node_index>> adj;
+      for(const auto& Q : lquads) {
+        std::vector<Mesh_node_index> row;
+        int other = 0;
+        for(Mesh_node_index n : Q) {
+          const long k = layer_of(n);
+          if(k == t) row.push_back(n);
+          else if(k == inner) ++other;
         }
-        try {
-          Layer_frame_map::Loops loops, frame;
-          std::map<Mesh_node_index, char> done;
-          for(const auto& a : adj) {
-            if(done.count(a.first)) continue;
-            loops.emplace_back();
-            frame.emplace_back();
-            Mesh_node_index prev = NONE, v = a.first;
-            do {
-              const auto& nb = adj.at(v);
-              if(nb.size() != 2 || done.count(v)) throw Sweep_failure("the rows below layer " + std::to_string(t) + " are not loops");
-              done[v] = 1;
-              loops.back().push_back(project(v));
-              frame.back().push_back(column_uv[column_index.at(v)]);
-              const Mesh_node_index w = nb[0] != prev ? nb[0] : nb[1];
-              prev = v;
-              v = w;
-            } while(v != a.first);
-          }
-          frames[j] = Layer_frame_map(loops, frame, 1e-9 * scale);
-        } catch(const std::exception&) {
-          frames[j] = Layer_frame_map();  // no cage: the projection as it is
+        if(row.size() == 2 && other == 2) {
+          adj[row[0]].push_back(row[1]);
+          adj[row[1]].push_back(row[0]);
         }
       }
-      for(; next < by_low.size() && column_low[by_low[next]] <= t; ++next)
-        column_uv[by_low[next]] = frames[j](project(columns[by_low[next]][0]));
+      std::map<Mesh_node_index, char> done;
+      for(const auto& a : adj) {
+        if(done.count(a.first)) continue;
+        out.emplace_back();
+        Mesh_node_index prev = NONE, v = a.first;
+        do {
+          const auto& nb = adj.at(v);
+          if(nb.size() != 2 || done.count(v)) throw Sweep_failure("the rows of layer " + std::to_string(t) + " are not loops", int(t));
+          done[v] = 1;
+          out.back().push_back(v);
+          const Mesh_node_index w = nb[0] != prev ? nb[0] : nb[1];
+          prev = v;
+          v = w;
+        } while(v != a.first);
+      }
+    };
+    std::vector<std::vector<std::vector<Mesh_node_index>>> walls(2 * nslabs);
+    std::vector<char> walls_ok(2 * nslabs, 0);
+    for(std::size_t s = 0; s < nslabs; ++s)
+      for(int side = 0; side < 2; ++side) {
+        try {
+          slab_loops(s, side, walls[2 * s + std::size_t(side)]);
+          walls_ok[2 * s + std::size_t(side)] = !walls[2 * s + std::size_t(side)].empty();
+        } catch(const Sweep_failure&) {}
+      }
+    auto frames_covers = [&](const std::vector<std::vector<Mesh_node_index>>& loops, const SPoint_2& p) {
+      bool in = false;
+      for(const auto& L : loops)
+        for(std::size_t i = 0, j = L.size() - 1; i < L.size(); j = i++) {
+          const SPoint_2 a = project(L[i]), b = project(L[j]);
+          if((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+        }
+      return in;
+    };
+    std::vector<char> assigned(columns.size(), 0);
+    // the map of slab s on one side, once the columns of its walls have their positions
+    auto frame = [&](std::size_t f) -> const Layer_frame_map* {
+      if(frame_built[f]) return &frames[f];
+      if(!walls_ok[f]) { frame_built[f] = 1; return &frames[f]; }  // identity
+      Layer_frame_map::Loops loops, uv;
+      for(const auto& L : walls[f]) {
+        loops.emplace_back();
+        uv.emplace_back();
+        for(Mesh_node_index n : L) {
+          auto it = column_index.find(n);
+          if(it == column_index.end()) { walls_ok[f] = 0; frame_built[f] = 1; return &frames[f]; }
+          if(!assigned[it->second]) return nullptr;
+          loops.back().push_back(project(n));
+          uv.back().push_back(column_uv[it->second]);
+        }
+      }
+      try {
+        frames[f] = Layer_frame_map(loops, uv, 1e-9 * scale);
+      } catch(const std::exception&) {
+        frames[f] = Layer_frame_map();
+      }
+      frame_built[f] = 1;
+      return &frames[f];
+    };
+    // Each column takes its position from the slab its loop is imprinted on: the slab below its
+    // lowest node where that node is inside it (SrcToTgt), else the slab above its highest node
+    // where that one is inside (TgtToSrc), else the slab below it as an outside point (a cap facing
+    // down over the slab). Passes until every column is placed; a cycle is broken at the lowest
+    // column by the projection of its lowest node.
+    std::vector<U> order(columns.size());
+    for(U c = 0; c < columns.size(); ++c) order[c] = c;
+    std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return column_low[x] < column_low[y]; });
+    std::size_t left = columns.size();
+    while(left > 0) {
+      bool progress = false;
+      for(U c : order) {
+        if(assigned[c]) continue;
+        const std::size_t klo = column_low[c], khi = klo + columns[c].size() - 1;
+        const SPoint_2 plo = project(columns[c].front()), phi = project(columns[c].back());
+        const std::size_t sb = slab_of(klo);  // klo is the lower layer of slab sb: the slab below is sb - 1
+        const std::size_t sa = slab_of(khi);  // the slab above the highest node
+        const bool has_below = klo > 0 && sb > 0 && iv.transitions[sb] == klo;
+        const bool has_above = sa < nslabs && iv.transitions[sa] == khi;
+        const bool in_below = has_below && walls_ok[2 * (sb - 1) + 1] && frames_covers(walls[2 * (sb - 1) + 1], plo);
+        const bool in_above = has_above && walls_ok[2 * sa] && frames_covers(walls[2 * sa], phi);
+        const Layer_frame_map* F = nullptr;
+        SPoint_2 p = plo;
+        if(in_below || (!in_above && has_below)) F = frame(2 * (sb - 1) + 1);
+        else if(in_above) { F = frame(2 * sa); p = phi; }
+        else { column_uv[c] = plo; assigned[c] = 1; --left; progress = true; continue; }
+        if(!F) continue;
+        column_uv[c] = F->is_identity() ? plo : (*F)(p);
+        assigned[c] = 1;
+        --left;
+        progress = true;
+      }
+      if(!progress)
+        for(U c : order)
+          if(!assigned[c]) { column_uv[c] = project(columns[c].front()); assigned[c] = 1; --left; break; }
     }
-    for(; next < by_low.size(); ++next) column_uv[by_low[next]] = project(columns[by_low[next]][0]);
+    for(std::size_t f = 0; f < frames.size(); ++f) frame(f);  // for the caps meshed before
   }
   double shortest = std::numeric_limits<double>::max();
   for(std::size_t c = 0; c < caps.size(); ++c)
@@ -918,9 +1004,11 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         auto it = local.find(n);
         if(it == local.end()) {
           it = local.emplace(n, U(iv.uv.size())).first;
-          const std::size_t j = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), std::size_t(cap_layer[c])) -
-                                            iv.transitions.begin());
-          iv.uv.push_back(frames[j](project(n)));
+          // the cap's own slab: below it for a cap facing up, above it for one facing down
+          const std::size_t t = std::size_t(cap_layer[c]);
+          const std::size_t j = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), t) - iv.transitions.begin());
+          const std::size_t f = cap_faces_up[c] > 0 ? (j > 0 ? 2 * (j - 1) + 1 : std::size_t(-1)) : (j < nslabs ? 2 * j : std::size_t(-1));
+          iv.uv.push_back(f < frames.size() && frame_built[f] ? frames[f](project(n)) : project(n));
           premeshed.emplace_back(it->second, n);
           premeshed_layer.push_back(std::size_t(cap_layer[c]));
         }
