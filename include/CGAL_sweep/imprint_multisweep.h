@@ -264,8 +264,70 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   }
   std::vector<std::vector<SPoint_3>> out;
   if(inner.empty()) { out.assign(ks.size(), std::vector<SPoint_3>()); return out; }
-  Harmonic_layer_map<SK> map(ref, inner);
-  map.map(layers, out);
+  // How far the loops of the layers are from their places in the arrangement, across the sweep
+  // (tapered or leaning linking surfaces), against the shortest loop edge there.
+  typedef Faceted_brep::Vector_3 Vector_3;
+  const Vector_3 up = iv.up / std::sqrt(iv.up.squared_length()), e1 = iv.e1 / std::sqrt(iv.e1.squared_length()),
+                 e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
+  double drift = 0, shortest = std::numeric_limits<double>::max();
+  for(std::size_t i = 0; i < ks.size(); ++i)
+    for(std::size_t l = 0; l < c.loops.size(); ++l)
+      for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
+        const Vector_3 p = layers[i][l][j] - CGAL::ORIGIN;
+        const SPoint_2& a = iv.uv[c.loops[l][j]];
+        drift = (std::max)(drift, std::sqrt(CGAL::square(p * e1 - a.x()) + CGAL::square(p * e2 - a.y())));
+        if(i == 0)
+          shortest = (std::min)(shortest, std::sqrt(CGAL::squared_distance(a, iv.uv[c.loops[l][(j + 1) % c.loops[l].size()]])));
+      }
+  const int steps = drift > 0.5 * shortest ? int((std::min)(16., std::ceil(drift / (0.5 * shortest)))) : 1;
+  if(steps == 1) {
+    Harmonic_layer_map<SK> map(ref, inner);
+    map.map(layers, out);
+    return out;
+  }
+  // Large moves: the positions are propagated (Cai & Tautges 2014, Algorithm 2) through steps of
+  // at most half the shortest edge, from the arrangement to the first layer (the loops moved a
+  // fraction of the way each step), then layer to layer: one harmonic morph of a large move folds
+  // where a loop grows or shrinks much against its distance to the others (a strongly tapered
+  // hole); a chain of small ones stays a bijection.
+  out.resize(ks.size());
+  const std::size_t n0 = ks.size();
+  Loops_3 from(c.loops.size());
+  std::vector<SPoint_3> at(inner.size());
+  {
+    double height = 0;
+    std::size_t count = 0;
+    for(std::size_t l = 0; l < c.loops.size(); ++l)
+      for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
+        const SPoint_2& a = iv.uv[c.loops[l][j]];
+        const double h = (layers[0][l][j] - CGAL::ORIGIN) * up;
+        from[l].push_back(CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + h * up);
+        height += h;
+        ++count;
+      }
+    height /= double(count);
+    for(std::size_t j = 0; j < inner.size(); ++j) {
+      const SPoint_2& a = iv.uv[c.movable[j]];
+      at[j] = CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + height * up;
+    }
+  }
+  const Loops_3 start = from;
+  for(std::size_t i = 0; i < n0; ++i) {
+    const int m = i == 0 ? steps : 1;
+    for(int s = 1; s <= m; ++s) {
+      Loops_3 to = layers[i];
+      if(s < m)
+        for(std::size_t l = 0; l < to.size(); ++l)
+          for(std::size_t j = 0; j < to[l].size(); ++j)
+            to[l][j] = start[l][j] + (double(s) / double(m)) * (layers[i][l][j] - start[l][j]);
+      Harmonic_layer_map<SK> map(from, at);
+      std::vector<std::vector<SPoint_3>> next;
+      map.map(std::vector<Loops_3>(1, to), next);
+      at = next[0];
+      from = to;
+    }
+    out[i] = at;
+  }
   return out;
 }
 
