@@ -265,28 +265,32 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   std::vector<std::vector<SPoint_3>> out;
   if(inner.empty()) { out.assign(ks.size(), std::vector<SPoint_3>()); return out; }
   // How far the loops of the layers are from their places in the arrangement, across the sweep
-  // (tapered or leaning linking surfaces), against the shortest loop edge there.
+  // (tapered or leaning linking surfaces), against the mean loop edge there.
   typedef Faceted_brep::Vector_3 Vector_3;
   const Vector_3 up = iv.up / std::sqrt(iv.up.squared_length()), e1 = iv.e1 / std::sqrt(iv.e1.squared_length()),
                  e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
-  double drift = 0, shortest = std::numeric_limits<double>::max();
+  double drift = 0, edges = 0;
+  std::size_t nedges = 0;
   for(std::size_t i = 0; i < ks.size(); ++i)
     for(std::size_t l = 0; l < c.loops.size(); ++l)
       for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
         const Vector_3 p = layers[i][l][j] - CGAL::ORIGIN;
         const SPoint_2& a = iv.uv[c.loops[l][j]];
         drift = (std::max)(drift, std::sqrt(CGAL::square(p * e1 - a.x()) + CGAL::square(p * e2 - a.y())));
-        if(i == 0)
-          shortest = (std::min)(shortest, std::sqrt(CGAL::squared_distance(a, iv.uv[c.loops[l][(j + 1) % c.loops[l].size()]])));
+        if(i == 0) {
+          edges += std::sqrt(CGAL::squared_distance(a, iv.uv[c.loops[l][(j + 1) % c.loops[l].size()]]));
+          ++nedges;
+        }
       }
-  const int steps = drift > 0.5 * shortest ? int((std::min)(16., std::ceil(drift / (0.5 * shortest)))) : 1;
+  const double edge = nedges ? edges / double(nedges) : 0;
+  const int steps = drift > 0.5 * edge ? int((std::min)(16., std::ceil(drift / (0.5 * edge)))) : 1;
   if(steps == 1) {
     Harmonic_layer_map<SK> map(ref, inner);
     map.map(layers, out);
     return out;
   }
   // Large moves: the positions are propagated (Cai & Tautges 2014, Algorithm 2) through steps of
-  // at most half the shortest edge, from the arrangement to the first layer (the loops moved a
+  // at most half the mean edge, from the arrangement to the first layer (the loops moved a
   // fraction of the way each step), then layer to layer: one harmonic morph of a large move folds
   // where a loop grows or shrinks much against its distance to the others (a strongly tapered
   // hole); a chain of small ones stays a bijection.
