@@ -16,11 +16,17 @@
 ///     linking surfaces). Every cap lies on one layer; layer 0 is the lowest cap, the layers grow
 ///     away from the first target.
 ///  2. **Edge patches and their propagation** (Algorithm 2): every column is one node of the
-///     *arrangement*, the plane across the sweep direction onto which the columns project; every
-///     boundary edge of a cap is one of its edges. A cap loop therefore appears in the arrangement
-///     at every layer, including those where it is not a curve of the model: that is the
-///     imprint of the loop on the other caps (target to source and source to target at once,
-///     Algorithm 3).
+///     *arrangement*, a plane across the sweep direction; every boundary edge of a cap is one of
+///     its edges. A cap loop therefore appears in the arrangement at every layer, including those
+///     where it is not a curve of the model: that is the imprint of the loop on the other caps
+///     (target to source and source to target at once, Algorithm 3). A column's position in the
+///     arrangement is propagated slab by slab (SrcToTgt and TgtToSrc): the slab its loop is
+///     imprinted on maps the column's end node there into the arrangement by the displacement of
+///     the slab's boundary loops (Layer_frame_map: harmonic coordinates inside the slab's cage, mean
+///     value coordinates outside it). Composed, the maps take every cap layer into one frame, so
+///     loops of caps on different layers keep their nesting where the linking surfaces taper,
+///     lean or are drafted. Where the linking surfaces are parallel to the sweep every map is the
+///     identity and a column sits where its lowest node projects.
 ///  3. **Intersection processing** (Algorithm 4): the faces of the arrangement are the regions
 ///     between the projected loops (a constrained Delaunay triangulation of the columns with the
 ///     edges as constraints, flooded between constraints). Nested and disjoint loops and loops
@@ -45,8 +51,10 @@
 /// by multisweep_hexahedra() (multisweep_hexahedra.h).
 ///
 /// The arrangement's plane is one plane for the whole volume, normal to the direction from the
-/// first target into the volume: multisweeps whose layers turn (revolved many-to-one volumes) are
-/// refused by the checks above rather than meshed wrongly.
+/// first target into the volume, or, where that cap is tilted against the linking surfaces by more
+/// than 15 degrees (a cone or a chamfer as the target), normal to the direction the linking
+/// surfaces are most nearly parallel to. Multisweeps whose layers turn (revolved many-to-one
+/// volumes) are refused by the checks above rather than meshed wrongly.
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Sweep_mesh.h>
@@ -256,10 +264,223 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   }
   std::vector<std::vector<SPoint_3>> out;
   if(inner.empty()) { out.assign(ks.size(), std::vector<SPoint_3>()); return out; }
-  Harmonic_layer_map<SK> map(ref, inner);
-  map.map(layers, out);
+  // How far the loops of the layers are from their places in the arrangement, across the sweep
+  // (tapered or leaning linking surfaces), against the mean loop edge there.
+  typedef Faceted_brep::Vector_3 Vector_3;
+  const Vector_3 up = iv.up / std::sqrt(iv.up.squared_length()), e1 = iv.e1 / std::sqrt(iv.e1.squared_length()),
+                 e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
+  double drift = 0, edges = 0;
+  std::size_t nedges = 0;
+  for(std::size_t i = 0; i < ks.size(); ++i)
+    for(std::size_t l = 0; l < c.loops.size(); ++l)
+      for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
+        const Vector_3 p = layers[i][l][j] - CGAL::ORIGIN;
+        const SPoint_2& a = iv.uv[c.loops[l][j]];
+        drift = (std::max)(drift, std::sqrt(CGAL::square(p * e1 - a.x()) + CGAL::square(p * e2 - a.y())));
+        if(i == 0) {
+          edges += std::sqrt(CGAL::squared_distance(a, iv.uv[c.loops[l][(j + 1) % c.loops[l].size()]]));
+          ++nedges;
+        }
+      }
+  const double edge = nedges ? edges / double(nedges) : 0;
+  const int steps = drift > 0.5 * edge ? int((std::min)(16., std::ceil(drift / (0.5 * edge)))) : 1;
+  if(steps == 1) {
+    Harmonic_layer_map<SK> map(ref, inner);
+    map.map(layers, out);
+    return out;
+  }
+  // Large moves: the positions are propagated (Cai & Tautges 2014, Algorithm 2) through steps of
+  // at most half the mean edge, from the arrangement to the first layer (the loops moved a
+  // fraction of the way each step), then layer to layer: one harmonic morph of a large move folds
+  // where a loop grows or shrinks much against its distance to the others (a strongly tapered
+  // hole); a chain of small ones stays a bijection.
+  out.resize(ks.size());
+  const std::size_t n0 = ks.size();
+  Loops_3 from(c.loops.size());
+  std::vector<SPoint_3> at(inner.size());
+  {
+    double height = 0;
+    std::size_t count = 0;
+    for(std::size_t l = 0; l < c.loops.size(); ++l)
+      for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
+        const SPoint_2& a = iv.uv[c.loops[l][j]];
+        const double h = (layers[0][l][j] - CGAL::ORIGIN) * up;
+        from[l].push_back(CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + h * up);
+        height += h;
+        ++count;
+      }
+    height /= double(count);
+    for(std::size_t j = 0; j < inner.size(); ++j) {
+      const SPoint_2& a = iv.uv[c.movable[j]];
+      at[j] = CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + height * up;
+    }
+  }
+  const Loops_3 start = from;
+  for(std::size_t i = 0; i < n0; ++i) {
+    const int m = i == 0 ? steps : 1;
+    for(int s = 1; s <= m; ++s) {
+      Loops_3 to = layers[i];
+      if(s < m)
+        for(std::size_t l = 0; l < to.size(); ++l)
+          for(std::size_t j = 0; j < to[l].size(); ++j)
+            to[l][j] = start[l][j] + (double(s) / double(m)) * (layers[i][l][j] - start[l][j]);
+      Harmonic_layer_map<SK> map(from, at);
+      std::vector<std::vector<SPoint_3>> next;
+      map.map(std::vector<Loops_3>(1, to), next);
+      at = next[0];
+      from = to;
+    }
+    out[i] = at;
+  }
   return out;
 }
+
+/// The map of one cap layer into the arrangement's plane (Cai & Tautges 2014, Algorithm 2,
+/// SrcToTgt / TgtToSrc: the imprint of a loop on the next layer is its image under the harmonic
+/// cage that maps the boundary loops of one layer onto those of the next). It is built per slab
+/// from the slab's boundary loops at its upper cap layer (the columns' nodes there, projected
+/// across the sweep) and the positions of the same columns in the arrangement, which the slabs
+/// below have already mapped: composing the slab maps takes every layer into the frame of the
+/// lowest one. A point of the layer moves by the interpolated displacement of the loops: harmonic
+/// coordinates on the multiply-connected cage of the slab's cross-section (Cai & Tautges 2014,
+/// §3.3, eqs. 6-7) inside it, mean value coordinates of all its loops (Hormann & Floater 2006,
+/// eq. 11) outside it, where no cage holds the point (a cap facing down over the slab, a hole).
+/// Both interpolate the loops and reproduce affine maps. Where no column moves across the sweep
+/// (linking surfaces parallel to it) the map is the identity.
+class Layer_frame_map
+{
+public:
+  typedef std::vector<std::vector<SPoint_2>> Loops;
+
+  Layer_frame_map() {}
+
+  /// `loops`: the slab's boundary loops on the layer; `frame`: the same points in the arrangement.
+  /// Displacements up to `tolerance` are ignored (the identity). \throws Input_error for loops that
+  /// are no cage (crossing, touching).
+  Layer_frame_map(const Loops& loops, const Loops& frame, double tolerance)
+  {
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(std::size_t i = 0; i < loops[l].size(); ++i) drift_ = (std::max)(drift_, std::sqrt(CGAL::squared_distance(loops[l][i], frame[l][i])));
+    loops_ = loops;
+    if(!(drift_ > tolerance)) return;
+    identity_ = false;
+    shift_.resize(loops.size());
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(std::size_t i = 0; i < loops[l].size(); ++i)
+        shift_[l].push_back({{frame[l][i].x() - loops[l][i].x(), frame[l][i].y() - loops[l][i].y()}});
+    // nesting depth: even for outer loops (counter-clockwise), odd for holes (clockwise)
+    const std::size_t n = loops_.size();
+    std::vector<int> depth(n, 0);
+    for(std::size_t l = 0; l < n; ++l)
+      for(std::size_t m = 0; m < n; ++m)
+        if(m != l && inside(loops_[m], loops_[l][0])) ++depth[l];
+    for(std::size_t l = 0; l < n; ++l)
+      if((area(loops_[l]) > 0) != (depth[l] % 2 == 0)) {
+        std::reverse(loops_[l].begin(), loops_[l].end());
+        std::reverse(shift_[l].begin(), shift_[l].end());
+      }
+    for(std::size_t o = 0; o < n; ++o) {
+      if(depth[o] % 2) continue;
+      std::vector<std::size_t> ids(1, o);
+      for(std::size_t h = 0; h < n; ++h)
+        if(depth[h] == depth[o] + 1 && inside(loops_[o], loops_[h][0])) ids.push_back(h);
+      Loops cl;
+      for(std::size_t l : ids) cl.push_back(loops_[l]);
+      Cage c;
+      c.cage.reset(new Harmonic_cage_2<SK>(cl));
+      c.values.resize(Eigen::Index(c.cage->number_of_cage_vertices()), 2);
+      for(std::size_t j = 0; j < ids.size(); ++j)
+        for(std::size_t i = 0; i < loops_[ids[j]].size(); ++i) {
+          const Eigen::Index row = Eigen::Index(c.cage->cage_vertex_index(j, i));
+          c.values(row, 0) = shift_[ids[j]][i][0];
+          c.values(row, 1) = shift_[ids[j]][i][1];
+        }
+      cages_.push_back(std::move(c));
+    }
+  }
+
+  bool is_identity() const { return identity_; }
+  /// True when `p` is inside the slab's cross-section on the layer (inside an odd number of loops).
+  bool covers(const SPoint_2& p) const
+  {
+    bool in = false;
+    for(const auto& L : loops_) in = in != inside(L, p);
+    return in;
+  }
+  /// The largest displacement of a loop point (also when it is ignored).
+  double drift() const { return drift_; }
+
+  SPoint_2 operator()(const SPoint_2& p) const
+  {
+    if(is_identity()) return p;
+    for(const Cage& c : cages_)
+      if(c.cage->is_in_domain(p)) {
+        const Eigen::MatrixXd d = c.cage->interpolate(c.values, c.cage->locate(std::vector<SPoint_2>(1, p)));
+        return SPoint_2(p.x() + d(0, 0), p.y() + d(0, 1));
+      }
+    // mean value coordinates, signed angles (tan(a/2) = A / (r r' + D))
+    double W = 0, sx = 0, sy = 0;
+    for(std::size_t l = 0; l < loops_.size(); ++l) {
+      const auto& L = loops_[l];
+      const std::size_t m = L.size();
+      std::vector<double> r(m), t(m);
+      for(std::size_t i = 0; i < m; ++i) {
+        r[i] = std::sqrt(CGAL::squared_distance(L[i], p));
+        if(r[i] == 0) return SPoint_2(p.x() + shift_[l][i][0], p.y() + shift_[l][i][1]);
+      }
+      for(std::size_t i = 0; i < m; ++i) {
+        const std::size_t j = (i + 1) % m;
+        const double ax = L[i].x() - p.x(), ay = L[i].y() - p.y(), bx = L[j].x() - p.x(), by = L[j].y() - p.y();
+        const double den = r[i] * r[j] + ax * bx + ay * by;
+        t[i] = den > 1e-14 * r[i] * r[j] ? (ax * by - ay * bx) / den : 0;
+      }
+      for(std::size_t i = 0; i < m; ++i) {
+        const double w = (t[(i + m - 1) % m] + t[i]) / r[i];
+        W += w;
+        sx += w * shift_[l][i][0];
+        sy += w * shift_[l][i][1];
+      }
+    }
+    if(!(std::abs(W) > 1e-12)) {  // degenerate: inverse-distance weights
+      W = sx = sy = 0;
+      for(std::size_t l = 0; l < loops_.size(); ++l)
+        for(std::size_t i = 0; i < loops_[l].size(); ++i) {
+          const double w = 1. / CGAL::squared_distance(loops_[l][i], p);
+          W += w;
+          sx += w * shift_[l][i][0];
+          sy += w * shift_[l][i][1];
+        }
+    }
+    return SPoint_2(p.x() + sx / W, p.y() + sy / W);
+  }
+
+private:
+  static double area(const std::vector<SPoint_2>& L)
+  {
+    double a = 0;
+    for(std::size_t i = 0, j = L.size() - 1; i < L.size(); j = i++) a += L[j].x() * L[i].y() - L[i].x() * L[j].y();
+    return a / 2;
+  }
+  static bool inside(const std::vector<SPoint_2>& L, const SPoint_2& p)
+  {
+    bool in = false;
+    for(std::size_t i = 0, j = L.size() - 1; i < L.size(); j = i++)
+      if((L[i].y() > p.y()) != (L[j].y() > p.y()) &&
+         p.x() < (L[j].x() - L[i].x()) * (p.y() - L[i].y()) / (L[j].y() - L[i].y()) + L[i].x())
+        in = !in;
+    return in;
+  }
+  struct Cage
+  {
+    std::unique_ptr<Harmonic_cage_2<SK>> cage;
+    Eigen::MatrixXd values;  // displacement of every cage vertex
+  };
+  Loops loops_;
+  std::vector<std::vector<std::array<double, 2>>> shift_;
+  std::vector<Cage> cages_;
+  double drift_ = 0;
+  bool identity_ = true;
+};
 
 /// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
 /// of its linking surfaces (`surface_quads`, by surface index) and the curve meshes of its caps.
@@ -432,10 +653,171 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   // circle of the part on two levels not joined by a linking surface, e.g. a groove) are one node
   // (the position of a column is that of its lowest node, a curve node of a cap: on the input's
   // curve, where the column's other nodes may sit on the facets of a curved linking surface)
-  std::vector<SPoint_2> column_uv;
-  for(const auto& col : columns) {
-    const Vector_3 p = mesh.nodes[col[0]] - CGAL::ORIGIN;
-    column_uv.emplace_back(p * iv.e1, p * iv.e2);
+  // The sweep direction: the first target's normal, unless that cap is tilted against the linking
+  // surfaces (a cone or a chamfer as the target): then the direction to which the linking surfaces
+  // are most nearly parallel (the least eigenvector of their area-weighted normal tensor).
+  {
+    Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
+    for(const auto& Q : lquads) {
+      const Vector_3 n = CGAL::cross_product(mesh.nodes[Q[2]] - mesh.nodes[Q[0]], mesh.nodes[Q[3]] - mesh.nodes[Q[1]]);
+      const double len = std::sqrt(n.squared_length());
+      if(!(len > 0)) continue;
+      const Eigen::Vector3d e(n.x(), n.y(), n.z());
+      T += e * e.transpose() / len;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(T);
+    const Eigen::Vector3d d = es.eigenvectors().col(0);
+    Vector_3 axis(d(0), d(1), d(2));
+    const double cosine = (axis * iv.up) / std::sqrt(iv.up.squared_length());
+    if(es.eigenvalues()(0) < 0.25 * es.eigenvalues()(1) && std::abs(cosine) < std::cos(15 * CGAL_PI / 180)) {
+      iv.up = cosine > 0 ? axis : -axis;
+      const Vector_3 t = std::abs(iv.up.x()) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0);
+      iv.e1 = CGAL::cross_product(iv.up, t);
+      iv.e1 = iv.e1 / std::sqrt(iv.e1.squared_length());
+      iv.e2 = CGAL::cross_product(iv.up, iv.e1);
+    }
+  }
+  // Positions of the columns in the arrangement: the projection of the lowest node of each, mapped
+  // layer by layer into the frame of layer 0 by the cages of the slabs below it (Cai & Tautges 2014,
+  // Algorithm 2; Layer_frame_map). Where the linking surfaces are parallel to the sweep every map is
+  // the identity and a column is where its lowest node projects.
+  auto project = [&](Mesh_node_index n) {
+    const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
+    return SPoint_2(p * iv.e1, p * iv.e2);
+  };
+  // frames[2 s] and frames[2 s + 1]: slab s's maps on its lower and upper cap layers
+  const std::size_t nslabs = iv.transitions.size() - 1;
+  std::vector<Layer_frame_map> frames(2 * nslabs);
+  std::vector<char> frame_built(2 * nslabs, 0);
+  std::vector<SPoint_2> column_uv(columns.size());
+  {
+    double scale = 0;
+    {
+      CGAL::Bbox_3 box;
+      for(const auto& col : columns) box += mesh.nodes[col[0]].bbox();
+      scale = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) + CGAL::square(box.zmax() - box.zmin()));
+    }
+    auto layer_of = [&](Mesh_node_index n) {
+      auto it = layer.find(n);
+      return it == layer.end() ? long(-1) : it->second - lo;
+    };
+    auto slab_of = [&](std::size_t k) {  // the slab whose lower layer is k
+      return std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), k) - iv.transitions.begin());
+    };
+    // the boundary loops of slab s on its lower (side 0) or upper (side 1) layer: the rows of the
+    // linking quads of the slab there
+    auto slab_loops = [&](std::size_t s, int side, std::vector<std::vector<Mesh_node_index>>& out) {
+      const long t = long(iv.transitions[s + std::size_t(side)]), inner = side ? t - 1 : t + 1;
+      std::map<Mesh_node_index, std::vector<Mesh_node_index>> adj;
+      for(const auto& Q : lquads) {
+        std::vector<Mesh_node_index> row;
+        int other = 0;
+        for(Mesh_node_index n : Q) {
+          const long k = layer_of(n);
+          if(k == t) row.push_back(n);
+          else if(k == inner) ++other;
+        }
+        if(row.size() == 2 && other == 2) {
+          adj[row[0]].push_back(row[1]);
+          adj[row[1]].push_back(row[0]);
+        }
+      }
+      std::map<Mesh_node_index, char> done;
+      for(const auto& a : adj) {
+        if(done.count(a.first)) continue;
+        out.emplace_back();
+        Mesh_node_index prev = NONE, v = a.first;
+        do {
+          const auto& nb = adj.at(v);
+          if(nb.size() != 2 || done.count(v)) throw Sweep_failure("the rows of layer " + std::to_string(t) + " are not loops", int(t));
+          done[v] = 1;
+          out.back().push_back(v);
+          const Mesh_node_index w = nb[0] != prev ? nb[0] : nb[1];
+          prev = v;
+          v = w;
+        } while(v != a.first);
+      }
+    };
+    std::vector<std::vector<std::vector<Mesh_node_index>>> walls(2 * nslabs);
+    std::vector<char> walls_ok(2 * nslabs, 0);
+    for(std::size_t s = 0; s < nslabs; ++s)
+      for(int side = 0; side < 2; ++side) {
+        try {
+          slab_loops(s, side, walls[2 * s + std::size_t(side)]);
+          walls_ok[2 * s + std::size_t(side)] = !walls[2 * s + std::size_t(side)].empty();
+        } catch(const Sweep_failure&) {}
+      }
+    auto frames_covers = [&](const std::vector<std::vector<Mesh_node_index>>& loops, const SPoint_2& p) {
+      bool in = false;
+      for(const auto& L : loops)
+        for(std::size_t i = 0, j = L.size() - 1; i < L.size(); j = i++) {
+          const SPoint_2 a = project(L[i]), b = project(L[j]);
+          if((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+        }
+      return in;
+    };
+    std::vector<char> assigned(columns.size(), 0);
+    // the map of slab s on one side, once the columns of its walls have their positions
+    auto frame = [&](std::size_t f) -> const Layer_frame_map* {
+      if(frame_built[f]) return &frames[f];
+      if(!walls_ok[f]) { frame_built[f] = 1; return &frames[f]; }  // identity
+      Layer_frame_map::Loops loops, uv;
+      for(const auto& L : walls[f]) {
+        loops.emplace_back();
+        uv.emplace_back();
+        for(Mesh_node_index n : L) {
+          auto it = column_index.find(n);
+          if(it == column_index.end()) { walls_ok[f] = 0; frame_built[f] = 1; return &frames[f]; }
+          if(!assigned[it->second]) return nullptr;
+          loops.back().push_back(project(n));
+          uv.back().push_back(column_uv[it->second]);
+        }
+      }
+      try {
+        frames[f] = Layer_frame_map(loops, uv, 1e-9 * scale);
+      } catch(const std::exception&) {
+        frames[f] = Layer_frame_map();
+      }
+      frame_built[f] = 1;
+      return &frames[f];
+    };
+    // Each column takes its position from the slab its loop is imprinted on: the slab below its
+    // lowest node where that node is inside it (SrcToTgt), else the slab above its highest node
+    // where that one is inside (TgtToSrc), else the slab below it as an outside point (a cap facing
+    // down over the slab). Passes until every column is placed; a cycle is broken at the lowest
+    // column by the projection of its lowest node.
+    std::vector<U> order(columns.size());
+    for(U c = 0; c < columns.size(); ++c) order[c] = c;
+    std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return column_low[x] < column_low[y]; });
+    std::size_t left = columns.size();
+    while(left > 0) {
+      bool progress = false;
+      for(U c : order) {
+        if(assigned[c]) continue;
+        const std::size_t klo = column_low[c], khi = klo + columns[c].size() - 1;
+        const SPoint_2 plo = project(columns[c].front()), phi = project(columns[c].back());
+        const std::size_t sb = slab_of(klo);  // klo is the lower layer of slab sb: the slab below is sb - 1
+        const std::size_t sa = slab_of(khi);  // the slab above the highest node
+        const bool has_below = klo > 0 && sb > 0 && iv.transitions[sb] == klo;
+        const bool has_above = sa < nslabs && iv.transitions[sa] == khi;
+        const bool in_below = has_below && walls_ok[2 * (sb - 1) + 1] && frames_covers(walls[2 * (sb - 1) + 1], plo);
+        const bool in_above = has_above && walls_ok[2 * sa] && frames_covers(walls[2 * sa], phi);
+        const Layer_frame_map* F = nullptr;
+        SPoint_2 p = plo;
+        if(in_below || (!in_above && has_below)) F = frame(2 * (sb - 1) + 1);
+        else if(in_above) { F = frame(2 * sa); p = phi; }
+        else { column_uv[c] = plo; assigned[c] = 1; --left; progress = true; continue; }
+        if(!F) continue;
+        column_uv[c] = F->is_identity() ? plo : (*F)(p);
+        assigned[c] = 1;
+        --left;
+        progress = true;
+      }
+      if(!progress)
+        for(U c : order)
+          if(!assigned[c]) { column_uv[c] = project(columns[c].front()); assigned[c] = 1; --left; break; }
+    }
+    for(std::size_t f = 0; f < frames.size(); ++f) frame(f);  // for the caps meshed before
   }
   double shortest = std::numeric_limits<double>::max();
   for(std::size_t c = 0; c < caps.size(); ++c)
@@ -687,9 +1069,12 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         if(col != column_of.end()) { a[j] = col->second; continue; }
         auto it = local.find(n);
         if(it == local.end()) {
-          const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
           it = local.emplace(n, U(iv.uv.size())).first;
-          iv.uv.emplace_back(p * iv.e1, p * iv.e2);
+          // the cap's own slab: below it for a cap facing up, above it for one facing down
+          const std::size_t t = std::size_t(cap_layer[c]);
+          const std::size_t j = std::size_t(std::lower_bound(iv.transitions.begin(), iv.transitions.end(), t) - iv.transitions.begin());
+          const std::size_t f = cap_faces_up[c] > 0 ? (j > 0 ? 2 * (j - 1) + 1 : std::size_t(-1)) : (j < nslabs ? 2 * j : std::size_t(-1));
+          iv.uv.push_back(f < frames.size() && frame_built[f] ? frames[f](project(n)) : project(n));
           premeshed.emplace_back(it->second, n);
           premeshed_layer.push_back(std::size_t(cap_layer[c]));
         }
