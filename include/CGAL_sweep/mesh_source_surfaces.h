@@ -192,7 +192,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     }
     if(!moved) break;
   }
-  // then the worst quads: a pattern search on each free corner of a quad below 0.7 maximises the
+  // then the worst quads: a pattern search on each free corner of a quad below 0.8 maximises the
   // worst scaled Jacobian around the node (Laplacian smoothing alone cannot untangle or open a
   // squeezed quad next to a short boundary edge)
   for(int round = 0; round < 2 * iterations; ++round) {
