@@ -136,9 +136,8 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
   // for the edge vectors a, b of a corner (Knupp 2001, "Algebraic mesh quality metrics", §5): a
   // barrier (no move inverts a corner) that is 1 for a square corner and grows with skew and with
   // stretch, so that the angles a node's quads share open evenly and no edge collapses
-  auto energy = [&](std::size_t v, double& worst) {
+  auto energy = [&](std::size_t v) {
     double e = 0;
-    worst = 1;
     SPoint_2 x[4];
     for(std::size_t q : vq[v]) {
       for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
@@ -148,7 +147,6 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
         const double la = ax * ax + ay * ay, lb = bx * bx + by * by, det = ax * by - ay * bx;
         const double l = std::sqrt(la * lb);
         if(!(l > 0) || det < 1e-6 * l) return std::numeric_limits<double>::infinity();
-        worst = (std::min)(worst, det / l);
         e += (la + lb) / (2 * det);
       }
     }
@@ -168,17 +166,16 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       double len = 0;
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
-      double w0;
       const SPoint_2 c = m.uv[v];
-      const double e0 = energy(v, w0);
+      const double e0 = energy(v);
       if(!std::isfinite(e0)) continue;
       const double d = 1e-4 * len;
-      double w, g[2];
+      double g[2];
       for(int a = 0; a < 2; ++a) {
         m.uv[v] = SPoint_2(c.x() + (a == 0 ? d : 0), c.y() + (a == 1 ? d : 0));
-        const double ep = energy(v, w);
+        const double ep = energy(v);
         m.uv[v] = SPoint_2(c.x() - (a == 0 ? d : 0), c.y() - (a == 1 ? d : 0));
-        const double em = energy(v, w);
+        const double em = energy(v);
         g[a] = (std::isfinite(ep) && std::isfinite(em)) ? (ep - em) / (2 * d) : 0;
       }
       m.uv[v] = c;
@@ -186,7 +183,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       if(!(gl > 0)) continue;
       for(double t = 0.25 * len; t > 0.004 * len; t /= 2) {
         m.uv[v] = SPoint_2(c.x() - t * g[0] / gl, c.y() - t * g[1] / gl);
-        if(energy(v, w) < e0 - 1e-12) { moved = true; break; }
+        if(energy(v) < e0 - 1e-12) { moved = true; break; }
         m.uv[v] = c;
       }
     }
