@@ -101,11 +101,13 @@ inline std::vector<Sweep_mesh::Quad> grid_quads(const Sweep_mesh& m, Structured_
     for(std::size_t i = 0; i < ci; ++i)
       if(g.has_cell(i, j)) q.push_back({g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1), g.at(i, j + 1)});
   // orientation vote against the surface normal
+  Quad_normal_frame frame(q);
+  frame.take_normals(m, geo);
   double s = 0;
-  for(const auto& f : q) {
-    auto x = element_points(m, f);
+  for(std::size_t i = 0; i < q.size(); ++i) {
+    auto x = element_points(m, q[i]);
     auto n = CGAL::cross_product(x[2] - x[0], x[3] - x[1]);
-    s += n * quad_surface_normal(x, geo);
+    s += n * frame.quad_normal(i);
   }
   g.flipped = s < 0;
   if(g.flipped)
@@ -118,28 +120,61 @@ typedef std::array<Mesh_node_index, 5> Lattice_stencil;
 
 // Laplacian smoothing of structured interior nodes in index space (each node to the mean of its
 // four lattice neighbours), projected onto the surface. Each iteration is kept only while the
-// minimum quality does not decrease.
+// minimum quality does not decrease; the smoothing stops when no node moves by more than 1e-9 of
+// the mesh's extent (a fixed point: a map of a plane or a cylinder by equal steps is one). Each
+// node's projection starts from its last one (a near hint) and gives the surface normal under it
+// for the quality, so an iteration costs one short tree search per node.
 inline void smooth_stencils(Sweep_mesh& m, const std::vector<Lattice_stencil>& st, const std::vector<Sweep_mesh::Quad>& quads,
                             const Meshed_surface_geometry& geo, int iterations)
 {
   if(st.empty()) return;
-  double best = min_quad_quality(m, quads, geo);
-  std::vector<SPoint_3> save, next;
+  Quad_normal_frame frame(quads);
+  frame.take_normals(m, geo);
+  CGAL::Bbox_3 box;
+  for(Mesh_node_index v : frame.nodes) box += m.nodes[v].bbox();
+  const double still = 1e-9 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                        CGAL::square(box.zmax() - box.zmin()));
+  // the stencils' centres in the frame (a centre that is no quad corner is left out of the
+  // quality, as it has no quad)
+  std::vector<std::ptrdiff_t> centre(st.size(), -1);
+  std::vector<std::pair<SPoint_3, std::size_t>> hint(st.size());
+  for(std::size_t k = 0; k < st.size(); ++k) {
+    auto it = std::lower_bound(frame.nodes.begin(), frame.nodes.end(), st[k][0]);
+    if(it != frame.nodes.end() && *it == st[k][0]) centre[k] = it - frame.nodes.begin();
+    hint[k] = k == 0 ? geo.closest(m.nodes[st[k][0]]) : geo.closest(m.nodes[st[k][0]], hint[k - 1]);
+  }
+  double best = frame.min_quality(m);
+  std::vector<SPoint_3> save;
+  std::vector<std::pair<SPoint_3, std::size_t>> next(st.size());
+  std::vector<SVector_3> save_normal(st.size());
   for(int it = 0; it < iterations; ++it) {
     save.clear();
-    next.clear();
-    for(const Lattice_stencil& c : st) {
+    double moved = 0;
+    for(std::size_t k = 0; k < st.size(); ++k) {
+      const Lattice_stencil& c = st[k];
       const SPoint_3 &a = m.nodes[c[1]], &b = m.nodes[c[2]], &d = m.nodes[c[3]], &e = m.nodes[c[4]];
       SPoint_3 avg((a.x() + b.x() + d.x() + e.x()) / 4, (a.y() + b.y() + d.y() + e.y()) / 4, (a.z() + b.z() + d.z() + e.z()) / 4);
       save.push_back(m.nodes[c[0]]);
-      next.push_back(geo.project(avg));
+      next[k] = geo.closest(avg, hint[k]);
+      moved = (std::max)(moved, CGAL::squared_distance(next[k].first, m.nodes[c[0]]));
     }
-    for(std::size_t k = 0; k < st.size(); ++k) m.nodes[st[k][0]] = next[k];
-    double q = min_quad_quality(m, quads, geo);
+    if(std::sqrt(moved) <= still) break;
+    for(std::size_t k = 0; k < st.size(); ++k) {
+      m.nodes[st[k][0]] = next[k].first;
+      if(centre[k] >= 0) {
+        save_normal[k] = frame.normals[std::size_t(centre[k])];
+        frame.normals[std::size_t(centre[k])] = geo.triangle_normal(next[k].second);
+      }
+    }
+    double q = frame.min_quality(m);
     if(q + 1e-9 < best) {
-      for(std::size_t k = 0; k < st.size(); ++k) m.nodes[st[k][0]] = save[k];
+      for(std::size_t k = 0; k < st.size(); ++k) {
+        m.nodes[st[k][0]] = save[k];
+        if(centre[k] >= 0) frame.normals[std::size_t(centre[k])] = save_normal[k];
+      }
       break;
     }
+    for(std::size_t k = 0; k < st.size(); ++k) hint[k] = next[k];
     best = q;
   }
 }

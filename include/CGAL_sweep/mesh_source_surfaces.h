@@ -80,7 +80,9 @@ struct Chart_quad_mesh
   std::vector<std::array<std::size_t, 4>> quads;
 };
 
-inline double quad_sj_2(const SPoint_2* x)
+// Scaled Jacobian of a planar quad (the least of its four corners). With `bound`, it returns as
+// soon as a corner is at or below `bound` (the caller only asks whether the quad is above it).
+inline double quad_sj_2(const SPoint_2* x, double bound = -2)
 {
   double m = 1;
   for(int i = 0; i < 4; ++i) {
@@ -88,6 +90,7 @@ inline double quad_sj_2(const SPoint_2* x)
     const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
     const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
     m = (std::min)(m, l > 0 ? (ax * by - ay * bx) / l : 0.);
+    if(m <= bound) return m;
   }
   return m;
 }
@@ -108,27 +111,40 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       nb[b].push_back(a);
     }
   for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
-  auto local_quality = [&](std::size_t v) {
+  // the worst scaled Jacobian of the quads of v; it returns as soon as one is at or below
+  // `bound` (each test below only asks whether a move keeps the quality above a bound)
+  auto local_quality = [&](std::size_t v, double bound = -2) {
     double w = 1;
     SPoint_2 x[4];
     for(std::size_t q : vq[v]) {
       for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
-      w = (std::min)(w, quad_sj_2(x));
+      w = (std::min)(w, quad_sj_2(x, bound));
+      if(w <= bound) return w;
     }
     return w;
   };
+  // Each pass below is deterministic in a node's position and in the nodes of its quads: a node
+  // that a pass left where it was is skipped by the next passes of the same kind until it or one
+  // of the nodes of its quads moves (`settled`), which gives the same result at a fraction of
+  // the work.
+  std::vector<char> settled(n, 0);
+  auto unsettle = [&](std::size_t v) {
+    for(std::size_t q : vq[v])
+      for(std::size_t u : m.quads[q]) settled[u] = 0;
+  };
   for(int it = 0; it < iterations; ++it) {
     for(std::size_t v = 0; v < n; ++v) {
-      if(m.fixed[v] || nb[v].empty()) continue;
+      if(m.fixed[v] || nb[v].empty() || settled[v]) continue;
       double sx = 0, sy = 0;
       for(std::size_t u : nb[v]) { sx += m.uv[u].x(); sy += m.uv[u].y(); }
       const SPoint_2 old = m.uv[v], target(sx / nb[v].size(), sy / nb[v].size());
       const double q0 = local_quality(v);
       m.uv[v] = target;
-      if(local_quality(v) >= q0) continue;
+      if(local_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
       m.uv[v] = SPoint_2((old.x() + target.x()) / 2, (old.y() + target.y()) / 2);
-      if(local_quality(v) >= q0) continue;
+      if(local_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
       m.uv[v] = old;
+      settled[v] = 1;
     }
   }
   // then the quads below 0.9: each of their free corners moves down the gradient of the sum of
@@ -152,38 +168,58 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     }
     return e;
   };
+  // its gradient at v: v is the corner p of one corner term (|a|^2 + |b|^2) / (2 det[a b]) with
+  // a = x_next - p, b = x_prev - p, the next corner of one and the previous corner of another
+  auto gradient = [&](std::size_t v, double* g) {
+    g[0] = g[1] = 0;
+    SPoint_2 x[4];
+    for(std::size_t q : vq[v]) {
+      int kv = 0;
+      for(int k = 0; k < 4; ++k) {
+        x[k] = m.uv[m.quads[q][k]];
+        if(m.quads[q][k] == v) kv = k;
+      }
+      for(int k = 0; k < 4; ++k) {
+        const int role = k == kv ? 0 : (k + 1) % 4 == kv ? 1 : (k + 3) % 4 == kv ? 2 : -1;
+        if(role < 0) continue;
+        const SPoint_2 &p = x[k], &a = x[(k + 1) % 4], &b = x[(k + 3) % 4];
+        const double ux = a.x() - p.x(), uy = a.y() - p.y(), wx = b.x() - p.x(), wy = b.y() - p.y();
+        const double en = ux * ux + uy * uy + wx * wx + wy * wy, det = ux * wy - uy * wx;
+        if(!(det > 0)) continue;
+        double dn[2], dd[2];
+        if(role == 0) { dn[0] = -2 * (ux + wx); dn[1] = -2 * (uy + wy); dd[0] = uy - wy; dd[1] = wx - ux; }
+        else if(role == 1) { dn[0] = 2 * ux; dn[1] = 2 * uy; dd[0] = wy; dd[1] = -wx; }
+        else { dn[0] = 2 * wx; dn[1] = 2 * wy; dd[0] = -uy; dd[1] = ux; }
+        for(int i = 0; i < 2; ++i) g[i] += dn[i] / (2 * det) - en * dd[i] / (2 * det * det);
+      }
+    }
+  };
+  std::fill(settled.begin(), settled.end(), 0);
   for(int it = 0; it < iterations; ++it) {
     bool moved = false;
     std::vector<char> cand(n, 0);
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
       for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
-      if(quad_sj_2(x) < 0.9)
+      if(quad_sj_2(x, 0.9) < 0.9)
         for(std::size_t v : q) cand[v] = !m.fixed[v];
     }
     for(std::size_t v = 0; v < n; ++v) {
-      if(!cand[v]) continue;
+      if(!cand[v] || settled[v]) continue;
+      settled[v] = 1;
       double len = 0;
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
       const SPoint_2 c = m.uv[v];
       const double e0 = energy(v);
       if(!std::isfinite(e0)) continue;
-      const double d = 1e-4 * len;
       double g[2];
-      for(int a = 0; a < 2; ++a) {
-        m.uv[v] = SPoint_2(c.x() + (a == 0 ? d : 0), c.y() + (a == 1 ? d : 0));
-        const double ep = energy(v);
-        m.uv[v] = SPoint_2(c.x() - (a == 0 ? d : 0), c.y() - (a == 1 ? d : 0));
-        const double em = energy(v);
-        g[a] = (std::isfinite(ep) && std::isfinite(em)) ? (ep - em) / (2 * d) : 0;
-      }
-      m.uv[v] = c;
+      gradient(v, g);
       const double gl = std::sqrt(g[0] * g[0] + g[1] * g[1]);
       if(!(gl > 0)) continue;
       for(double t = 0.25 * len; t > 0.004 * len; t /= 2) {
         m.uv[v] = SPoint_2(c.x() - t * g[0] / gl, c.y() - t * g[1] / gl);
-        if(energy(v) < e0 - 1e-12) { moved = true; break; }
+        if(energy(v) < e0 - 1e-12) { moved = true; unsettle(v); break; }
         m.uv[v] = c;
       }
     }
@@ -192,12 +228,13 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
   // then the worst quads: a pattern search on each free corner of a quad below 0.8 maximises the
   // worst scaled Jacobian around the node (Laplacian smoothing alone cannot untangle or open a
   // squeezed quad next to a short boundary edge)
+  std::fill(settled.begin(), settled.end(), 0);
   for(int round = 0; round < 2 * iterations; ++round) {
     std::vector<std::size_t> cand;
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
       for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
-      if(quad_sj_2(x) < 0.8)
+      if(quad_sj_2(x, 0.8) < 0.8)
         for(std::size_t v : q)
           if(!m.fixed[v]) cand.push_back(v);
     }
@@ -206,6 +243,8 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
     bool moved = false;
     for(std::size_t v : cand) {
+      if(settled[v]) continue;
+      settled[v] = 1;
       double len = 0;
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
@@ -218,8 +257,8 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
           static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
           for(const auto& dd : dir) {
             m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
-            double q = local_quality(v);
-            if(q > best + 1e-6) { best = q; improved = true; moved = true; break; }
+            double q = local_quality(v, best + 1e-6);
+            if(q > best + 1e-6) { best = q; improved = true; moved = true; unsettle(v); break; }
             m.uv[v] = c;
           }
         }
@@ -992,7 +1031,23 @@ inline bool morph_source_mesh(const Faceted_brep& brep, Index ss, Index ts, cons
       for(auto& q : cq.quads) std::swap(q[1], q[3]);
     }
   }
-  if(chart_ok) smooth_chart_mesh(cq, smoothing_iterations);
+  // the morph keeps the source's quads where the target is congruent to the source (a
+  // translated, rotated or scaled copy) or nearly so: the target is smoothed only where the morph
+  // left it worse than the source in its own chart, so that a target is not pulled apart from
+  // the source it is swept from (and not smoothed twice at the cost of the source's paving)
+  double source_quality = -1;
+  {
+    Chart_quad_mesh sq;
+    sq.uv.resize(cq.uv.size());
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(std::size_t k = 0; k < loops[l].size(); ++k) sq.uv[local[tloops[l][k]]] = cage[l][k];
+    for(std::size_t k = 0; k < ipts.size(); ++k) sq.uv[nb + k] = ipts[k];
+    sq.quads = cq.quads;
+    source_quality = min_chart_quality(sq);
+    for(auto& q : sq.quads) std::swap(q[1], q[3]);
+    source_quality = (std::max)(source_quality, min_chart_quality(sq));
+  }
+  if(chart_ok && min_chart_quality(cq) < source_quality - 1e-3) smooth_chart_mesh(cq, smoothing_iterations);
   const int ts_id = brep.surfaces[ts].id;
   for(std::size_t k = nb; k < cq.uv.size(); ++k) {
     SPoint_3 p = chart_ok ? geo.lift(cq.uv[k]) : geo.project(tp.lift(cq.uv[k]));

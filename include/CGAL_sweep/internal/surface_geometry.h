@@ -55,6 +55,14 @@ public:
     auto r = tree_->closest_point_and_primitive(p);
     return {r.first, std::size_t(r.second - tris_.begin())};
   }
+  // the same with a known point of the triangles near p and its triangle (e.g. the last
+  // projection of a node that moved a little): the search starts from a sphere through it
+  // instead of the nearest triangle corner, which prunes the tree far more
+  std::pair<SPoint_3, std::size_t> closest(const SPoint_3& p, const std::pair<SPoint_3, std::size_t>& hint) const
+  {
+    auto r = tree_->closest_point_and_primitive(p, std::make_pair(hint.first, tris_.begin() + std::ptrdiff_t(hint.second)));
+    return {r.first, std::size_t(r.second - tris_.begin())};
+  }
   const SK::Triangle_3& triangle(std::size_t i) const { return tris_[i]; }
 
 private:
@@ -74,17 +82,36 @@ public:
       t.emplace_back(brep.points[tr[0]], brep.points[tr[1]], brep.points[tr[2]]);
     }
     proj_.build(std::move(t));
+    // a planar surface (all triangle normals equal to rounding) has one normal everywhere
+    planar_ = !brep.surfaces[s].triangles.empty();
+    for(Index f : brep.surfaces[s].triangles) {
+      const SVector_3 n = brep.triangle_normal(f);
+      if(f == brep.surfaces[s].triangles.front()) normal_ = n;
+      else if((n - normal_).squared_length() > 1e-20) { planar_ = false; break; }
+    }
   }
 
   const Faceted_brep& brep() const { return *brep_; }
+  // true when all the surface's triangles have the same normal (normal_at() is then that one)
+  bool is_planar() const { return planar_; }
   Index surface() const { return s_; }
 
   SPoint_3 project(const SPoint_3& p) const { return proj_.closest(p).first; }
+  // closest point and the position of its triangle in the surface's triangle list, optionally
+  // from a hint (Triangle_projector::closest())
+  std::pair<SPoint_3, std::size_t> closest(const SPoint_3& p) const { return proj_.closest(p); }
+  std::pair<SPoint_3, std::size_t> closest(const SPoint_3& p, const std::pair<SPoint_3, std::size_t>& hint) const
+  {
+    return proj_.closest(p, hint);
+  }
+  // unit normal of the triangle at position t of the surface's triangle list
+  SVector_3 triangle_normal(std::size_t t) const { return brep_->triangle_normal(brep_->surfaces[s_].triangles[t]); }
   // position, in the surface's triangle list, of the triangle closest to p
   std::size_t closest_triangle(const SPoint_3& p) const { return proj_.closest(p).second; }
   // unit normal of the surface (its triangles' orientation) at the point of the surface closest to p
   SVector_3 normal_at(const SPoint_3& p) const
   {
+    if(planar_) return normal_;
     return brep_->triangle_normal(brep_->surfaces[s_].triangles[proj_.closest(p).second]);
   }
   double distance(const SPoint_3& p) const { return std::sqrt(CGAL::squared_distance(p, project(p))); }
@@ -153,6 +180,73 @@ private:
   Loop_plane_3<SK> plane_;
   bool has_chart_ = false;
   int chart_orientation_ = 1;
+  bool planar_ = false;
+  SVector_3 normal_;
+};
+
+// The distinct corner nodes of a list of quads, each quad's corners as positions in that list,
+// and a surface normal per node: the scaled Jacobians of the quads against the normalised sum of
+// their corners' normals (quad_surface_normal()) without a normal query per quad corner.
+struct Quad_normal_frame
+{
+  std::vector<Mesh_node_index> nodes;             // sorted
+  std::vector<std::array<std::uint32_t, 4>> local; // per quad
+  std::vector<SVector_3> normals;                 // per node
+
+  explicit Quad_normal_frame(const std::vector<Sweep_mesh::Quad>& quads) : quads_(&quads)
+  {
+    for(const auto& q : quads) nodes.insert(nodes.end(), q.begin(), q.end());
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    local.reserve(quads.size());
+    for(const auto& q : quads) {
+      std::array<std::uint32_t, 4> l;
+      for(int k = 0; k < 4; ++k) l[k] = std::uint32_t(std::lower_bound(nodes.begin(), nodes.end(), q[k]) - nodes.begin());
+      local.push_back(l);
+    }
+    normals.assign(nodes.size(), SVector_3(0, 0, 0));
+  }
+  // takes each node's normal from the surface (Meshed_surface_geometry::normal_at()); the
+  // nodes go in index order, which follows the mesh closely, so each search starts from the
+  // last one's result
+  template <class Geometry>
+  void take_normals(const Sweep_mesh& m, const Geometry& g)
+  {
+    if(nodes.empty()) return;
+    if(g.is_planar()) {
+      std::fill(normals.begin(), normals.end(), g.normal_at(m.nodes[nodes.front()]));
+      return;
+    }
+    std::pair<SPoint_3, std::size_t> h;
+    for(std::size_t k = 0; k < nodes.size(); ++k) {
+      const SPoint_3& p = m.nodes[nodes[k]];
+      h = k == 0 ? g.closest(p) : g.closest(p, h);
+      normals[k] = g.triangle_normal(h.second);
+    }
+  }
+  // the normalised sum of the normals of quad i's corners
+  SVector_3 quad_normal(std::size_t i) const
+  {
+    SVector_3 n(0, 0, 0);
+    for(std::uint32_t k : local[i]) n = n + normals[k];
+    const double l = std::sqrt(n.squared_length());
+    return l > 0 ? n / l : n;
+  }
+  double min_quality(const Sweep_mesh& m, std::size_t* folded = nullptr) const
+  {
+    double q = 1;
+    std::size_t nf = 0;
+    for(std::size_t i = 0; i < local.size(); ++i) {
+      const double j = quad_scaled_jacobian(element_points(m, (*quads_)[i]), quad_normal(i));
+      if(j <= 0) ++nf;
+      q = (std::min)(q, j);
+    }
+    if(folded) *folded = nf;
+    return local.empty() ? 0 : q;
+  }
+
+private:
+  const std::vector<Sweep_mesh::Quad>* quads_;
 };
 
 // Normal of the surface under a quad: the normalised sum of the surface's normals at its four
@@ -169,19 +263,13 @@ inline SVector_3 quad_surface_normal(const std::array<SPoint_3, 4>& x, const Mes
 
 // Minimum scaled Jacobian of quads against the surface normal under each quad
 // (quad_surface_normal()).
+// The surface normals are taken once per node (each node is a corner of up to four quads).
 inline double min_quad_quality(const Sweep_mesh& m, const std::vector<Sweep_mesh::Quad>& quads, const Meshed_surface_geometry& g,
                                std::size_t* folded = nullptr)
 {
-  double q = 1;
-  std::size_t nf = 0;
-  for(const auto& f : quads) {
-    auto x = element_points(m, f);
-    double j = quad_scaled_jacobian(x, quad_surface_normal(x, g));
-    if(j <= 0) ++nf;
-    q = (std::min)(q, j);
-  }
-  if(folded) *folded = nf;
-  return quads.empty() ? 0 : q;
+  Quad_normal_frame f(quads);
+  f.take_normals(m, g);
+  return f.min_quality(m, folded);
 }
 
 // Pseudo-area plane (Cai & Tautges 2014, eqs. 3-4) of a loop of mesh nodes.
