@@ -816,3 +816,57 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
   BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
   BOOST_CHECK(why.find("by triangle pairs") != std::string::npos);
 }
+
+// A curved face that projects onto no plane one-to-one (a sheet bent round three quarters of a
+// turn, data/geo/meshing/curved_sheet.geo) gets its all-quad mesh in its mean value disk chart:
+// all quads, none folded, the boundary nodes the curve nodes, every node on the face, the face's
+// area.
+BOOST_AUTO_TEST_CASE(curved_faces_are_paved_in_their_disk_chart)
+{
+  namespace I = SW::internal;
+  const Meshed& M = meshed("geo/meshing/curved_sheet.msh");
+  const SW::Faceted_brep& b = M.brep;
+  const SW::Index s = b.surface_index(1);
+  BOOST_REQUIRE(s != SW::invalid_index);
+  BOOST_REQUIRE_EQUAL(b.surfaces[s].loops.size(), 1u);
+  SW::Sweep_mesh mesh = M.result.mesh;
+  const std::vector<SW::Mesh_node_index> loop = M.result.curves.loop_nodes(b.surfaces[s].loops[0]);
+  {
+    I::Meshed_surface_geometry plane_chart(b, s);
+    BOOST_CHECK(!plane_chart.build_chart(I::loop_plane(mesh, loop)));
+  }
+  std::vector<SW::Sweep_mesh::Quad> quads;
+  std::string why;
+  BOOST_REQUIRE_MESSAGE(SW::mesh_paved_surface(b, s, M.result.curves, mesh, quads, why), why);
+  BOOST_CHECK_GT(quads.size(), 100u);
+  I::Meshed_surface_geometry geo(b, s);
+  std::size_t folded = 1;
+  const double q = I::min_quad_quality(mesh, quads, geo, &folded);
+  BOOST_CHECK_EQUAL(folded, 0u);
+  BOOST_CHECK_GT(q, 0.3);
+  // edges: the loop's edges once, every other edge twice
+  std::map<std::pair<SW::Mesh_node_index, SW::Mesh_node_index>, int> use;
+  double area = 0;
+  for(const auto& f : quads) {
+    for(int k = 0; k < 4; ++k) {
+      SW::Mesh_node_index a = f[std::size_t(k)], c = f[std::size_t((k + 1) % 4)];
+      ++use[{(std::min)(a, c), (std::max)(a, c)}];
+      BOOST_CHECK_LT(geo.distance(mesh.nodes[a]), 1e-9);
+    }
+    const auto x = SW::element_points(mesh, f);
+    area += 0.5 * std::sqrt(CGAL::cross_product(x[2] - x[0], x[3] - x[1]).squared_length());
+  }
+  std::set<std::pair<SW::Mesh_node_index, SW::Mesh_node_index>> boundary;
+  for(std::size_t k = 0; k < loop.size(); ++k) {
+    SW::Mesh_node_index a = loop[k], c = loop[(k + 1) % loop.size()];
+    boundary.insert({(std::min)(a, c), (std::max)(a, c)});
+  }
+  std::size_t once = 0;
+  for(const auto& e : use) {
+    BOOST_CHECK_EQUAL(e.second, boundary.count(e.first) ? 1 : 2);
+    once += e.second == 1;
+  }
+  BOOST_CHECK_EQUAL(once, boundary.size());
+  // the face: three quarters of a cylinder of radius 1 and height 1.2 (faceted: within 2 %)
+  BOOST_CHECK_CLOSE(area, 1.5 * CGAL_PI * 1.2, 2.);
+}

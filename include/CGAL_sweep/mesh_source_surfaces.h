@@ -36,6 +36,7 @@
 /// triangulation and smoothed like a source.
 
 #include <CGAL_sweep/Harmonic_cage_2.h>
+#include <CGAL_sweep/internal/disk_parameterization.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -905,8 +906,15 @@ inline bool mesh_paved_surface(const Faceted_brep& brep, Index s, const Curve_me
   try { plane = loop_plane(mesh, loops[outer]); }
   catch(const Input_error& e) { reason = e.what(); return false; }
   if(!geo.build_chart(plane)) {
-    reason = "the surface is not one-to-one on the plane of its outer loop (curved: not yet supported)";
-    return false;
+    // a curved surface: its mean value parameterization onto the disk, when it is disk-like
+    std::vector<std::array<SPoint_2, 3>> uv;
+    std::string why;
+    if(loops.size() != 1) why = "it has " + std::to_string(loops.size()) + " loops";
+    else if(mean_value_disk_map(brep, s, uv, why) && !geo.build_chart(uv)) why = "its parameterization folds";
+    if(!why.empty()) {
+      reason = "the surface is not one-to-one on the plane of its outer loop and has no disk chart (" + why + ")";
+      return false;
+    }
   }
   // local nodes: boundary nodes first
   Chart_quad_mesh cq;

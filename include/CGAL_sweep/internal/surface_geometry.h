@@ -122,6 +122,7 @@ public:
   bool build_chart(const Loop_plane_3<SK>& pl)
   {
     plane_ = pl;
+    chart_uv_.clear();
     std::vector<SK::Triangle_3> t2;
     int pos = 0, neg = 0;
     double amax = 0;
@@ -144,11 +145,52 @@ public:
     has_chart_ = true;
     return bad == 0;
   }
+  // Builds the chart from given chart positions of the corners of each of the surface's
+  // triangles (e.g. mean_value_disk_map()); to_chart() then maps a point through the barycentric
+  // coordinates of its closest triangle. Returns false when a chart triangle flips or degenerates.
+  bool build_chart(const std::vector<std::array<SPoint_2, 3>>& uv)
+  {
+    std::vector<SK::Triangle_3> t2;
+    int pos = 0, neg = 0;
+    double amax = 0;
+    std::vector<double> areas;
+    for(const auto& c : uv) {
+      const double ar = CGAL::area(c[0], c[1], c[2]);
+      areas.push_back(ar);
+      amax = (std::max)(amax, std::abs(ar));
+      t2.emplace_back(SPoint_3(c[0].x(), c[0].y(), 0), SPoint_3(c[1].x(), c[1].y(), 0), SPoint_3(c[2].x(), c[2].y(), 0));
+    }
+    for(double ar : areas) {
+      if(ar > 1e-12 * amax) ++pos;
+      else if(ar < -1e-12 * amax) ++neg;
+    }
+    chart_orientation_ = pos >= neg ? 1 : -1;
+    chart_uv_ = uv;
+    chart_.build(std::move(t2));
+    has_chart_ = true;
+    return (pos >= neg ? neg : pos) == 0 && uv.size() == brep_->surfaces[s_].triangles.size();
+  }
   bool has_chart() const { return has_chart_; }
   const Loop_plane_3<SK>& plane() const { return plane_; }
   // +1 when counter-clockwise in the chart is the surface's orientation
   int chart_orientation() const { return chart_orientation_; }
-  SPoint_2 to_chart(const SPoint_3& p) const { return plane_.to_2(p); }
+  SPoint_2 to_chart(const SPoint_3& p) const
+  {
+    if(chart_uv_.empty()) return plane_.to_2(p);
+    const auto r = proj_.closest(p);
+    const auto& T = proj_.triangle(r.second);
+    // barycentric coordinates of the closest point in its triangle, from the sub-areas
+    const SVector_3 n = CGAL::cross_product(T[1] - T[0], T[2] - T[0]);
+    const double d = n.squared_length();
+    double l[3] = {1, 0, 0};
+    if(d > 0) {
+      l[1] = CGAL::cross_product(r.first - T[0], T[2] - T[0]) * n / d;
+      l[2] = CGAL::cross_product(T[1] - T[0], r.first - T[0]) * n / d;
+      l[0] = 1 - l[1] - l[2];
+    }
+    const auto& c = chart_uv_[r.second];
+    return SPoint_2(l[0] * c[0].x() + l[1] * c[1].x() + l[2] * c[2].x(), l[0] * c[0].y() + l[1] * c[1].y() + l[2] * c[2].y());
+  }
   // chart point -> point of the triangulation (barycentric in the nearest chart triangle)
   SPoint_3 lift(const SPoint_2& q) const
   {
@@ -182,6 +224,7 @@ private:
   int chart_orientation_ = 1;
   bool planar_ = false;
   SVector_3 normal_;
+  std::vector<std::array<SPoint_2, 3>> chart_uv_; // a parameterized chart's triangles, else empty
 };
 
 // The distinct corner nodes of a list of quads, each quad's corners as positions in that list,
