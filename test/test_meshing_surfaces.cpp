@@ -314,7 +314,35 @@ void check_constraints(const std::string& file)
         for(const auto& u : S.loops[1].uses) c += ia.curve_intervals[u.curve];
         BOOST_CHECK_MESSAGE(a == c, "periodic surface " << S.id << ": loops " << a << " and " << c);
         BOOST_CHECK(ia.surface_layers[s] >= 1);
-      } else {  // paved, or periodic with holes (constrained like a paved surface)
+      } else if(sc.scheme == SW::Surface_scheme::PERIODIC) {
+        // with holes: the flat loops (all +i, all -i) equal; each hole closes in (i, j), narrower
+        // than the flat loops, on rows strictly between them
+        int flat[2] = {0, 0}, nflat = 0;
+        BOOST_REQUIRE_EQUAL(ia.surface_hole_rows.at(s).size(), S.loops.size());
+        for(SW::Index l = 0; l < S.loops.size(); ++l) {
+          const auto& d = sc.directions[l];
+          int sum[4] = {0, 0, 0, 0};
+          for(std::size_t k = 0; k < d.size(); ++k) sum[d[k]] += ia.curve_intervals[S.loops[l].uses[k].curve];
+          if(sum[1] == 0 && sum[3] == 0 && (sum[0] == 0 || sum[2] == 0)) {
+            flat[sum[0] ? 0 : 1] = sum[0] + sum[2];
+            ++nflat;
+            BOOST_CHECK_EQUAL(ia.surface_hole_rows[s][l], -1);
+            continue;
+          }
+          BOOST_CHECK_MESSAGE(sum[0] == sum[2] && sum[1] == sum[3], "periodic surface " << S.id << ", hole " << l << ": +i " << sum[0]
+                                                                    << " -i " << sum[2] << " +j " << sum[1] << " -j " << sum[3]);
+          int row = ia.surface_hole_rows[s][l], lo = row, hi = row;
+          for(std::size_t k = 0; k < d.size(); ++k) {
+            if(d[k] % 2) row += (d[k] == 1 ? 1 : -1) * ia.curve_intervals[S.loops[l].uses[k].curve];
+            lo = (std::min)(lo, row);
+            hi = (std::max)(hi, row);
+          }
+          BOOST_CHECK_MESSAGE(lo >= 1 && hi <= ia.surface_layers[s] - 1, "periodic surface " << S.id << ", hole " << l << ": rows " << lo
+                                                                          << " .. " << hi << " of " << ia.surface_layers[s]);
+        }
+        BOOST_CHECK_EQUAL(nflat, 2);
+        BOOST_CHECK_MESSAGE(flat[0] == flat[1], "periodic surface " << S.id << ": flat loops " << flat[0] << " and " << flat[1]);
+      } else {  // paved
         for(const auto& L : S.loops) {
           int a = 0;
           for(const auto& u : L.uses) a += ia.curve_intervals[u.curve];
@@ -776,6 +804,124 @@ BOOST_AUTO_TEST_CASE(bad_lattices_are_refused)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// Periodic linking surfaces with holes (Shepherd et al. 2000, §2.2.1), meshed as the submap of a
+// periodic lattice: a cylinder wall with a window on its seam (cylinder_window: 36 columns, the
+// window 4 x 5 intervals) and with two windows on overlapping levels (cylinder_two_windows). The
+// quads are the lattice cells outside the holes, the holes' nodes are none, every hole's rows lie
+// strictly between the rims.
+BOOST_AUTO_TEST_CASE(periodic_surfaces_with_holes_are_submapped_around)
+{
+  struct Case { const char* file; int surface; std::size_t holes; double min_quality; };
+  for(const Case& c : {Case{"geo/multisweep/cylinder_window.msh", 5, 1, 0.9}, Case{"geo/multisweep/cylinder_two_windows.msh", 11, 2, 0.85}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      const Meshed& M = meshed(c.file);
+      const SW::Index s = M.brep.surface_index(c.surface);
+      BOOST_REQUIRE_EQUAL(M.brep.surfaces[s].loops.size(), 2 + c.holes);
+      BOOST_REQUIRE(M.detection.detection.surfaces[s].scheme == SW::Surface_scheme::PERIODIC);
+      const SW::Surface_mesh_report* rep = M.result.report(c.surface);
+      BOOST_REQUIRE(rep != nullptr);
+      BOOST_REQUIRE_MESSAGE(rep->meshed, rep->reason);
+      BOOST_CHECK(rep->method == SW::Surface_mesh_method::PERIODIC);
+      BOOST_CHECK_GT(rep->min_scaled_jacobian, c.min_quality);
+      const SW::Structured_surface_mesh* g = M.result.structured_mesh(c.surface);
+      BOOST_REQUIRE(g != nullptr);
+      BOOST_CHECK(g->periodic && g->submap);
+      BOOST_CHECK_EQUAL(int(g->nj), M.result.intervals.surface_layers[s]);
+      std::size_t holes = 0, inner_none = 0;
+      for(std::size_t j = 0; j < g->nj; ++j)
+        for(std::size_t i = 0; i < g->ni; ++i) holes += !g->has_cell(i, j);
+      for(std::size_t j = 1; j < g->nj; ++j)
+        for(std::size_t i = 0; i < g->ni; ++i) inner_none += g->at(i, j) == SW::Structured_surface_mesh::none;
+      BOOST_CHECK_GT(holes, 0u);
+      BOOST_CHECK_EQUAL(rep->quads, g->ni * g->nj - holes);
+      BOOST_CHECK_EQUAL(M.result.mesh.surface(c.surface)->quads.size(), rep->quads);
+      // the window's interior lattice points (hole width - 1) x (height - 1) each
+      std::size_t expected_none = 0;
+      const auto& L = M.brep.surfaces[s].loops;
+      for(SW::Index l = 0; l < L.size(); ++l) {
+        const auto& d = M.detection.detection.surfaces[s].directions[l];
+        int sum[4] = {0, 0, 0, 0};
+        for(std::size_t k = 0; k < d.size(); ++k) sum[d[k]] += M.result.intervals.curve_intervals[L[l].uses[k].curve];
+        if(sum[1] > 0) expected_none += std::size_t(sum[0] - 1) * std::size_t(sum[1] - 1);
+      }
+      BOOST_CHECK_EQUAL(inner_none, expected_none);
+    }
+  // the rows of the two windows follow their heights: the one on the seam (z 5.5 .. 8.5) higher
+  // than the other (z 3 .. 7), both tied to the layers of the caps
+  const Meshed& T = meshed("geo/multisweep/cylinder_two_windows.msh");
+  BOOST_CHECK(T.result.intervals.feasible);
+  BOOST_CHECK(T.result.warnings.empty());
+}
+
+// A face whose boundary spacing changes sharply (graded_ring.geo: the face between two imprinted
+// loops of HexMe i01o's multisweep, one line per mesh edge): the split at the default size folds a
+// quad and the triangle pairs leave triangles that cannot be joined (or, on this chart, a quad of
+// scaled Jacobian 1e-16); the finer split meshes it.
+BOOST_AUTO_TEST_CASE(graded_face_is_paved_by_a_finer_split)
+{
+  namespace I = SW::internal;
+  const SW::Faceted_brep b = SW::read_gmsh(data + "geo/meshing/graded_ring.msh");
+  BOOST_REQUIRE_EQUAL(b.surfaces.size(), 1u);
+  BOOST_REQUIRE_EQUAL(b.surfaces[0].loops.size(), 2u);
+  SW::Interval_assignment ia;
+  ia.feasible = true;
+  ia.curve_intervals.assign(b.curves.size(), 1);
+  SW::Sweep_mesh mesh;
+  const SW::Curve_meshes cm = SW::mesh_curves(b, ia, mesh);
+  // the chart: the plate lies in z = 0; loops counter-clockwise around the face
+  I::Chart_quad_mesh cq;
+  std::vector<std::vector<std::size_t>> loops;
+  double outer_area = 0, hole_area = 0;
+  for(const auto& L : b.surfaces[0].loops) {
+    loops.emplace_back();
+    const std::vector<SW::Mesh_node_index> n = cm.loop_nodes(L);
+    double a = 0;
+    for(std::size_t k = 0; k < n.size(); ++k) {
+      const auto &p = mesh.nodes[n[k]], &q = mesh.nodes[n[(k + 1) % n.size()]];
+      a += 0.5 * (p.x() * q.y() - p.y() * q.x());
+      loops.back().push_back(cq.uv.size());
+      cq.uv.emplace_back(p.x(), p.y());
+      cq.fixed.push_back(1);
+    }
+    if(std::abs(a) > std::abs(outer_area)) {
+      hole_area = outer_area;
+      outer_area = a;
+    } else
+      hole_area = a;
+  }
+  BOOST_REQUIRE_EQUAL(loops[0].size(), 24u);
+  BOOST_REQUIRE_EQUAL(loops[1].size(), 24u);
+  BOOST_REQUIRE(outer_area * hole_area < 0);  // the loops turn opposite ways
+  const double orientation = outer_area > 0 ? 1. : -1.;
+  const I::Chart_quad_mesh boundary = cq;
+  std::string why;
+  const bool split = I::pave_chart_by_split(cq, loops, orientation, SW::Paving_options(), why);
+  BOOST_CHECK(!split || !(I::min_chart_quality(cq) > 0));
+  cq = boundary;
+  const bool matched = I::pave_chart_by_matching(cq, loops, SW::Paving_options(), why);
+  BOOST_CHECK(!matched || I::min_chart_quality(cq) < 0.05);  // a nearly degenerate quad at best
+  cq = boundary;
+  BOOST_REQUIRE_MESSAGE(I::pave_chart(cq, loops, orientation, SW::Paving_options(), why), why);
+  BOOST_CHECK_GT(I::min_chart_quality(cq), 0.15);
+  for(std::size_t k = 0; k < boundary.uv.size(); ++k) BOOST_CHECK(cq.uv[k] == boundary.uv[k]);
+  double area = 0;
+  for(const auto& q : cq.quads)
+    for(int k = 0; k < 4; ++k) {
+      const auto &p0 = cq.uv[q[std::size_t(k)]], &p1 = cq.uv[q[std::size_t((k + 1) % 4)]];
+      area += 0.5 * (p0.x() * p1.y() - p0.y() * p1.x());
+    }
+  BOOST_CHECK_CLOSE(area, std::abs(outer_area) - std::abs(hole_area), 1e-6);
+  BOOST_CHECK_GT(cq.quads.size(), 48u);
+  // the same through the surface mesher: all quads, valid on the plate
+  std::vector<SW::Sweep_mesh::Quad> quads;
+  BOOST_REQUIRE_MESSAGE(SW::mesh_paved_surface(b, 0, cm, mesh, quads, why), why);
+  I::Meshed_surface_geometry geo(b, 0);
+  std::size_t folded = 0;
+  BOOST_CHECK_GT(I::min_quad_quality(mesh, quads, geo, &folded), 0.15);
+  BOOST_CHECK_EQUAL(folded, 0u);
+}
 
 // The planar all-quad mesher: the split of the coarse triangulation needs loops of 6 nodes or more
 // and folds where a corner falls on a skipped node; the triangle-pair matching takes over there.

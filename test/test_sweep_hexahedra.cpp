@@ -822,6 +822,34 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
   BOOST_TEST(a->surfaces.mesh.volumes[0].hexahedra == b->surfaces.mesh.volumes[0].hexahedra);
 }
 
+// A cylinder with a window in its wall on the wall's seam (cylinder_window.geo): the wall is a
+// periodic linking surface with a hole (mesh_periodic_surface_with_holes()); the notch's floor and
+// ceiling are imprinted on the caps, four pieces. Valid, conformal; the minimum scaled Jacobian
+// is low (0.05, measured) where the floor's arc, whose columns come up from the bottom rim, and the
+// ceiling's are imprinted on each other a fraction of a column apart.
+// HexMe i01o_m1 (MAMBO M1): the face of the arrangement between two imprinted loops whose spacing
+// differs sharply (graded_ring.geo in data/geo/meshing is that face) is meshed by the finer split
+// of the all-quad mesher; three pieces, valid (0.18 measured).
+BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_valid)
+{
+  struct Case { const char* file; std::size_t pieces; std::vector<int> imprinted; double min_quality; };
+  for(const Case& c : {Case{"geo/multisweep/cylinder_window.msh", 4, {6, 9, 11}, 0.04}, Case{"cad/hexme/msh/i01o_m1.msh", 3, {3}, 0.15}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC);
+      internal::Triangle_projector input;
+      const double diag = input_triangulation(r->brep, input);
+      const Volume_hexahedra* v = r->hex.volume(1);
+      BOOST_REQUIRE(v != nullptr);
+      BOOST_TEST(v->reason == "");
+      BOOST_REQUIRE(v->meshed());
+      BOOST_TEST(v->pieces == c.pieces);
+      BOOST_TEST(v->imprinted_surfaces == c.imprinted);
+      BOOST_TEST(v->min_scaled_jacobian() >= c.min_quality);
+      check_volume(*r, *v, input, diag);
+    }
+}
+
 // The map of a layer into the arrangement (Cai & Tautges 2014, Algorithm 2): the identity where
 // no loop point moves; an affine motion of the loops is reproduced inside the cage (harmonic
 // coordinates), in its hole and outside it (mean value coordinates).

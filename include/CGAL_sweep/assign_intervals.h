@@ -22,7 +22,11 @@
 ///    surface and are added only to components whose solution without them has a submapped loop
 ///    that touches itself (then solved again), so the solutions that are already simple do not
 ///    change;
-///  - periodic surfaces: the two loops have equal sums;
+///  - periodic surfaces: the two flat loops have equal sums; a hole of a periodic surface (a loop
+///    of holes summing to -4, Shepherd et al. 2000, §2.2.1) closes in (i, j) space like a submapped
+///    loop, is narrower than the flat loops and lies strictly between them: its row (the lattice j
+///    of its first vertex, an integer variable with the goal of its place along the axis between
+///    the flat loops) and the j walked along it stay within 1 .. layers - 1;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
@@ -43,6 +47,7 @@
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/surface_measures.h>
 #include <CGAL_sweep/internal/union_find.h>
 
 #ifdef CGAL_USE_GLPK
@@ -106,6 +111,9 @@ struct Interval_assignment
   std::vector<double> curve_goals;  ///< length / size, by curve index
   std::vector<double> curve_lengths;
   std::vector<int> surface_layers;  ///< by surface index: intervals across a periodic surface, else 0
+  /// by surface index and loop: on a periodic surface with holes, the lattice row (j, 0 on the flat
+  /// loop walked +i) of the first vertex of each hole loop; -1 on the flat loops; empty elsewhere.
+  std::vector<std::vector<int>> surface_hole_rows;
   /// When infeasible: an irreducible (or, after max_conflict_solves, a small) set of conflicting
   /// constraint groups: surfaces (their scheme), sweeps (volume id, linking or cap surface id) and
   /// hard counts (curve ids).
@@ -718,6 +726,29 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   auto loop_end_vertex = [&](const Faceted_brep::Loop& L, std::size_t k) {
     return L.uses[(k + 1) % L.uses.size()].start_vertex;
   };
+  // the flat loops of a periodic surface: the one walked +i (f0, lattice row 0) and the one walked -i
+  typedef Faceted_brep::Vector_3 Vector_3;
+  Index f0 = invalid_index, f1 = invalid_index;
+  auto flat_loops = [&](Index s, Index& a, Index& b) {
+    a = b = invalid_index;
+    const auto& dirs = det.surfaces[s].directions;
+    for(Index l = 0; l < dirs.size(); ++l) {
+      if(dirs[l].empty()) continue;
+      const bool all0 = std::all_of(dirs[l].begin(), dirs[l].end(), [](int d) { return d == 0; });
+      const bool all2 = std::all_of(dirs[l].begin(), dirs[l].end(), [](int d) { return d == 2; });
+      if(all0 && a == invalid_index) a = l;
+      else if(all2 && b == invalid_index) b = l;
+    }
+    return a != invalid_index && b != invalid_index;
+  };
+  auto loop_centre = [&](Index s, Index l) {
+    Vector_3 c(0, 0, 0);
+    std::size_t n = 0;
+    for(const auto& u : brep.surfaces[s].loops[l].uses)
+      for(Node_index q : brep.curves[u.curve].nodes) { c = c + (brep.points[q] - CGAL::ORIGIN); ++n; }
+    return n ? c / double(n) : c;
+  };
+  std::vector<std::vector<std::size_t>> hole_row_var(ns);
   std::vector<std::size_t> periodic_var(ns, std::size_t(-1));
   auto loop_distance = [&](Index s) {
     // mean distance across the surface between its two loops: its area over the mean length of
@@ -730,9 +761,14 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       const auto& tr = brep.triangles[t];
       area += std::sqrt(CGAL::squared_area(brep.points[tr[0]], brep.points[tr[1]], brep.points[tr[2]]));
     }
-    for(int l = 0; l < 2; ++l)
+    Index a = 0, b = 1;
+    if(S.loops.size() > 2) flat_loops(s, a, b);
+    for(Index l : {a, b})
       for(const auto& u : S.loops[l].uses) len += r.curve_lengths[u.curve];
-    return len > 0 ? area / (len / 2) : 0.0;
+    double d = len > 0 ? area / (len / 2) : 0.0;
+    if(S.loops.size() > 2)  // holes take area: not less than the distance between the loops' centres
+      d = (std::max)(d, std::sqrt((loop_centre(s, b) - loop_centre(s, a)).squared_length()));
+    return d;
   };
   // surface constraints
   std::vector<std::size_t> surface_group(ns, 0), simple_group(ns, std::size_t(-1));
@@ -782,17 +818,55 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             if(implied) P.rows.pop_back();
           }
         }
-    } else if(sc.scheme == Surface_scheme::PERIODIC && S.loops.size() == 2) {
+    } else if(sc.scheme == Surface_scheme::PERIODIC && flat_loops(s, f0, f1)) {
       P_t::Row& row = P.add_row(0, 0, g);
       for(int l = 0; l < 2; ++l)
-        for(const auto& u : S.loops[l].uses) row.terms.emplace_back(u.curve, l ? -1.0 : 1.0);
+        for(const auto& u : S.loops[l ? f1 : f0].uses) row.terms.emplace_back(u.curve, l ? -1.0 : 1.0);
       for(int l = 0; l < 2; ++l) {
         P_t::Row& lb = P.add_row(3, 1e301, g);
-        for(const auto& u : S.loops[l].uses) lb.terms.emplace_back(u.curve, 1.0);
+        for(const auto& u : S.loops[l ? f1 : f0].uses) lb.terms.emplace_back(u.curve, 1.0);
       }
-      periodic_var[s] = P.add_var(1, 1e301, true, (std::max)(1.0, loop_distance(s) / r.size));
+      const double layers_goal = (std::max)(1.0, loop_distance(s) / r.size);
+      periodic_var[s] = P.add_var(1, 1e301, true, layers_goal);
       hard_group_of_var.push_back(std::size_t(-1));
-    } else {  // paved; also a periodic surface with holes, which the structured mesher does not mesh
+      if(S.loops.size() > 2) {
+        // holes: closed in (i, j), narrower than the flat loops, rows strictly between them
+        hole_row_var[s].assign(S.loops.size(), std::size_t(-1));
+        const Vector_3 c0 = loop_centre(s, f0), axis = loop_centre(s, f1) - c0;
+        const double al2 = axis.squared_length();
+        for(Index l = 0; l < S.loops.size(); ++l) {
+          if(l == f0 || l == f1) continue;
+          const auto& L = S.loops[l];
+          for(int p = 0; p < 2; ++p) {
+            P_t::Row& cl = P.add_row(0, 0, g);
+            for(std::size_t k = 0; k < L.uses.size(); ++k) {
+              const int d = sc.directions[l][k];
+              if(d == p) cl.terms.emplace_back(L.uses[k].curve, 1.0);
+              else if(d == p + 2) cl.terms.emplace_back(L.uses[k].curve, -1.0);
+            }
+          }
+          P_t::Row& wide = P.add_row(-1e302, -1, g);
+          for(std::size_t k = 0; k < L.uses.size(); ++k)
+            if(sc.directions[l][k] == 0) wide.terms.emplace_back(L.uses[k].curve, 1.0);
+          for(const auto& u : S.loops[f0].uses) wide.terms.emplace_back(u.curve, -1.0);
+          const double t = al2 > 0 ? ((brep.points[brep.vertices[L.uses[0].start_vertex].node] - CGAL::ORIGIN) - c0) * axis / al2 : 0.5;
+          const std::size_t hr = P.add_var(1, 1e301, true, (std::max)(1.0, t * layers_goal));
+          hard_group_of_var.push_back(std::size_t(-1));
+          hole_row_var[s][l] = hr;
+          for(std::size_t k = 0; k < L.uses.size(); ++k) {  // row of vertex k: hr + prefix_k, in 1 .. layers - 1
+            for(int side = 0; side < 2; ++side) {  // >= 1; - layers <= -1
+              P_t::Row& R = side ? P.add_row(-1e302, -1, g) : P.add_row(1, 1e301, g);
+              R.terms.emplace_back(hr, 1.0);
+              for(std::size_t q = 0; q < k; ++q) {
+                const int d = sc.directions[l][q];
+                if(d == 1 || d == 3) R.terms.emplace_back(L.uses[q].curve, d == 1 ? 1.0 : -1.0);
+              }
+              if(side) R.terms.emplace_back(periodic_var[s], -1.0);
+            }
+          }
+        }
+      }
+    } else {  // paved
       for(const auto& L : S.loops) {
         if(opt.even_paved_curves)
           for(const auto& u : L.uses) {
@@ -856,6 +930,27 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         return x;
       };
       std::vector<char> on_source(nc, 0), on_target(nc, 0);
+      // A multisweep's layers climb along the sweep direction (out of its first target), also on
+      // the linking surfaces whose source-side end is the higher one (the wall of a notch, from its
+      // floor, a target, up to its ceiling, a source): there the climb is turned round. One-to-one
+      // sweeps climb from the source.
+      Vector_3 up(0, 0, 0);
+      if(sw.variety != Sweep_variety::ONE_TO_ONE && !sw.targets.empty()) {
+        const Index ts = brep.surface_index(sw.targets[0]);
+        const Index vi = brep.volume_index(sw.volume);
+        int o = 1;
+        if(vi != invalid_index)
+          for(const auto& vs : brep.volumes[vi].surfaces)
+            if(vs.surface == ts) o = vs.orientation;
+        up = internal::mean_normal(brep, ts) * double(o);
+      }
+      auto height = [&](const std::vector<Index>& cs) {
+        double h = 0;
+        std::size_t k = 0;
+        for(Index c : cs)
+          for(Node_index q : brep.curves[c].nodes) { h += (brep.points[q] - CGAL::ORIGIN) * up; ++k; }
+        return k ? h / double(k) : 0.0;
+      };
       for(int pass = 0; pass < 2; ++pass)
         for(int id : pass ? sw.targets : sw.sources) {
           Index s = brep.surface_index(id);
@@ -889,7 +984,17 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             }
           if(p < 0 || !consistent) continue;  // a stacked linking surface, or both sides on sources (multisweep)
           const int q = 1 - p;
-          const double sigma = ((p == 0 && ds == 0) || (p == 1 && ds == 3)) ? 1.0 : -1.0;
+          double sigma = ((p == 0 && ds == 0) || (p == 1 && ds == 3)) ? 1.0 : -1.0;
+          if(up.squared_length() > 0) {
+            std::vector<Index> near_side, far_side;
+            for(Index l = 0; l < S.loops.size(); ++l)
+              for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) {
+                const int d = sc.directions[l][k];
+                if(d == ds) near_side.push_back(S.loops[l].uses[k].curve);
+                else if(d == (ds + 2) % 4) far_side.push_back(S.loops[l].uses[k].curve);
+              }
+            if(!near_side.empty() && !far_side.empty() && height(near_side) > height(far_side)) sigma = -sigma;
+          }
           for(Index l = 0; l < S.loops.size(); ++l)
             for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) {
               int d = sc.directions[l][k];
@@ -901,18 +1006,26 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
               row.terms.emplace_back(u.curve, d == q ? -sigma : sigma);
             }
         } else if(sc.scheme == Surface_scheme::PERIODIC && periodic_var[s] != std::size_t(-1)) {
+          Index fl[2];
+          flat_loops(s, fl[0], fl[1]);
           int near_loop = -1;
           bool consistent = true;
           for(int l = 0; l < 2; ++l)
-            for(const auto& u : S.loops[l].uses) {
+            for(const auto& u : S.loops[fl[l]].uses) {
               if(!on_source[u.curve] && !on_target[u.curve]) continue;
               int nl = on_source[u.curve] ? l : 1 - l;
               if(near_loop < 0) near_loop = nl;
               else if(near_loop != nl) consistent = false;
             }
           if(near_loop < 0 || !consistent) continue;
-          const auto& Ln = S.loops[near_loop];
-          const auto& Lf = S.loops[1 - near_loop];
+          if(up.squared_length() > 0) {
+            std::vector<Index> cn, cf;
+            for(const auto& u : S.loops[fl[near_loop]].uses) cn.push_back(u.curve);
+            for(const auto& u : S.loops[fl[1 - near_loop]].uses) cf.push_back(u.curve);
+            if(height(cn) > height(cf)) near_loop = 1 - near_loop;
+          }
+          const auto& Ln = S.loops[fl[near_loop]];
+          const auto& Lf = S.loops[fl[1 - near_loop]];
           std::size_t base = lv(Ln.uses[0].start_vertex);
           for(std::size_t k = 1; k < Ln.uses.size(); ++k) {
             P_t::Row& row = P.add_row(0, 0, g);
@@ -924,6 +1037,23 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             row.terms.emplace_back(lv(u.start_vertex), 1.0);
             row.terms.emplace_back(base, -1.0);
             row.terms.emplace_back(periodic_var[s], -1.0);
+          }
+          // a hole's vertex k is hr + prefix_k layers above the flat loop walked +i (its row)
+          for(Index l = 0; l < hole_row_var[s].size(); ++l) {
+            if(hole_row_var[s][l] == std::size_t(-1)) continue;
+            const auto& L = S.loops[l];
+            const double sg = near_loop == 0 ? 1.0 : -1.0;
+            for(std::size_t k = 0; k < L.uses.size(); ++k) {
+              P_t::Row& row = P.add_row(0, 0, g);
+              row.terms.emplace_back(lv(L.uses[k].start_vertex), 1.0);
+              row.terms.emplace_back(base, -1.0);
+              if(near_loop != 0) row.terms.emplace_back(periodic_var[s], -1.0);
+              row.terms.emplace_back(hole_row_var[s][l], -sg);
+              for(std::size_t q = 0; q < k; ++q) {
+                const int d = sc.directions[l][q];
+                if(d == 1 || d == 3) row.terms.emplace_back(L.uses[q].curve, d == 1 ? -sg : sg);
+              }
+            }
           }
         }
       }
@@ -1115,6 +1245,9 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     for(Index c = 0; c < nc; ++c) r.curve_intervals[c] = int(std::lround(value[c]));
     for(Index s = 0; s < ns; ++s)
       if(periodic_var[s] != std::size_t(-1)) r.surface_layers[s] = int(std::lround(value[periodic_var[s]]));
+    r.surface_hole_rows.assign(ns, std::vector<int>());
+    for(Index s = 0; s < ns; ++s)
+      for(std::size_t v : hole_row_var[s]) r.surface_hole_rows[s].push_back(v == std::size_t(-1) ? -1 : int(std::lround(value[v])));
     return r;
   }
   for(std::size_t g : conflict_groups) {

@@ -21,7 +21,8 @@
 /// columns between the loops: each column traced from a node of loop 0 up the gradient of the
 /// harmonic function that is 0 on loop 0 and 1 on loop 1, paired with a node of loop 1, and its
 /// rows placed at equal arc-length fractions along it, which follows curved surfaces such as
-/// revolved hole walls and tubes swept along bent paths.
+/// revolved hole walls and tubes swept along bent paths. A periodic surface with holes (a cylinder
+/// wall with windows) is the submap of a periodic lattice (mesh_periodic_surface_with_holes()).
 
 #include <CGAL_sweep/assign_surface_schemes.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
@@ -725,7 +726,8 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
 }
 
 /// Meshes a periodic surface (two loops with equal interval counts) with `layers` rows of quads
-/// between them. Column 0 of loop 1 is the node that best matches column 0 of loop 0.
+/// between them. Column 0 of loop 1 is the node that best matches column 0 of loop 0. A periodic
+/// surface with holes: mesh_periodic_surface_with_holes().
 inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers, const Curve_meshes& cm, Sweep_mesh& mesh,
                                   Structured_surface_mesh& out, std::vector<Sweep_mesh::Quad>& quads, std::string& reason,
                                   int smoothing_iterations = 20)
@@ -904,6 +906,291 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
   std::size_t folded = 0;
   internal::min_quad_quality(mesh, quads, geo, &folded);
   if(folded) { reason = std::to_string(folded) + " folded quad(s)"; return false; }
+  return true;
+}
+
+/// Meshes a periodic surface with holes (Shepherd et al. 2000, §2.2.1: "two flat loops, and any
+/// number of interior loops"; a cylinder wall with windows, a boss's side with a notch): the
+/// submap of a periodic lattice (White & Tautges 2000, §2 "Submapped mesh", with i wrapping
+/// around). Column i = 0..n-1 runs along the flat loop walked +i (row 0), the other flat loop is
+/// row `layers`, paired by angle about the axis between the two loops' centres; every hole node
+/// gets lattice coordinates by walking its loop with one step per curve interval along its
+/// curves' directions in `sc` (as mesh_submap_surface() does), the hole's column from the angles
+/// of its nodes about the axis (the nearest whole offset), its row `hole_rows[l]` from the interval
+/// assignment (which ties it to the sweep's layers), or, where that is -1, from the nodes' places
+/// along the axis. The lattice cells inside a hole are left out (winding numbers, as for a submap),
+/// the other cells are one quad each. Interior lattice points solve the discrete Laplace equation
+/// on the lattice graph in (column, axial fraction) space with the loop nodes fixed at their own
+/// coordinates there, are lifted onto the cylinder (or cone) through the two flat loops' mean
+/// radii and projected onto the surface's triangulation, then smoothed with the lattice kept
+/// (smooth_stencils()). Fails with `reason` and leaves `mesh` as it was when the flat loops do not
+/// wind once about the axis or differ in interval counts, when a hole does not close in (i, j),
+/// turns the wrong way, leaves the rows strictly between the flat loops or overlaps another hole,
+/// or when a quad folds.
+inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, const Surface_classification& sc, int layers,
+                                             const std::vector<int>& hole_rows, const Curve_meshes& cm, Sweep_mesh& mesh,
+                                             Structured_surface_mesh& out, std::vector<Sweep_mesh::Quad>& quads,
+                                             std::string& reason, int smoothing_iterations = 20)
+{
+  typedef internal::SPoint_3 P3;
+  typedef internal::SVector_3 V3;
+  typedef std::array<long, 2> IJ;
+  const Mesh_node_index none = Structured_surface_mesh::none;
+  const auto& S = brep.surfaces[s];
+  out = Structured_surface_mesh();
+  out.surface = S.id;
+  out.periodic = true;
+  out.submap = true;
+  quads.clear();
+  const std::size_t first_new = mesh.nodes.size();
+  const std::string name = "periodic surface " + std::to_string(S.id);
+  auto fail = [&](const std::string& why) {
+    reason = why;
+    mesh.nodes.resize(first_new);
+    mesh.node_owners.resize(first_new);
+    quads.clear();
+    out.nodes.clear();
+    out.cells.clear();
+    return false;
+  };
+  // 1. the flat loops: all +i (row 0) and all -i (row `layers`)
+  Index f0 = invalid_index, f1 = invalid_index;
+  for(Index l = 0; l < S.loops.size() && l < sc.directions.size(); ++l) {
+    const auto& d = sc.directions[l];
+    if(d.empty()) continue;
+    if(f0 == invalid_index && std::all_of(d.begin(), d.end(), [](int x) { return x == 0; })) f0 = l;
+    else if(f1 == invalid_index && std::all_of(d.begin(), d.end(), [](int x) { return x == 2; })) f1 = l;
+  }
+  if(f0 == invalid_index || f1 == invalid_index || sc.directions.size() != S.loops.size())
+    return fail(name + ": no two flat loops (+i and -i) in its scheme");
+  if(layers < 2) return fail(name + ": " + std::to_string(layers) + " layer(s) across it leave no row for its holes");
+  std::vector<Mesh_node_index> A = cm.loop_nodes(S.loops[f0]), B = cm.loop_nodes(S.loops[f1]);
+  if(A.size() != B.size() || A.size() < 3)
+    return fail(name + ": the two flat loops have different interval counts (" + std::to_string(A.size()) + "/" +
+                std::to_string(B.size()) + ")");
+  std::reverse(B.begin(), B.end());  // walked -i: reversed it runs +i
+  const std::size_t n = A.size(), m = std::size_t(layers);
+  // 2. cylindrical coordinates about the axis between the flat loops' centres
+  V3 c0v(0, 0, 0), c1v(0, 0, 0);
+  for(std::size_t c = 0; c < n; ++c) { c0v = c0v + (mesh.nodes[A[c]] - CGAL::ORIGIN); c1v = c1v + (mesh.nodes[B[c]] - CGAL::ORIGIN); }
+  const P3 c0 = CGAL::ORIGIN + c0v / double(n), c1 = CGAL::ORIGIN + c1v / double(n);
+  V3 ax = c1 - c0;
+  const double len = std::sqrt(ax.squared_length());
+  double perimeter = 0;
+  for(std::size_t c = 0; c < n; ++c) perimeter += std::sqrt(CGAL::squared_distance(mesh.nodes[A[c]], mesh.nodes[A[(c + 1) % n]]));
+  if(!(len > 1e-3 * perimeter)) return fail(name + ": the centres of its flat loops coincide (no axis to place its holes about)");
+  ax = ax / len;
+  V3 e1(0, 0, 0);
+  for(std::size_t c = 0; c < n && !(e1.squared_length() > 0); ++c) {
+    const V3 d = mesh.nodes[A[c]] - c0;
+    e1 = d - (d * ax) * ax;
+  }
+  if(!(e1.squared_length() > 0)) return fail(name + ": its first flat loop lies on the axis");
+  e1 = e1 / std::sqrt(e1.squared_length());
+  const V3 e2 = CGAL::cross_product(ax, e1);
+  auto angle = [&](const P3& p) {
+    const V3 d = p - c0;
+    return std::atan2(d * e2, d * e1);
+  };
+  auto axial = [&](const P3& p) { return ((p - c0) * ax) / len; };
+  auto radius = [&](const P3& p) {
+    const V3 d = p - c0;
+    return std::sqrt((d - (d * ax) * ax).squared_length());
+  };
+  auto wrap = [](double x) { return x - 2 * CGAL_PI * std::floor((x + CGAL_PI) / (2 * CGAL_PI)); };  // to [-pi, pi)
+  // unwrapped angles along each flat loop; each must wind once, the same way
+  auto unwrapped = [&](const std::vector<Mesh_node_index>& L, std::vector<double>& th) {
+    th.assign(L.size() + 1, angle(mesh.nodes[L[0]]));
+    for(std::size_t c = 1; c <= L.size(); ++c) {
+      const double d = wrap(angle(mesh.nodes[L[c % L.size()]]) - angle(mesh.nodes[L[c - 1]]));
+      th[c] = th[c - 1] + d;
+    }
+    return th.back() - th.front();
+  };
+  std::vector<double> thA, thB;
+  const double windA = unwrapped(A, thA);
+  const double sigma = windA > 0 ? 1.0 : -1.0;
+  if(std::abs(std::abs(windA) - 2 * CGAL_PI) > 1e-3) return fail(name + ": its flat loop does not wind once about the axis between the loops");
+  for(std::size_t c = 1; c <= n; ++c)
+    if(!((thA[c] - thA[c - 1]) * sigma > 0)) return fail(name + ": its flat loop turns back about the axis");
+  // pair the other flat loop by angle
+  {
+    std::size_t best = 0;
+    double bc = 1e300;
+    for(std::size_t o = 0; o < n; ++o) {
+      double cost = 0;
+      for(std::size_t c = 0; c < n; ++c) cost += CGAL::square(wrap(angle(mesh.nodes[B[(c + o) % n]]) - thA[c]));
+      if(cost < bc) { bc = cost; best = o; }
+    }
+    std::rotate(B.begin(), B.begin() + long(best), B.end());
+  }
+  const double windB = unwrapped(B, thB);
+  if(std::abs(windB - windA) > 1e-3) return fail(name + ": its flat loops wind about the axis in opposite senses");
+  // the fractional column of an angle (by the angles of the nodes of the first flat loop)
+  auto column_of = [&](double th) {
+    const double x = std::fmod(sigma * (th - thA[0]), 2 * CGAL_PI);
+    const double v = x < 0 ? x + 2 * CGAL_PI : x;
+    for(std::size_t c = 0; c < n; ++c) {
+      const double a = sigma * (thA[c] - thA[0]), b = sigma * (thA[c + 1] - thA[0]);
+      if(v >= a && v < b) return double(c) + (v - a) / (b - a);
+    }
+    return double(n) - 1e-9;
+  };
+  // 3. lattice coordinates of the holes, walked, then placed
+  static const long step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  out.ni = n;
+  out.nj = m;
+  out.nodes.assign(n * (m + 1), none);
+  out.cells.assign(n * m, 1);
+  auto id = [&](long i, long j) { return std::size_t(j) * n + std::size_t(((i % long(n)) + long(n)) % long(n)); };
+  std::vector<double> pu(out.nodes.size(), 0), pv(out.nodes.size(), 0);  // (column, axial fraction) of fixed nodes
+  for(std::size_t c = 0; c < n; ++c) {
+    out.nodes[id(long(c), 0)] = A[c];
+    out.nodes[id(long(c), long(m))] = B[c];
+    pu[id(long(c), 0)] = double(c);
+    pu[id(long(c), long(m))] = double(c) + sigma * wrap(angle(mesh.nodes[B[c]]) - thA[c]) * double(n) / (2 * CGAL_PI);
+    pv[id(long(c), 0)] = axial(mesh.nodes[A[c]]);
+    pv[id(long(c), long(m))] = axial(mesh.nodes[B[c]]);
+  }
+  for(Index l = 0; l < S.loops.size(); ++l) {
+    if(l == f0 || l == f1) continue;
+    const auto& L = S.loops[l];
+    const std::string lname = name + ", loop " + std::to_string(l);
+    std::vector<Mesh_node_index> ln;
+    std::vector<IJ> lc;
+    long sum[4] = {0, 0, 0, 0};
+    IJ p = {{0, 0}};
+    for(std::size_t k = 0; k < L.uses.size(); ++k) {
+      const int d = sc.directions[l][k];
+      if(d < 0 || d > 3) return fail(lname + ": curve " + std::to_string(brep.curves[L.uses[k].curve].id) + " has no i/j direction");
+      const std::vector<Mesh_node_index> nn = cm.use_nodes(L.uses[k]);
+      sum[d] += long(nn.size()) - 1;
+      for(std::size_t t = 0; t + 1 < nn.size(); ++t) {
+        ln.push_back(nn[t]);
+        lc.push_back(p);
+        p[0] += step[d][0];
+        p[1] += step[d][1];
+      }
+    }
+    if(sum[0] != sum[2] || sum[1] != sum[3])
+      return fail(lname + " does not close in (i, j) space: +i " + std::to_string(sum[0]) + ", -i " + std::to_string(sum[2]) +
+                  ", +j " + std::to_string(sum[1]) + ", -j " + std::to_string(sum[3]) + " intervals");
+    if(sum[0] >= long(n)) return fail(lname + ": the hole is as wide as the flat loops (" + std::to_string(sum[0]) + " intervals)");
+    // column offset: the circular mean of (column of the node's angle - walked i); row offset
+    double cx = 0, cy = 0, row = 0;
+    for(std::size_t k = 0; k < ln.size(); ++k) {
+      const double ph = 2 * CGAL_PI * (column_of(angle(mesh.nodes[ln[k]])) - double(lc[k][0])) / double(n);
+      cx += std::cos(ph);
+      cy += std::sin(ph);
+      row += axial(mesh.nodes[ln[k]]) * double(m) - double(lc[k][1]);
+    }
+    const long oi = std::lround(std::atan2(cy, cx) * double(n) / (2 * CGAL_PI));
+    const long oj = l < hole_rows.size() && hole_rows[l] >= 0 ? long(hole_rows[l]) : std::lround(row / double(ln.size()));
+    long lo[2] = {lc[0][0] + oi, lc[0][1] + oj}, hi[2] = {lo[0], lo[1]};
+    for(IJ& c : lc) {
+      c[0] += oi;
+      c[1] += oj;
+      for(int d = 0; d < 2; ++d) { lo[d] = (std::min)(lo[d], c[d]); hi[d] = (std::max)(hi[d], c[d]); }
+    }
+    if(lo[1] < 1 || hi[1] > long(m) - 1)
+      return fail(lname + ": the hole spans rows " + std::to_string(lo[1]) + " .. " + std::to_string(hi[1]) +
+                  ", not strictly between the flat loops (rows 0 and " + std::to_string(m) + ")");
+    for(std::size_t k = 0; k < ln.size(); ++k) {
+      const std::size_t v = id(lc[k][0], lc[k][1]);
+      if(out.nodes[v] != none) return fail(lname + ": it touches another loop at lattice point (" + std::to_string(lc[k][0]) + ", " + std::to_string(lc[k][1]) + ")");
+      out.nodes[v] = ln[k];
+      double u = column_of(angle(mesh.nodes[ln[k]]));
+      const long col = ((lc[k][0] % long(n)) + long(n)) % long(n);
+      while(u - double(col) > double(n) / 2) u -= double(n);
+      while(double(col) - u > double(n) / 2) u += double(n);
+      pu[v] = u;
+      pv[v] = axial(mesh.nodes[ln[k]]);
+    }
+    // cells inside the hole: winding number -1 about it (a ray towards +i crosses its j steps)
+    const std::size_t wi = std::size_t(hi[0] - lo[0]), wj = std::size_t(hi[1] - lo[1]);
+    std::vector<int> crossings((wi + 1) * wj, 0);
+    for(std::size_t k = 0; k < lc.size(); ++k) {
+      const IJ &a = lc[k], &b = lc[(k + 1) % lc.size()];
+      if(a[0] == b[0]) crossings[std::size_t((std::min)(a[1], b[1]) - lo[1]) * (wi + 1) + std::size_t(a[0] - lo[0])] += b[1] > a[1] ? 1 : -1;
+    }
+    for(std::size_t j = 0; j < wj; ++j) {
+      int acc = 0;
+      for(std::size_t i = wi; i-- > 0;) {
+        acc += crossings[j * (wi + 1) + i + 1];
+        if(acc == 0) continue;
+        if(acc != -1) return fail(lname + ": the hole turns the wrong way in (i, j) space (its directions do not match the flat loops')");
+        char& cell = out.cells[std::size_t(lo[1]) * n + j * n + std::size_t((((lo[0] + long(i)) % long(n)) + long(n)) % long(n))];
+        if(!cell) return fail(lname + ": it overlaps another hole in (i, j) space");
+        cell = 0;
+      }
+    }
+  }
+  // 4. lattice points: loop nodes on a cell inside; interior points with all four cells inside
+  auto cell = [&](long i, long j) { return j >= 0 && j < long(m) && out.cells[std::size_t(j) * n + std::size_t(((i % long(n)) + long(n)) % long(n))] != 0; };
+  std::vector<IJ> inner;
+  for(long j = 0; j <= long(m); ++j)
+    for(long i = 0; i < long(n); ++i) {
+      const int around = int(cell(i - 1, j - 1)) + int(cell(i, j - 1)) + int(cell(i - 1, j)) + int(cell(i, j));
+      const bool boundary = out.nodes[id(i, j)] != none;
+      if(boundary && around == 0)
+        return fail(name + ": boundary lattice point (" + std::to_string(i) + ", " + std::to_string(j) + ") is on no cell inside the surface");
+      if(!boundary && around != 0 && around != 4)
+        return fail(name + ": lattice point (" + std::to_string(i) + ", " + std::to_string(j) + ") is on the border of a hole but on no loop");
+      if(!boundary && around == 4) inner.push_back({{i, j}});
+    }
+  // 5. placement: the discrete Laplace equation in (column, axial fraction), lifted, projected
+  static const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  std::vector<long> unk(out.nodes.size(), -1);
+  for(std::size_t k = 0; k < inner.size(); ++k) unk[id(inner[k][0], inner[k][1])] = long(k);
+  internal::Meshed_surface_geometry geo(brep, s);
+  if(!inner.empty()) {
+    const Eigen::Index nu = Eigen::Index(inner.size());
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, 2);
+    for(Eigen::Index u = 0; u < nu; ++u) {
+      trip.emplace_back(u, u, 4.0);
+      for(const auto& d : nb) {
+        const long ri = inner[std::size_t(u)][0] + d[0], rj = inner[std::size_t(u)][1] + d[1];
+        const std::size_t v = id(ri, rj);
+        const double shift = double(ri - (((ri % long(n)) + long(n)) % long(n)));  // across the wrap
+        if(unk[v] >= 0) {
+          trip.emplace_back(u, Eigen::Index(unk[v]), -1.0);
+          rhs(u, 0) += shift;
+        } else {
+          rhs(u, 0) += pu[v] + shift;
+          rhs(u, 1) += pv[v];
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> M(nu, nu);
+    M.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
+    if(solver.info() != Eigen::Success) return fail(name + ": the lattice Laplacian could not be factorised");
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    double rA = 0, rB = 0;
+    for(std::size_t c = 0; c < n; ++c) { rA += radius(mesh.nodes[A[c]]) / double(n); rB += radius(mesh.nodes[B[c]]) / double(n); }
+    for(std::size_t k = 0; k < inner.size(); ++k) {
+      const double u = x(Eigen::Index(k), 0), v = x(Eigen::Index(k), 1);
+      const double f = u - double(n) * std::floor(u / double(n));
+      const std::size_t c = (std::min)(std::size_t(f), n - 1);
+      const double th = thA[c] + (f - double(c)) * (thA[c + 1] - thA[c]);
+      const double r = (1 - v) * rA + v * rB;
+      const P3 q = c0 + (v * len) * ax + (r * std::cos(th)) * e1 + (r * std::sin(th)) * e2;
+      out.nodes[id(inner[k][0], inner[k][1])] = mesh.add_node(geo.project(q), Mesh_node_owner{2, S.id});
+    }
+  }
+  quads = internal::grid_quads(mesh, out, geo);
+  std::vector<internal::Lattice_stencil> st;
+  for(const IJ& c : inner) {
+    internal::Lattice_stencil t;
+    t[0] = out.nodes[id(c[0], c[1])];
+    for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = out.nodes[id(c[0] + nb[k][0], c[1] + nb[k][1])];
+    st.push_back(t);
+  }
+  internal::smooth_stencils(mesh, st, quads, geo, smoothing_iterations);
+  std::size_t folded = 0;
+  internal::min_quad_quality(mesh, quads, geo, &folded);
+  if(folded) return fail(name + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
   return true;
 }
 

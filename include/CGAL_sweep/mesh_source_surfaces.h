@@ -705,9 +705,11 @@ inline void relieve_crowded_nodes(Chart_quad_mesh& m, const std::vector<double>&
 /// indices of `cq.uv` (those nodes fixed), each with an even number of nodes, at least 6;
 /// `orientation` is +1 when they run counter-clockwise around the domain (outer loop
 /// counter-clockwise, holes clockwise), -1 for the reverse. The new nodes are appended to `cq`
-/// (not fixed), the quads run counter-clockwise in the chart. Returns false with `reason`.
+/// (not fixed), the quads run counter-clockwise in the chart. `parities` (optional, per loop: 0 or
+/// 1, -1 for the default) forces which nodes of a loop are the coarse polygon's corners. Returns
+/// false with `reason`.
 inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
-                                const Paving_options& opt, std::string& reason)
+                                const Paving_options& opt, std::string& reason, const std::vector<int>* parities = nullptr)
 {
   typedef Chart_triangulation::CDT CDT;
   typedef Chart_triangulation::Criteria Criteria;
@@ -726,7 +728,8 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
     if(a > b) std::swap(a, b);
     return (std::uint64_t(a) << 32) | std::uint64_t(b);
   };
-  for(const auto& L : loops) {
+  for(std::size_t li = 0; li < loops.size(); ++li) {
+    const auto& L = loops[li];
     const std::size_t n = L.size();
     // parity: put sharp corners (and above all reflex ones) on the coarse polygon
     double score[2] = {0, 0};
@@ -738,7 +741,8 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
       const double w = turn < -20 ? 3 : (turn > 30 ? 1 : 0);
       score[k % 2] += w;
     }
-    const std::size_t par = score[1] > score[0] ? 1 : 0;
+    std::size_t par = score[1] > score[0] ? 1 : 0;
+    if(parities && li < parities->size() && (*parities)[li] >= 0) par = std::size_t((*parities)[li]);
     for(std::size_t k = 0; k < n; ++k) {
       const SPoint_2 &p = cq.uv[(L[(k + n - 1) % n])], &c = cq.uv[(L[k])], &q = cq.uv[(L[(k + 1) % n])];
       const double ax = c.x() - p.x(), ay = c.y() - p.y(), bx = q.x() - c.x(), by = q.y() - c.y();
@@ -829,17 +833,68 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
 
 /// All-quad mesh of a planar domain (see the file comment): the split of the coarse boundary
 /// triangulation (pave_chart_by_split()); where it fails or folds, the triangle pairs of a perfect
-/// matching (pave_chart_by_matching()). Same arguments; `cq` keeps its boundary nodes either way.
+/// matching (pave_chart_by_matching()); where that fails too or leaves a nearly degenerate quad
+/// (scaled Jacobian below 0.05), the split again on finer coarse triangulations (the refinement's
+/// size bound halved, then quartered), each with every choice of the loops' parities (which nodes
+/// are the coarse polygon's corners: every combination up to three loops, each loop's two alone
+/// beyond), the best mesh without a fold kept. A
+/// boundary whose spacing changes sharply along a loop, or between two loops close together (the
+/// faces between imprinted loops of a multisweep), leaves the coarse triangles along its fine part
+/// too stretched for the split at the default size. Same arguments; `cq` keeps its boundary nodes
+/// either way.
 inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
                        const Paving_options& opt, std::string& reason)
 {
+  const double poor = 0.05;  // below: a nearly degenerate quad, the finer splits are tried too
   const Chart_quad_mesh boundary = cq;
-  if(pave_chart_by_split(cq, loops, orientation, opt, reason) && min_chart_quality(cq) > 0) return true;
+  Chart_quad_mesh best;
+  double best_q = 0;
+  if(pave_chart_by_split(cq, loops, orientation, opt, reason)) {
+    best_q = min_chart_quality(cq);
+    if(best_q >= poor) return true;
+    if(best_q > 0) best = cq;
+  }
   const std::string first = reason.empty() ? "a quad folds" : reason;
   cq = boundary;
-  if(pave_chart_by_matching(cq, loops, opt, reason)) return true;
+  if(pave_chart_by_matching(cq, loops, opt, reason)) {
+    const double q = min_chart_quality(cq);
+    if(q >= poor) return true;
+    if(q > best_q) { best_q = q; best = cq; }
+  }
+  const std::string second = reason.empty() ? "a quad is nearly degenerate" : reason;
+  // finer coarse triangulations, every parity choice
+  std::vector<std::vector<int>> choices(1, std::vector<int>(loops.size(), -1));
+  if(loops.size() <= 3)
+    for(std::size_t mask = 0; mask < (std::size_t(1) << loops.size()); ++mask) {
+      std::vector<int> p(loops.size());
+      for(std::size_t l = 0; l < loops.size(); ++l) p[l] = int((mask >> l) & 1);
+      choices.push_back(p);
+    }
+  else
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(int v : {0, 1}) {
+        std::vector<int> p(loops.size(), -1);
+        p[l] = v;
+        choices.push_back(p);
+      }
+  for(double scale : {0.5, 0.25}) {
+    Paving_options o = opt;
+    o.triangle_size_factor = opt.triangle_size_factor * scale;
+    for(const auto& p : choices) {
+      cq = boundary;
+      std::string why;
+      if(!pave_chart_by_split(cq, loops, orientation, o, why, &p)) continue;
+      const double q = min_chart_quality(cq);
+      if(q > best_q) { best_q = q; best = cq; }
+    }
+    if(best_q >= poor) break;
+  }
+  if(best_q > 0) {
+    cq = best;
+    return true;
+  }
   cq = boundary;
-  reason = first + "; by triangle pairs: " + reason;
+  reason = first + "; by triangle pairs: " + second + "; by finer splits: a quad folds at every size and parity";
   return false;
 }
 

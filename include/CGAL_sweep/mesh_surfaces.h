@@ -6,7 +6,8 @@
 /// The surface meshes of a whole model or assembly, ready to be swept: interval assignment (one
 /// integer program), curve meshes, then the volumes in the meshing order of their sweep groups
 /// (White & Tautges 2000, §5; Shepherd et al. 2000, §3.2). For each one-to-one volume:
-///  1. its linking surfaces get structured meshes (map, submap or periodic; mesh_mapped_surfaces.h);
+///  1. its linking surfaces get structured meshes (map, submap or periodic, periodic with holes;
+///     mesh_mapped_surfaces.h);
 ///  2. its source gets an all-quad mesh (structured when the source is a map, submap or periodic
 ///     surface; a submapped source that cannot be submapped, e.g. a hole that does not fit the
 ///     lattice, is paved with a warning; otherwise mesh_paved_surface()), unless an earlier volume
@@ -231,8 +232,13 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       ok = mesh_map_surface(brep, s, sc, r.curves, r.mesh, g, quads[s], why, opt.smoothing_iterations);
     else if(sc.scheme == Surface_scheme::PERIODIC) {
       m = Surface_mesh_method::PERIODIC;
-      ok = mesh_periodic_surface(brep, s, r.intervals.surface_layers[s], r.curves, r.mesh, g, quads[s], why,
-                                 opt.smoothing_iterations);
+      if(brep.surfaces[s].loops.size() > 2)
+        ok = mesh_periodic_surface_with_holes(brep, s, sc, r.intervals.surface_layers[s],
+                                              s < r.intervals.surface_hole_rows.size() ? r.intervals.surface_hole_rows[s] : std::vector<int>(),
+                                              r.curves, r.mesh, g, quads[s], why, opt.smoothing_iterations);
+      else
+        ok = mesh_periodic_surface(brep, s, r.intervals.surface_layers[s], r.curves, r.mesh, g, quads[s], why,
+                                   opt.smoothing_iterations);
     } else if(sc.scheme == Surface_scheme::SUBMAP) {
       m = Surface_mesh_method::SUBMAP;
       ok = mesh_submap_surface(brep, s, sc, r.curves, r.mesh, g, quads[s], why, opt.smoothing_iterations);
