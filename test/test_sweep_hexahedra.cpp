@@ -677,6 +677,34 @@ BOOST_AUTO_TEST_CASE(sweeps_with_submapped_surfaces_are_valid)
     }
 }
 
+// An extruded plate with round holes whose triangulation (h = 0.1) is coarser than the hex size
+// (0.03): the hole walls are faceted, each height's section another polygon, so the rows of the
+// linking meshes lie up to a facet's sagitta (0.004) off the straight columns. The interior
+// nodes must not follow that wobble (they did: min scaled Jacobian 0.59, the source's wall quads
+// sheared in the first rings); with the wobble dropped from the cage they stay the source's.
+BOOST_AUTO_TEST_CASE(faceted_hole_walls_do_not_shear_the_interior_layers)
+{
+  std::unique_ptr<Model_run> r(new Model_run);
+  r->brep = read_gmsh(data_dir + "geo/meshing/faceted_holes_plate.msh");
+  r->detection = detect_assembly(r->brep, parameters::number_of_threads(1));
+  Surface_meshing_options opt;
+  opt.intervals.size = 0.03;
+  r->surfaces = mesh_surfaces(r->brep, r->detection, opt);
+  r->hex = sweep_hexahedra(r->brep, r->detection, r->surfaces.mesh, parameters::number_of_threads(1));
+  BOOST_REQUIRE(r->hex.volumes.size() == 1u);
+  const Volume_hexahedra& v = r->hex.volumes[0];
+  BOOST_REQUIRE(v.meshed());
+  BOOST_TEST(v.layers == 20u);
+  internal::Triangle_projector input;
+  const double diag = input_triangulation(r->brep, input);
+  check_volume(*r, v, input, diag);
+  const Surface_mesh_report* src = r->surfaces.report(v.source);
+  BOOST_REQUIRE(src != nullptr);
+  BOOST_TEST_MESSAGE("faceted holes: source min scaled Jacobian " << src->min_scaled_jacobian << ", hexahedra "
+                                                                 << v.min_scaled_jacobian());
+  BOOST_TEST(v.min_scaled_jacobian() > 0.63);
+}
+
 BOOST_AUTO_TEST_CASE(twisted_and_revolved_models_with_least_squares_and_threads)
 {
   for(const std::string f : {"geo/twisted_plate_180.msh", "geo/revolved_frame.msh", "cad/gmsh/msh/examples/boolean/extrude.msh"})

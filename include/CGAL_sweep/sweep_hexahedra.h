@@ -16,9 +16,13 @@
 ///     layer k's projected loops by harmonic coordinates (eqs. 6-7); the same from the target; the
 ///     two are blended with the weight of the layer's position between source and target (the mean
 ///     arc-length fraction of the linking columns, k/n for evenly spaced layers), so that the first
-///     layers follow the source and the last ones the target. `Sweep_placement::LEAST_SQUARES` uses
-///     the least-squares affine map between the projected loops instead (Shepherd et al. 2000,
-///     §3.1.1; Roca, Sarrate & Huerta 2005);
+///     layers follow the source and the last ones the target. The cage of a layer may be its loops
+///     as they are or filtered: the least-squares affine image of the source loops plus the part
+///     of the remaining deviation that is smooth along the loops, which drops the node-scale
+///     wobble of the rows of a faceted linking surface (a hole wall triangulated coarser than the
+///     mesh); the volume keeps the one whose sample layers have the better worst quad.
+///     `Sweep_placement::LEAST_SQUARES` uses the least-squares affine map between the projected
+///     loops instead (Shepherd et al. 2000, §3.1.1; Roca, Sarrate & Huerta 2005);
 ///  3. validity, not hope: every hexahedron is checked (all eight corner Jacobians > 0, the scaled
 ///     Jacobian above the quality threshold); inverted ones are repaired by untangling the interior
 ///     nodes of their layer against the neighbour layers, then checked again; a volume that stays
@@ -40,7 +44,10 @@
 #include <CGAL_sweep/internal/sweep/swept_block.h>
 #include <CGAL_sweep/mesh_quality.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -212,16 +219,106 @@ void place_layers(Swept_block& B, const Sweep_mesh& mesh, const Sweep_progress& 
     w[k] = sum / double(nb);
   }
   if(ni == 0 || n < 2) return;
+  // The cage of layer k as the maps see it: the least-squares affine image of the source loops
+  // (a rigid or affine sweep, exact) plus the part of the remaining deviation that is smooth along
+  // the loops (a curved or tapered sweep). What is dropped is the node-scale wobble of the rows of
+  // linking surfaces triangulated coarser than the mesh: on a faceted hole wall the section at each
+  // height is another polygon (its vertices staggered against the caps'), so the rows lie up to a
+  // facet's sagitta off the straight columns. The interior cannot follow such a wobble (its
+  // harmonic extension dies within one element) and following it part way distorts the first rings
+  // of quads; leaving it to the boundary nodes alone keeps the interior the source's.
+  // Low-pass: `passes` rounds of the (1, 2, 1) / 4 filter along each loop (a Gaussian of about
+  // 1.6 edges), which removes a wobble of 4 edges' wavelength to 3 % and keeps 80 % of one of 16.
+  const std::size_t nl = L.number_of_loops();
+  std::vector<Point_3> p0(nb);
+  for(std::size_t i = 0; i < nb; ++i) p0[i] = mesh.nodes[L.boundary_node(0, i)];
+  Eigen::Vector3d c0 = Eigen::Vector3d::Zero();
+  for(const Point_3& p : p0) c0 += Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  c0 /= double(nb);
+  std::vector<Eigen::Vector3d> q0(nb);
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for(std::size_t i = 0; i < nb; ++i) {
+    q0[i] = Eigen::Vector3d(CGAL::to_double(p0[i].x()), CGAL::to_double(p0[i].y()), CGAL::to_double(p0[i].z())) - c0;
+    C += q0[i] * q0[i].transpose();
+  }
+  // Planar source loops make C singular; the fitted values at the loop nodes do not depend on the
+  // regularisation.
+  const Eigen::LDLT<Eigen::Matrix3d> fit(C + (1e-9 * C.trace() + 1e-300) * Eigen::Matrix3d::Identity());
+  const int passes = 5;
+  std::vector<Eigen::Vector3d> pk(nb), f(nb), r(nb), t(nb);
+  auto cage = [&](std::size_t k) {
+    Eigen::Vector3d ck = Eigen::Vector3d::Zero();
+    for(std::size_t i = 0; i < nb; ++i) {
+      const Point_3& p = mesh.nodes[L.boundary_node(k, i)];
+      pk[i] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      ck += pk[i];
+    }
+    ck /= double(nb);
+    Eigen::Matrix3d Bm = Eigen::Matrix3d::Zero();
+    for(std::size_t i = 0; i < nb; ++i) Bm += q0[i] * (pk[i] - ck).transpose();
+    const Eigen::Matrix3d Mt = fit.solve(Bm);  // p_k ~ ck + Mt^T (p_0 - c0)
+    for(std::size_t i = 0; i < nb; ++i) {
+      f[i] = ck + Mt.transpose() * q0[i];
+      r[i] = pk[i] - f[i];
+    }
+    std::vector<std::vector<Point_3> > out(nl);
+    for(std::size_t l = 0; l < nl; ++l) {
+      const std::size_t b = L.loop_begin[l], e = L.loop_begin[l + 1], m = e - b;
+      if(m >= 5)
+        for(int it = 0; it < passes; ++it) {
+          for(std::size_t i = 0; i < m; ++i) t[b + i] = 0.25 * (r[b + (i + m - 1) % m] + 2 * r[b + i] + r[b + (i + 1) % m]);
+          for(std::size_t i = b; i < e; ++i) r[i] = t[i];
+        }
+      for(std::size_t i = b; i < e; ++i) {
+        const Eigen::Vector3d x = f[i] + r[i];
+        out[l].push_back(Point_3(x[0], x[1], x[2]));
+      }
+    }
+    return out;
+  };
   Map from_source(loops(0), src), from_target(loops(n), tgt);
   // Layers in blocks: one solve per block and side, the block small enough (about 2 MiB of
   // coordinates) for its buffers to be reused rather than page-faulted in again.
   const std::size_t block = (std::max)(std::size_t(1), std::min<std::size_t>(32, (std::size_t(1) << 18) / (3 * ni + 1)));
+  // Smallest scaled Jacobian of the quads of node layer k with the interior nodes at `in`.
+  auto layer_quality = [&](std::size_t k, const Point_3* in) {
+    double m = 2;
+    for(const auto& q : L.source_quads) {
+      std::array<Point_3, 4> x;
+      for(int c = 0; c < 4; ++c) x[std::size_t(c)] = q[std::size_t(c)] < nb ? mesh.nodes[L.boundary_node(k, q[std::size_t(c)])] : in[q[std::size_t(c)] - nb];
+      m = (std::min)(m, quad_scaled_jacobian(x));
+    }
+    return m;
+  };
   std::vector<std::vector<std::vector<Point_3> > > cages;
   std::vector<std::vector<Point_3> > a, b;
+  // Which cage: the filtered one drops the wobble of a faceted wall, the raw one follows
+  // deviations that are features of the sweep. Both are tried on sample layers (the first, the
+  // middle and the last inner one: a few solves per volume, not per layer) and the volume keeps
+  // the cage whose sampled layers have the better worst quad.
+  bool use_filtered = false;
+  {
+    std::vector<std::size_t> sample = {1, n / 2, n - 1};
+    sample.erase(std::unique(sample.begin(), sample.end()), sample.end());
+    double best[2] = {2, 2};
+    std::vector<Point_3> x(ni);
+    for(int f = 0; f < 2; ++f) {
+      cages.clear();
+      for(std::size_t k : sample) cages.push_back(f ? cage(k) : loops(k));
+      from_source.map(cages, a);
+      from_target.map(cages, b);
+      for(std::size_t i = 0; i < sample.size(); ++i) {
+        const std::size_t k = sample[i];
+        for(std::size_t j = 0; j < ni; ++j) x[j] = a[i][j] + w[k] * (b[i][j] - a[i][j]);
+        best[f] = (std::min)(best[f], layer_quality(k, x.data()));
+      }
+    }
+    use_filtered = best[1] > best[0];
+  }
   for(std::size_t k0 = 1; k0 < n; k0 += block) {
     const std::size_t k1 = (std::min)(n, k0 + block);
     cages.clear();
-    for(std::size_t k = k0; k < k1; ++k) cages.push_back(loops(k));
+    for(std::size_t k = k0; k < k1; ++k) cages.push_back(use_filtered ? cage(k) : loops(k));
     from_source.map(cages, a);
     from_target.map(cages, b);
     for(std::size_t k = k0; k < k1; ++k) {
