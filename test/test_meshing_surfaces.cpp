@@ -990,6 +990,7 @@ BOOST_AUTO_TEST_CASE(curved_faces_are_paved_in_their_disk_chart)
   const double q = I::min_quad_quality(mesh, quads, geo, &folded);
   BOOST_CHECK_EQUAL(folded, 0u);
   BOOST_CHECK_GT(q, 0.3);
+  BOOST_TEST_MESSAGE("curved sheet: " << quads.size() << " quads, min scaled Jacobian " << q);
   // edges: the loop's edges once, every other edge twice
   std::map<std::pair<SW::Mesh_node_index, SW::Mesh_node_index>, int> use;
   double area = 0;

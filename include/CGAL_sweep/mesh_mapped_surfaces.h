@@ -25,6 +25,7 @@
 /// wall with windows) is the submap of a periodic lattice (mesh_periodic_surface_with_holes()).
 
 #include <CGAL_sweep/assign_surface_schemes.h>
+#include <CGAL_sweep/internal/mean_value_map.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 
 #include <Eigen/Dense>
@@ -36,6 +37,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -209,16 +211,9 @@ public:
   // from (1,0) to (1,1), side 2 from (1,1) to (0,1), side 3 from (0,1) to (0,0)).
   bool build(const Faceted_brep& brep, Index s, const std::array<std::vector<Node_index>, 4>& sides)
   {
-    brep_ = &brep;
-    s_ = s;
-    const auto& S = brep.surfaces[s];
-    std::unordered_map<Node_index, std::size_t> lid;
-    std::vector<Node_index> pts;
-    for(Index t : S.triangles)
-      for(Node_index q : brep.triangles[t])
-        if(lid.emplace(q, pts.size()).second) pts.push_back(q);
-    uv_.assign(pts.size(), SPoint_2(0, 0));
-    std::vector<char> fixed(pts.size(), 0);
+    const Surface_vertices sv(brep, s);
+    std::vector<SPoint_2> p(sv.size(), SPoint_2(0, 0));
+    std::vector<char> fixed(sv.size(), 0);
     for(int d = 0; d < 4; ++d) {
       const auto& n = sides[std::size_t(d)];
       if(n.size() < 2) return false;
@@ -226,86 +221,26 @@ public:
       for(std::size_t k = 1; k < n.size(); ++k) f[k] = f[k - 1] + std::sqrt(CGAL::squared_distance(brep.points[n[k - 1]], brep.points[n[k]]));
       if(!(f.back() > 0)) return false;
       for(std::size_t k = 0; k < n.size(); ++k) {
-        auto it = lid.find(n[k]);
-        if(it == lid.end()) return false;
+        auto it = sv.local.find(n[k]);
+        if(it == sv.local.end()) return false;
         const double t = f[k] / f.back();
         const SPoint_2 q = d == 0 ? SPoint_2(t, 0) : d == 1 ? SPoint_2(1, t) : d == 2 ? SPoint_2(1 - t, 1) : SPoint_2(0, 1 - t);
-        if(!fixed[it->second]) uv_[it->second] = q;  // a corner keeps the first side's value (the same point)
+        if(!fixed[it->second]) p[it->second] = q;  // a corner keeps the first side's value (the same point)
         fixed[it->second] = 1;
       }
     }
-    std::vector<std::size_t> unk(pts.size(), std::size_t(-1));
-    std::size_t nu = 0;
-    for(std::size_t k = 0; k < pts.size(); ++k)
-      if(!fixed[k]) unk[k] = nu++;
-    if(nu > 0) {
-      // mean value weight of the edge (i, j) in a triangle (i, j, o), from the angle at i
-      std::vector<Eigen::Triplet<double>> trip;
-      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(nu), 2);
-      for(Index t : S.triangles) {
-        const auto& tr = brep.triangles[t];
-        for(int k = 0; k < 3; ++k) {
-          const std::size_t i = lid[tr[k]];
-          if(unk[i] == std::size_t(-1)) continue;
-          const SPoint_3& xi = brep.points[tr[k]];
-          const SVector_3 a = brep.points[tr[(k + 1) % 3]] - xi, b = brep.points[tr[(k + 2) % 3]] - xi;
-          const double la = std::sqrt(a.squared_length()), lb = std::sqrt(b.squared_length());
-          if(!(la > 0) || !(lb > 0)) continue;
-          const double c = (std::max)(-1.0, (std::min)(1.0, (a * b) / (la * lb)));
-          const double th = std::tan(std::acos(c) / 2);  // tan(alpha / 2), alpha the angle at i
-          const std::pair<std::size_t, double> nb[2] = {{lid[tr[(k + 1) % 3]], th / la}, {lid[tr[(k + 2) % 3]], th / lb}};
-          for(const auto& e : nb) {
-            trip.emplace_back(Eigen::Index(unk[i]), Eigen::Index(unk[i]), e.second);
-            if(unk[e.first] != std::size_t(-1)) trip.emplace_back(Eigen::Index(unk[i]), Eigen::Index(unk[e.first]), -e.second);
-            else {
-              rhs(Eigen::Index(unk[i]), 0) += e.second * uv_[e.first].x();
-              rhs(Eigen::Index(unk[i]), 1) += e.second * uv_[e.first].y();
-            }
-          }
-        }
-      }
-      Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(nu), static_cast<Eigen::Index>(nu));
-      A.setFromTriplets(trip.begin(), trip.end());
-      Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-      solver.analyzePattern(A);
-      solver.factorize(A);
-      if(solver.info() != Eigen::Success) return false;
-      const Eigen::MatrixXd x = solver.solve(rhs);
-      if(solver.info() != Eigen::Success) return false;
-      for(std::size_t k = 0; k < pts.size(); ++k)
-        if(unk[k] != std::size_t(-1)) uv_[k] = SPoint_2(x(Eigen::Index(unk[k]), 0), x(Eigen::Index(unk[k]), 1));
-    }
-    std::vector<SK::Triangle_3> t2;
-    for(Index t : S.triangles) {
-      const auto& tr = brep.triangles[t];
-      SPoint_2 q[3];
-      for(int k = 0; k < 3; ++k) q[k] = uv_[lid[tr[k]]];
-      t2.emplace_back(SPoint_3(q[0].x(), q[0].y(), 0), SPoint_3(q[1].x(), q[1].y(), 0), SPoint_3(q[2].x(), q[2].y(), 0));
-    }
-    chart_.build(std::move(t2));
+    if(!solve_mean_value_map(brep, sv, p, fixed)) return false;
+    std::vector<std::array<SPoint_2, 3>> uv;
+    for(const auto& l : sv.triangles) uv.push_back({p[l[0]], p[l[1]], p[l[2]]});
+    chart_.reset(new Meshed_surface_geometry(brep, s));
+    chart_->build_chart(uv);
     return true;
   }
   // (u, v) -> point of the triangulation (barycentric in the (u, v) triangle nearest to it)
-  SPoint_3 lift(double u, double v) const
-  {
-    auto r = chart_.closest(SPoint_3(u, v, 0));
-    const SK::Triangle_3& T = chart_.triangle(r.second);
-    const double ax = T[0].x(), ay = T[0].y(), bx = T[1].x(), by = T[1].y(), cx = T[2].x(), cy = T[2].y();
-    const double d = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
-    const auto& tr = brep_->triangles[brep_->surfaces[s_].triangles[r.second]];
-    if(std::abs(d) < 1e-300) return brep_->points[tr[0]];
-    const double px = r.first.x(), py = r.first.y();
-    const double l1 = ((px - ax) * (cy - ay) - (cx - ax) * (py - ay)) / d, l2 = ((bx - ax) * (py - ay) - (px - ax) * (by - ay)) / d;
-    const double l0 = 1 - l1 - l2;
-    const SPoint_3 &A = brep_->points[tr[0]], &B = brep_->points[tr[1]], &C = brep_->points[tr[2]];
-    return SPoint_3(l0 * A.x() + l1 * B.x() + l2 * C.x(), l0 * A.y() + l1 * B.y() + l2 * C.y(), l0 * A.z() + l1 * B.z() + l2 * C.z());
-  }
+  SPoint_3 lift(double u, double v) const { return chart_->lift(SPoint_2(u, v)); }
 
 private:
-  const Faceted_brep* brep_ = nullptr;
-  Index s_ = 0;
-  std::vector<SPoint_2> uv_;
-  Triangle_projector chart_;
+  std::unique_ptr<Meshed_surface_geometry> chart_;
 };
 
 // Arc-length fractions along the polyline `line` of points `p` lying on it, in order.

@@ -36,7 +36,7 @@
 /// triangulation and smoothed like a source.
 
 #include <CGAL_sweep/Harmonic_cage_2.h>
-#include <CGAL_sweep/internal/disk_parameterization.h>
+#include <CGAL_sweep/internal/mean_value_map.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
