@@ -776,6 +776,9 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/multisweep/overhang_step.msh", 3, 2, {2}, 0.25},
       {"geo/multisweep/drafted_steps.msh", 4, 3, {2}, 0.45},
       {"geo/multisweep/drafted_hole.msh", 3, 2, {5}, 0.3},
+      // a strongly tapered blind hole (r 0.5 to 0.9 over 1.4): the arrangement in the frame of the
+      // top, where the hole is widest
+      {"geo/multisweep/tapered_hole.msh", 3, 2, {5}, 0.22},
       // tilted caps (35 degrees to the sweep), imprinted in their own geometry: the bosses' tops cut
       // by one tilted plane; a plate's bottom cut by a tilted plane, the boss circles imprinted on it
       {"geo/multisweep/tilted_bosses.msh", 6, 3, {5}, 0.4, 1224},
