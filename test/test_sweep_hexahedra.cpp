@@ -862,7 +862,7 @@ BOOST_AUTO_TEST_CASE(layer_frame_maps_reproduce_affine_motions_of_the_loops)
 // of the mapped walls lean, and the top caps' loops, mapped through the slab's cage, no longer
 // cross. The caps tilted 31 degrees to the sweep (the cone, the chamfer's corners) are height fields
 // over the plane across it and are imprinted in their own geometry: four pieces per slab. The
-// chamfered cube's bevels (45 degrees) likewise: it is meshed.
+// chamfered cube (swept across, two 45-degree bevels among its four caps) likewise: it is meshed.
 BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
 {
   const auto r = run_model("cad/gmsh/msh/tutorials/t20.msh", Sweep_placement::HARMONIC);
