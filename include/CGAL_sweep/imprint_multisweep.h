@@ -305,17 +305,23 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   Loops_3 from(c.loops.size());
   std::vector<SPoint_3> at(inner.size());
   {
+    // The start is the arrangement itself, flat at the loops' mean height: loops and interior in one
+    // plane, so that the interior is inside the cage and at height 0 over it. On a tilted layer (a
+    // tilted cap, the rows of the walls under it) loops at their real heights around a flat interior
+    // would put the interior off the loops' plane, and the morphs keep that offset on every layer.
     double height = 0;
     std::size_t count = 0;
     for(std::size_t l = 0; l < c.loops.size(); ++l)
       for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
-        const SPoint_2& a = iv.uv[c.loops[l][j]];
-        const double h = (layers[0][l][j] - CGAL::ORIGIN) * up;
-        from[l].push_back(CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + h * up);
-        height += h;
+        height += (layers[0][l][j] - CGAL::ORIGIN) * up;
         ++count;
       }
     height /= double(count);
+    for(std::size_t l = 0; l < c.loops.size(); ++l)
+      for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
+        const SPoint_2& a = iv.uv[c.loops[l][j]];
+        from[l].push_back(CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + height * up);
+      }
     for(std::size_t j = 0; j < inner.size(); ++j) {
       const SPoint_2& a = iv.uv[c.movable[j]];
       at[j] = CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + height * up;
