@@ -4,7 +4,7 @@
 // 1. Side by side (benchmark/models/bracket_brep.geo, gmsh_extrude_bracket.geo: a 4 x 2 plate with
 //    rounded corners and two holes, extruded 1.5): gmsh quad-meshes the profile and extrudes it
 //    (`Extrude{Layers{60}; Recombine;}`, h = 0.025); `sweep_mesh` gets the part as a triangulated
-//    B-rep (h = 0.1) and `--size 0.025`. Both are child processes timed from start to written
+//    B-rep (h = 0.025, and a second run on a coarse one, h = 0.1) and `--size 0.025`. Both are child processes timed from start to written
 //    file, peak memory (max RSS) from wait4(); both output files are read back here and their
 //    hexahedra measured with the same scaled Jacobian.
 // 2. Growth of time and memory with the hex count (sizes from about 0.1 M to 10 M hexahedra).
@@ -265,22 +265,31 @@ int main(int argc, char** argv)
     }
   }
   mkdir(work.c_str(), 0755);
-  const std::string brep = work + "/bracket.msh";
-  Run g = run({gmsh, models + "/bracket_brep.geo", "-setnumber", "h", "0.1", "-2", "-format", "msh41", "-save_all", "-o", brep},
-              work + "/gmsh_brep.log");
-  if(g.status != 0 || !exists(brep)) {
-    std::cerr << "bench_sweep_mesh: gmsh could not triangulate " << models << "/bracket_brep.geo (see " << work << "/gmsh_brep.log)\n";
-    return 1;
+  // The part as a faceted B-rep, triangulated at the meshing size (its circles' sagitta is then 1 %
+  // of an element, so that nodes on the input triangulation lie on the part gmsh extrudes), and at
+  // 0.1 (a coarse input: the sagitta, 0.004 on the small hole, is 16 % of an element, and the
+  // hexahedra at the hole walls follow the facets).
+  const std::string brep = work + "/bracket.msh", coarse = work + "/bracket_coarse.msh";
+  for(const auto& b : {std::make_pair(brep, "0.025"), std::make_pair(coarse, "0.1")}) {
+    Run g = run({gmsh, models + "/bracket_brep.geo", "-setnumber", "h", b.second, "-2", "-format", "msh41", "-save_all", "-o", b.first},
+                work + "/gmsh_brep.log");
+    if(g.status != 0 || !exists(b.first)) {
+      std::cerr << "bench_sweep_mesh: gmsh could not triangulate " << models << "/bracket_brep.geo (see " << work << "/gmsh_brep.log)\n";
+      return 1;
+    }
   }
   std::cout << "# bench_sweep_mesh: " << exe << " (" << threads << " threads) against " << gmsh
             << " Extrude{Layers; Recombine}, same part; end to end (start to written file), peak = max RSS\n";
   // 1. Side by side at the reference size.
-  std::cout << "\n## Side by side: h = 0.025, 60 layers over 1.5\n";
+  std::cout << "\n## Side by side: h = 0.025, 60 layers over 1.5 (sweep_mesh: B-rep triangulated at 0.025; last row at 0.1)\n";
   header();
   const Side G = gmsh_extrude(gmsh, models + "/gmsh_extrude_bracket.geo", 0.025, 60, work + "/gmsh.msh", work + "/gmsh.log");
   const Side O = ours(exe, brep, 0.025, threads, work + "/ours.msh", work + "/ours.log");
+  const Side C = ours(exe, coarse, 0.025, threads, work + "/ours_coarse.msh", work + "/ours_coarse.log");
   print_side("gmsh", G);
   print_side("sweep_mesh", O);
+  print_side("(B-rep 0.1)", C);
+  std::remove((work + "/ours_coarse.msh").c_str());
   if(G.rate() > 0 && O.rate() > 0)
     std::cout << "ratios (ours / gmsh): hexahedra per second " << fmt(O.rate() / G.rate(), 2) << " (target >= 5), peak memory per hexahedron "
               << fmt(O.bytes_per_hex() / G.bytes_per_hex(), 2) << " (target <= 0.33), min scaled Jacobian "

@@ -22,8 +22,10 @@
 /// the crowded nodes are relieved by quad edge rotations (relieve_crowded_nodes()). Then the quads
 /// are smoothed in the chart: a guarded Laplacian (a move is kept only if it does not lower the
 /// worst scaled Jacobian of the quads around the node), a descent of the corner condition numbers
-/// (Knupp 2001) and a pattern search on the worst quads; the nodes are then mapped onto the
-/// triangulation (barycentric in the chart).
+/// (Knupp 2001) and a pattern search on the worst quads, then, at the mesh's worst spots, a joint
+/// descent of a soft minimum of the corner scaled Jacobians (where the pattern search stops
+/// because lifting the worst quad needs two nodes to move together); the nodes are then mapped
+/// onto the triangulation (barycentric in the chart).
 /// Compared with matching triangle pairs (Blossom-quad, gmsh's recombination), the split needs no
 /// matching and cannot leave a triangle; its quads are smaller (3 per triangle), so the triangles
 /// are made twice as large. Where the split fails (a loop of fewer than 6 nodes, or a corner on a
@@ -266,6 +268,92 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       }
     }
     if(!moved) break;
+  }
+  // Last, the worst spot of the mesh. The pattern search above improves one node at a time and
+  // stops where the worst quads of a node tie with each other (raising one lowers another): a
+  // corner shared out unevenly among the quads of a boundary node stays so when lifting it needs
+  // two nodes to move together. Around the quads within 0.05 of the worst, a coordinate descent
+  // of the soft minimum sum exp(-beta sj) over the corners of a node's quads (a smooth surrogate
+  // of the max-min whose minimisers are joint optima, not node-wise ones) moves them together; a
+  // move is kept only when it keeps the node's quads above the mesh's worst quad, and the whole
+  // step is undone unless it raises the mesh's worst quad; repeated while it does (the next
+  // worst spot).
+  for(int spot = 0; spot < 4; ++spot) {
+    double qmin = 2;
+    SPoint_2 x[4];
+    for(const auto& q : m.quads) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
+      qmin = (std::min)(qmin, quad_sj_2(x));
+    }
+    if(!(qmin > 0) || qmin >= 0.9) return;
+    std::vector<std::pair<double, std::size_t>> worst;
+    for(std::size_t q = 0; q < m.quads.size(); ++q) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
+      const double sj = quad_sj_2(x, qmin + 0.05);
+      if(sj < qmin + 0.05) worst.emplace_back(sj, q);
+    }
+    // the 24 worst quads at most: a spot, not a smoothing of the whole mesh
+    if(worst.size() > 24) {
+      std::nth_element(worst.begin(), worst.begin() + 24, worst.end());
+      worst.resize(24);
+    }
+    std::vector<std::size_t> patch;
+    std::vector<char> in(n, 0);
+    for(const auto& wq : worst) {
+      const auto& q = m.quads[wq.second];
+      for(std::size_t v : q)
+        for(std::size_t u : nb[v])
+          for(std::size_t w : {u, v})
+            if(!m.fixed[w] && !in[w]) { in[w] = 1; patch.push_back(w); }
+    }
+    std::sort(patch.begin(), patch.end());
+    const double beta = 40;
+    auto soft = [&](std::size_t v) {
+      double f = 0;
+      for(std::size_t q : vq[v]) {
+        for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
+        for(int i = 0; i < 4; ++i) {
+          const SPoint_2 &p = x[i], &a = x[(i + 1) % 4], &b = x[(i + 3) % 4];
+          const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
+          const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+          const double sj = l > 0 ? (ax * by - ay * bx) / l : -1;
+          f += std::exp(-beta * (sj - qmin));
+        }
+      }
+      return f;
+    };
+    std::vector<SPoint_2> before(patch.size());
+    for(std::size_t k = 0; k < patch.size(); ++k) before[k] = m.uv[patch[k]];
+    static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
+    for(int round = 0; round < 4 * iterations; ++round) {
+      bool moved = false;
+      for(std::size_t v : patch) {
+        double len = 0;
+        for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
+        len /= double(nb[v].size());
+        double f0 = soft(v);
+        for(double d = 0.1 * len; d > 0.002 * len; d /= 2) {
+          const SPoint_2 c = m.uv[v];
+          for(const auto& dd : dir) {
+            m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
+            const double f = soft(v);
+            if(f < f0 * (1 - 1e-9) && local_quality(v, qmin) > qmin) { f0 = f; moved = true; break; }
+            m.uv[v] = c;
+          }
+        }
+      }
+      if(!moved) break;
+    }
+    double after = 2;
+    for(const auto& q : m.quads) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
+      after = (std::min)(after, quad_sj_2(x));
+    }
+    if(!(after > qmin + 1e-4)) {
+      if(!(after > qmin))
+        for(std::size_t k = 0; k < patch.size(); ++k) m.uv[patch[k]] = before[k];
+      return;
+    }
   }
 }
 
