@@ -123,52 +123,20 @@ public:
   {
     plane_ = pl;
     chart_uv_.clear();
-    std::vector<SK::Triangle_3> t2;
-    int pos = 0, neg = 0;
-    double amax = 0;
-    std::vector<double> areas;
+    std::vector<std::array<SPoint_2, 3>> uv;
     for(Index f : brep_->surfaces[s_].triangles) {
       const auto& tr = brep_->triangles[f];
-      SPoint_2 a = pl.to_2(brep_->points[tr[0]]), b = pl.to_2(brep_->points[tr[1]]), c = pl.to_2(brep_->points[tr[2]]);
-      double ar = CGAL::area(a, b, c);
-      areas.push_back(ar);
-      amax = (std::max)(amax, std::abs(ar));
-      t2.emplace_back(SPoint_3(a.x(), a.y(), 0), SPoint_3(b.x(), b.y(), 0), SPoint_3(c.x(), c.y(), 0));
+      uv.push_back({pl.to_2(brep_->points[tr[0]]), pl.to_2(brep_->points[tr[1]]), pl.to_2(brep_->points[tr[2]])});
     }
-    for(double ar : areas) {
-      if(ar > 1e-12 * amax) ++pos;
-      else if(ar < -1e-12 * amax) ++neg;
-    }
-    chart_orientation_ = pos >= neg ? 1 : -1;
-    const int bad = pos >= neg ? neg : pos;
-    chart_.build(std::move(t2));
-    has_chart_ = true;
-    return bad == 0;
+    return set_chart(uv);
   }
   // Builds the chart from given chart positions of the corners of each of the surface's
   // triangles (e.g. mean_value_disk_map()); to_chart() then maps a point through the barycentric
   // coordinates of its closest triangle. Returns false when a chart triangle flips or degenerates.
   bool build_chart(const std::vector<std::array<SPoint_2, 3>>& uv)
   {
-    std::vector<SK::Triangle_3> t2;
-    int pos = 0, neg = 0;
-    double amax = 0;
-    std::vector<double> areas;
-    for(const auto& c : uv) {
-      const double ar = CGAL::area(c[0], c[1], c[2]);
-      areas.push_back(ar);
-      amax = (std::max)(amax, std::abs(ar));
-      t2.emplace_back(SPoint_3(c[0].x(), c[0].y(), 0), SPoint_3(c[1].x(), c[1].y(), 0), SPoint_3(c[2].x(), c[2].y(), 0));
-    }
-    for(double ar : areas) {
-      if(ar > 1e-12 * amax) ++pos;
-      else if(ar < -1e-12 * amax) ++neg;
-    }
-    chart_orientation_ = pos >= neg ? 1 : -1;
     chart_uv_ = uv;
-    chart_.build(std::move(t2));
-    has_chart_ = true;
-    return (pos >= neg ? neg : pos) == 0 && uv.size() == brep_->surfaces[s_].triangles.size();
+    return set_chart(uv) && uv.size() == brep_->surfaces[s_].triangles.size();
   }
   bool has_chart() const { return has_chart_; }
   const Loop_plane_3<SK>& plane() const { return plane_; }
@@ -206,6 +174,29 @@ public:
   }
 
 private:
+  // The chart's triangles and orientation (the sign of most triangles' areas); true when no
+  // triangle has the other sign or degenerates (below 1e-12 of the largest area).
+  bool set_chart(const std::vector<std::array<SPoint_2, 3>>& uv)
+  {
+    std::vector<SK::Triangle_3> t2;
+    int pos = 0, neg = 0;
+    double amax = 0;
+    std::vector<double> areas;
+    for(const auto& c : uv) {
+      const double ar = CGAL::area(c[0], c[1], c[2]);
+      areas.push_back(ar);
+      amax = (std::max)(amax, std::abs(ar));
+      t2.emplace_back(SPoint_3(c[0].x(), c[0].y(), 0), SPoint_3(c[1].x(), c[1].y(), 0), SPoint_3(c[2].x(), c[2].y(), 0));
+    }
+    for(double ar : areas) {
+      if(ar > 1e-12 * amax) ++pos;
+      else if(ar < -1e-12 * amax) ++neg;
+    }
+    chart_orientation_ = pos >= neg ? 1 : -1;
+    chart_.build(std::move(t2));
+    has_chart_ = true;
+    return (pos >= neg ? neg : pos) == 0;
+  }
   static void barycentric(const SK::Triangle_3& T, const SPoint_3& x, double* l)
   {
     const double ax = T[0].x(), ay = T[0].y(), bx = T[1].x(), by = T[1].y(), cx = T[2].x(), cy = T[2].y();
