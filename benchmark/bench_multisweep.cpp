@@ -1,4 +1,4 @@
-// bench_multisweep [--gmsh PATH] [--models DIR] [--work DIR] [--sizes H1,H2,...]
+// bench_multisweep [--gmsh PATH] [--models DIR] [--work DIR] [--sizes H1,H2,...] [--model FILE.msh]
 // Multisweep: the cost of S-T imprinting against the cost of sweeping the same volume.
 //
 // The part (benchmark/models/multisweep_part.geo: a block with three bosses of different heights,
@@ -36,7 +36,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 int main(int argc, char** argv)
 {
-  std::string gmsh = "gmsh", models = CGAL_SWEEP_BENCH_MODELS, work = "bench_multisweep_work";
+  std::string gmsh = "gmsh", models = CGAL_SWEEP_BENCH_MODELS, work = "bench_multisweep_work", model;
   std::vector<double> sizes = {0.3, 0.15, 0.1, 0.07, 0.05};
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -44,20 +44,21 @@ int main(int argc, char** argv)
     if(a == "--gmsh") gmsh = value();
     else if(a == "--models") models = value();
     else if(a == "--work") work = value();
+    else if(a == "--model") model = value();  // a triangulated .msh instead of the part (its first imprinted volume)
     else if(a == "--sizes") {
       sizes.clear();
       std::stringstream ss(value());
       for(std::string t; std::getline(ss, t, ',');) sizes.push_back(std::atof(t.c_str()));
     } else {
-      std::cerr << "usage: bench_multisweep [--gmsh PATH] [--models DIR] [--work DIR] [--sizes H1,H2,...]\n";
+      std::cerr << "usage: bench_multisweep [--gmsh PATH] [--models DIR] [--work DIR] [--sizes H1,H2,...] [--model FILE.msh]\n";
       return 2;
     }
   }
   mkdir(work.c_str(), 0755);
-  const std::string part = work + "/multisweep_part.msh";
+  const std::string part = model.empty() ? work + "/multisweep_part.msh" : model;
   const std::string cmd = gmsh + " " + models + "/multisweep_part.geo -setnumber h 0.3 -2 -format msh41 -save_all -o " + part +
                           " > " + work + "/gmsh.log 2>&1";
-  if(std::system(cmd.c_str()) != 0) {
+  if(model.empty() && std::system(cmd.c_str()) != 0) {
     std::cerr << "bench_multisweep: gmsh could not triangulate the part (see " << work << "/gmsh.log)\n";
     return 1;
   }
@@ -95,7 +96,7 @@ int main(int argc, char** argv)
       t_imp = (std::min)(t_imp, since(t0));
       hex = SW::Sweep_hexahedra_result();
       t0 = Clock::now();
-      SW::multisweep_hexahedra(m.imprinted, m.mesh, hex);
+      SW::multisweep_hexahedra(std::vector<SW::Imprinted_volume>(1, iv), m.mesh, hex);
       t_sweep = (std::min)(t_sweep, since(t0));
     }
     const SW::Volume_hexahedra& v = hex.volumes.at(0);

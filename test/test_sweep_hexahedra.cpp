@@ -766,6 +766,7 @@ struct Expected_multisweep
   std::size_t pieces;                   // one-to-one pieces after imprinting
   std::vector<int> imprinted;           // caps split by the imprints
   double min_quality;                   // measured minimum scaled Jacobian, minus a margin
+  std::size_t hexahedra = 0;            // when not 0, the hexahedra counted on the mesh
 };
 
 } // namespace
@@ -803,6 +804,13 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/multisweep/overhang_step.msh", 3, 2, {2}, 0.25},
       {"geo/multisweep/drafted_steps.msh", 4, 3, {2}, 0.45},
       {"geo/multisweep/drafted_hole.msh", 3, 2, {5}, 0.3},
+      // a strongly tapered blind hole (r 0.5 to 0.9 over 1.4): the arrangement in the frame of the
+      // top, where the hole is widest
+      {"geo/multisweep/tapered_hole.msh", 3, 2, {5}, 0.22},
+      // tilted caps (35 degrees to the sweep), imprinted in their own geometry: the bosses' tops cut
+      // by one tilted plane; a plate's bottom cut by a tilted plane, the boss circles imprinted on it
+      {"geo/multisweep/tilted_bosses.msh", 6, 3, {5}, 0.4, 1224},
+      {"geo/multisweep/tilted_floor.msh", 6, 3, {5}, 0.45, 762},
   };
 
   std::string last;
@@ -827,6 +835,7 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       BOOST_REQUIRE(v->meshed());
       BOOST_TEST(v->pieces == em.pieces);
       BOOST_TEST(v->imprinted_surfaces == em.imprinted);
+      if(em.hexahedra) BOOST_TEST(v->hexahedra == em.hexahedra);
       BOOST_TEST(v->min_scaled_jacobian() >= em.min_quality);
       BOOST_TEST(v->min_scaled_jacobian() >= 0.2);
       // every cap has quads on it, and the layers of the pieces end on caps
@@ -907,30 +916,64 @@ BOOST_AUTO_TEST_CASE(layer_frame_maps_reproduce_affine_motions_of_the_loops)
 // gmsh's t20 (slabs of a hexagonal part with a conical bottom and a chamfered top): the sweep runs
 // along the linking surfaces, not along the first target's normal (a 30-degree cone); the columns
 // of the mapped walls lean, and the top caps' loops, mapped through the slab's cage, no longer
-// cross. The volumes are then refused for their tilted caps (31 degrees to the sweep).
-BOOST_AUTO_TEST_CASE(t20_slabs_are_refused_for_their_tilted_caps_not_for_crossing_imprints)
+// cross. The caps tilted 31 degrees to the sweep (the cone, the chamfer's corners) are height fields
+// over the plane across it and are imprinted in their own geometry: four pieces per slab. The
+// chamfered cube (swept across, two 45-degree bevels among its four caps) likewise: it is meshed.
+BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
 {
   const auto r = run_model("cad/gmsh/msh/tutorials/t20.msh", Sweep_placement::HARMONIC);
-  int seen = 0;
   for(const auto& s : r->surfaces.skipped)
-    if(s.volume == 4 || s.volume == 6) {
+    BOOST_TEST((s.volume != 4 && s.volume != 6), "volume " << s.volume << ": " << s.reason);
+  int seen = 0;
+  for(const auto& iv : r->surfaces.imprinted)
+    if(iv.volume == 4 || iv.volume == 6) {
       ++seen;
-      BOOST_TEST_CONTEXT("volume " << s.volume)
-      {
-        BOOST_TEST(s.reason.find("a tilted cap") != std::string::npos, s.reason);
-        BOOST_TEST(s.reason.find("cross each other") == std::string::npos, s.reason);
-      }
+      BOOST_TEST(iv.pieces.size() == 4u);
+      BOOST_TEST(iv.sources.size() == 4u);
+      BOOST_TEST(iv.targets.size() == 1u);
     }
   BOOST_TEST(seen == 2);
+  const auto c = run_model("geo/forging/chamfered_cube.msh", Sweep_placement::HARMONIC);
+  BOOST_TEST(c->surfaces.skipped.empty());
+  const Volume_hexahedra* v = c->hex.volume(1);
+  BOOST_REQUIRE(v != nullptr);
+  BOOST_TEST(v->meshed(), v->reason);
+  BOOST_TEST(v->pieces == 2u);
+  BOOST_TEST(v->min_scaled_jacobian() >= 0.35);
+  internal::Triangle_projector input;
+  const double diag = input_triangulation(c->brep, input);
+  check_volume(*c, *v, input, diag);
 }
 
-// What imprinting refuses, with the reason: imprints that cross, caps that are not flat across the
-// sweep (a forged composite cap with bevels), a face whose all-quad mesh folds.
+// A cap that is no height field over the plane across the sweep (a hemisphere: its triangles reach
+// 90 degrees to the axis) is refused with the triangle and its angle; a tilted planar one is not.
+BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refused)
+{
+  const Faceted_brep b = read_gmsh(data_dir + "geo/forging/hemisphere_on_cube.msh");
+  int refused = 0, accepted = 0;
+  for(Index s = 0; s < b.surfaces.size(); ++s) {
+    const Faceted_brep::Vector_3 n = internal::mean_normal(b, s);
+    std::string why;
+    if(internal::is_height_field(b, s, n, why)) ++accepted;
+    else {
+      ++refused;
+      BOOST_TEST(why.find("is not a height field") != std::string::npos, why);
+      BOOST_TEST(why.find("degrees to the sweep") != std::string::npos, why);
+    }
+  }
+  BOOST_TEST(refused == 1);  // the hemisphere
+  BOOST_TEST(accepted == int(b.surfaces.size()) - 1);
+  const Faceted_brep f = read_gmsh(data_dir + "geo/multisweep/tilted_floor.msh");
+  std::string why;
+  BOOST_TEST(internal::is_height_field(f, f.surface_index(5), Faceted_brep::Vector_3(0, 0, -1), why), why);
+  BOOST_TEST(!internal::is_height_field(f, f.surface_index(5), Faceted_brep::Vector_3(1, 0, 0), why));  // 90 degrees off
+}
+
+// What imprinting refuses, with the reason: imprints that cross.
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
       {"geo/multisweep/blind_holes_crossing.msh", "cross each other"},
-      {"geo/forging/chamfered_cube.msh", "a tilted cap"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

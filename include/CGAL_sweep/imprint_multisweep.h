@@ -40,8 +40,12 @@
 ///  5. **Meshes**: each face with material is meshed once, all-quad, in the plane (the mesher of
 ///     mesh_source_surfaces.h; every loop even, Shepherd et al. 2000, §3.1.3). The mesh of a cap
 ///     is the union of the meshes of the faces it covers, its nodes placed by the harmonic cage of
-///     the layer (below) and projected onto the cap's triangulation: conformal along imprints by
-///     construction. A cap meshed earlier by another volume is kept when it covers one face.
+///     the layer (below) and projected onto the cap's triangulation along the sweep (Cap_along_sweep):
+///     conformal along imprints by construction. A cap meshed earlier by another volume is kept when
+///     it covers one face. Caps may be tilted or curved (a cone, a chamfer, a drafted floor): a cap
+///     is imprinted in its own geometry as long as it is a height field over the plane across the
+///     sweep (every triangle within max_cap_tilt_degrees of the sweep, is_height_field()); the
+///     cage of a cap layer is then the cap's own loops, in the plane of their pseudo-area normal.
 /// The nodes of a piece inside a layer are placed per *slab* (the layers between two successive
 /// cap layers, over which the cross-section does not change): harmonic coordinates on the cage of
 /// the slab's boundary loops in the arrangement's plane, morphed with the loops of each layer
@@ -53,8 +57,10 @@
 /// The arrangement's plane is one plane for the whole volume, normal to the direction from the
 /// first target into the volume, or, where that cap is tilted against the linking surfaces by more
 /// than 15 degrees (a cone or a chamfer as the target), normal to the direction the linking
-/// surfaces are most nearly parallel to. Multisweeps whose layers turn (revolved many-to-one
-/// volumes) are refused by the checks above rather than meshed wrongly.
+/// surfaces are most nearly parallel to. The frame of the arrangement is the cap layer with the
+/// most cap-loop nodes; the other layers are mapped into it by the chained slab maps (SrcToTgt above
+/// it, TgtToSrc below it). Multisweeps whose layers turn (revolved many-to-one volumes) are refused
+/// by the checks above rather than meshed wrongly.
 
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Sweep_mesh.h>
@@ -299,17 +305,23 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   Loops_3 from(c.loops.size());
   std::vector<SPoint_3> at(inner.size());
   {
+    // The start is the arrangement itself, flat at the loops' mean height: loops and interior in one
+    // plane, so that the interior is inside the cage and at height 0 over it. On a tilted layer (a
+    // tilted cap, the rows of the walls under it) loops at their real heights around a flat interior
+    // would put the interior off the loops' plane, and the morphs keep that offset on every layer.
     double height = 0;
     std::size_t count = 0;
     for(std::size_t l = 0; l < c.loops.size(); ++l)
       for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
-        const SPoint_2& a = iv.uv[c.loops[l][j]];
-        const double h = (layers[0][l][j] - CGAL::ORIGIN) * up;
-        from[l].push_back(CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + h * up);
-        height += h;
+        height += (layers[0][l][j] - CGAL::ORIGIN) * up;
         ++count;
       }
     height /= double(count);
+    for(std::size_t l = 0; l < c.loops.size(); ++l)
+      for(std::size_t j = 0; j < c.loops[l].size(); ++j) {
+        const SPoint_2& a = iv.uv[c.loops[l][j]];
+        from[l].push_back(CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + height * up);
+      }
     for(std::size_t j = 0; j < inner.size(); ++j) {
       const SPoint_2& a = iv.uv[c.movable[j]];
       at[j] = CGAL::ORIGIN + a.x() * e1 + a.y() * e2 + height * up;
@@ -480,6 +492,106 @@ private:
   std::vector<Cage> cages_;
   double drift_ = 0;
   bool identity_ = true;
+};
+
+/// Largest angle between a cap's triangles and the plane across the sweep (`up` the unit direction
+/// the cap faces): a cap up to it is imprinted in its own geometry, its nodes placed along the sweep
+/// onto it (Cai & Tautges 2014, §3.2: the projection of a layer along the sweep).
+constexpr double max_cap_tilt_degrees = 75;
+
+/// Whether surface `s` is a height field over the plane across the sweep: every triangle faces
+/// along `up` (its normal, in the surface's orientation, at most max_cap_tilt_degrees from it), so
+/// that the projection along the sweep is one to one and the cap can be imprinted in its own
+/// geometry. Otherwise `why` says which triangle folds or stands across the sweep.
+inline bool is_height_field(const Faceted_brep& brep, Index s, const Faceted_brep::Vector_3& up, std::string& why)
+{
+  const double lim = std::cos(max_cap_tilt_degrees * CGAL_PI / 180);
+  const double mean = mean_normal(brep, s) * up;
+  auto degrees = [](double c) { return std::to_string(int(std::acos((std::max)(-1., (std::min)(1., c))) * 180 / CGAL_PI + 0.5)); };
+  if(!(mean >= lim)) {
+    why = "does not face along the sweep direction (its mean outward normal is at " + degrees(mean) +
+          " degrees to it, more than " + degrees(lim) + "): a tilted cap is not a height field over the plane across the sweep";
+    return false;
+  }
+  for(Index t : brep.surfaces[s].triangles) {
+    const double c = brep.triangle_normal(t) * up;
+    if(!(c >= lim)) {
+      why = "is not a height field over the plane across the sweep (its triangle " + std::to_string(t) + " is at " + degrees(c) +
+            " degrees to the sweep, more than " + degrees(lim) + "): a tilted cap that " +
+            (c > 0 ? "stands almost along" : "folds back over") + " the sweep cannot be imprinted along it";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The points of a height-field cap (is_height_field()) along the sweep: the point of the cap's
+/// triangulation over or under a point of space, along `up` (Cai & Tautges 2014, §3.2: a layer's
+/// nodes are projected onto the cap along the sweep, not to the closest point, which moves them
+/// across it on a tilted or curved cap and breaks the imprinted mesh's layout). Points whose
+/// projection is on no triangle (round-off at the cap's boundary) go to the closest point.
+class Cap_along_sweep
+{
+public:
+  Cap_along_sweep(const Faceted_brep& brep, Index s, const Faceted_brep::Vector_3& up) : geo_(brep, s)
+  {
+    up_ = up / std::sqrt(up.squared_length());
+    const Faceted_brep::Vector_3 t = std::abs(up_.x()) < 0.6 ? Faceted_brep::Vector_3(1, 0, 0) : Faceted_brep::Vector_3(0, 1, 0);
+    e1_ = CGAL::cross_product(up_, t);
+    e1_ = e1_ / std::sqrt(e1_.squared_length());
+    e2_ = CGAL::cross_product(up_, e1_);
+    for(Index t : brep.surfaces[s].triangles) {
+      std::array<SPoint_3, 3> x;
+      for(int j = 0; j < 3; ++j) x[std::size_t(j)] = brep.points[brep.triangles[t][std::size_t(j)]];
+      tris_.push_back(x);
+    }
+    for(const auto& x : tris_)
+      for(const auto& p : x) box_ += to_2(p).bbox();
+    n_ = std::size_t(std::max(1., std::sqrt(double(tris_.size()))));
+    cells_.resize(n_ * n_);
+    for(std::size_t i = 0; i < tris_.size(); ++i) {
+      CGAL::Bbox_2 b;
+      for(const auto& p : tris_[i]) b += to_2(p).bbox();
+      const std::size_t x0 = cell(b.xmin(), 0), x1 = cell(b.xmax(), 0), y0 = cell(b.ymin(), 1), y1 = cell(b.ymax(), 1);
+      for(std::size_t y = y0; y <= y1; ++y)
+        for(std::size_t x = x0; x <= x1; ++x) cells_[y * n_ + x].push_back(i);
+    }
+  }
+
+  SPoint_3 operator()(const SPoint_3& p) const
+  {
+    const SPoint_2 q = to_2(p);
+    if(q.x() >= box_.xmin() && q.x() <= box_.xmax() && q.y() >= box_.ymin() && q.y() <= box_.ymax())
+      for(std::size_t i : cells_[cell(q.y(), 1) * n_ + cell(q.x(), 0)]) {
+        const auto& x = tris_[i];
+        const SPoint_2 a = to_2(x[0]), b = to_2(x[1]), c = to_2(x[2]);
+        const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+        if(!(std::abs(area) > 0)) continue;
+        const double l1 = ((c.x() - q.x()) * (a.y() - q.y()) - (c.y() - q.y()) * (a.x() - q.x())) / area;
+        const double l2 = ((a.x() - q.x()) * (b.y() - q.y()) - (a.y() - q.y()) * (b.x() - q.x())) / area;
+        const double l0 = 1 - l1 - l2;
+        const double eps = -1e-9;
+        if(l0 < eps || l1 < eps || l2 < eps) continue;
+        const double h = l0 * ((x[0] - CGAL::ORIGIN) * up_) + l1 * ((x[1] - CGAL::ORIGIN) * up_) + l2 * ((x[2] - CGAL::ORIGIN) * up_);
+        return p + (h - (p - CGAL::ORIGIN) * up_) * up_;
+      }
+    return geo_.project(p);
+  }
+
+private:
+  SPoint_2 to_2(const SPoint_3& p) const { return SPoint_2((p - CGAL::ORIGIN) * e1_, (p - CGAL::ORIGIN) * e2_); }
+  std::size_t cell(double v, int axis) const
+  {
+    const double lo = axis ? box_.ymin() : box_.xmin(), hi = axis ? box_.ymax() : box_.xmax();
+    const double f = hi > lo ? (v - lo) / (hi - lo) : 0;
+    return std::size_t((std::min)(double(n_ - 1), (std::max)(0., std::floor(f * double(n_)))));
+  }
+  Meshed_surface_geometry geo_;
+  Faceted_brep::Vector_3 up_, e1_, e2_;
+  std::vector<std::array<SPoint_3, 3>> tris_;
+  CGAL::Bbox_2 box_;
+  std::size_t n_ = 1;
+  std::vector<std::vector<std::size_t>> cells_;
 };
 
 /// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
@@ -786,9 +898,26 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     // where that one is inside (TgtToSrc), else the slab below it as an outside point (a cap facing
     // down over the slab). Passes until every column is placed; a cycle is broken at the lowest
     // column by the projection of its lowest node.
+    // The frame of the arrangement is the cap layer with the most cap-loop nodes (ties: the lowest):
+    // the layer whose imprints are finest is then mapped exactly, and the others, with fewer or
+    // larger loops, through the chained maps (where tiny caps, a chamfer's corners, sit on a layer
+    // whose walls lean, mapping them into another layer's frame distorts them most).
+    std::size_t ref = 0;
+    {
+      std::map<std::size_t, std::size_t> nodes_on;
+      for(std::size_t c = 0; c < caps.size(); ++c)
+        for(const auto& l : cap_loops[c]) nodes_on[std::size_t(cap_layer[c] - lo)] += l.size();
+      std::size_t best = 0;
+      for(const auto& x : nodes_on)
+        if(x.second > best) { best = x.second; ref = x.first; }
+    }
     std::vector<U> order(columns.size());
     for(U c = 0; c < columns.size(); ++c) order[c] = c;
-    std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return column_low[x] < column_low[y]; });
+    auto distance_to_ref = [&](U c) {
+      const std::size_t klo = column_low[c], khi = klo + columns[c].size() - 1;
+      return klo > ref ? klo - ref : khi < ref ? ref - khi : std::size_t(0);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return distance_to_ref(x) < distance_to_ref(y); });
     std::size_t left = columns.size();
     while(left > 0) {
       bool progress = false;
@@ -804,9 +933,13 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         const bool in_above = has_above && walls_ok[2 * sa] && frames_covers(walls[2 * sa], phi);
         const Layer_frame_map* F = nullptr;
         SPoint_2 p = plo;
-        if(in_below || (!in_above && has_below)) F = frame(2 * (sb - 1) + 1);
-        else if(in_above) { F = frame(2 * sa); p = phi; }
-        else { column_uv[c] = plo; assigned[c] = 1; --left; progress = true; continue; }
+        if(klo <= ref && ref <= khi) { column_uv[c] = project(columns[c][ref - klo]); assigned[c] = 1; --left; progress = true; continue; }
+        const bool down = khi < ref;  // below the frame's layer: TgtToSrc first
+        if(!down && (in_below || (!in_above && has_below))) F = frame(2 * (sb - 1) + 1);
+        else if(!down && in_above) { F = frame(2 * sa); p = phi; }
+        else if(down && (in_above || (!in_below && has_above))) { F = frame(2 * sa); p = phi; }
+        else if(down && in_below) F = frame(2 * (sb - 1) + 1);
+        else { column_uv[c] = down ? phi : plo; assigned[c] = 1; --left; progress = true; continue; }
         if(!F) continue;
         column_uv[c] = F->is_identity() ? plo : (*F)(p);
         assigned[c] = 1;
@@ -972,11 +1105,10 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   std::vector<int> cap_faces_up(caps.size(), 0);
   for(std::size_t c = 0; c < caps.size(); ++c) {
     const double dir = (mean_normal(brep, caps[c]) * double(orientation(caps[c]))) * iv.up;
-    if(std::abs(dir) < 0.866)  // 30 degrees
-      throw Sweep_failure(name(caps[c]) + " does not face along the sweep direction (its mean outward normal is at " +
-                          std::to_string(int(std::acos((std::max)(-1., (std::min)(1., std::abs(dir)))) * 180 / CGAL_PI + 0.5)) +
-                          " degrees to it): a tilted cap is not flat across the sweep");
     cap_faces_up[c] = dir > 0 ? 1 : -1;  // +1: outward normal up, the material below
+    std::string why;
+    if(!is_height_field(brep, caps[c], double(cap_faces_up[c] * orientation(caps[c])) * iv.up, why))
+      throw Sweep_failure(name(caps[c]) + " " + why);
   }
   for(std::size_t f = 0; f < nf; ++f) {
     std::vector<std::pair<std::size_t, std::size_t>> ev;  // (layer, cap)
@@ -1140,25 +1272,34 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
   // facing that way; their nodes are placed by the harmonic cage of the part's own loops there
   std::vector<std::pair<std::size_t, SPoint_3>> new_nodes;  // (table slot, position)
   std::vector<int> new_owner;
-  std::vector<std::unique_ptr<Meshed_surface_geometry>> geo(caps.size());
+  std::vector<std::unique_ptr<Cap_along_sweep>> geo(caps.size());
+  std::unordered_map<U, std::vector<std::size_t>> node_faces;  // the faces of the arrangement around every node
+  for(std::size_t q = 0; q < iv.quads.size(); ++q)
+    for(U a : iv.quads[q]) {
+      auto& fs = node_faces[a];
+      if(std::find(fs.begin(), fs.end(), std::size_t(iv.quad_face[q])) == fs.end()) fs.push_back(std::size_t(iv.quad_face[q]));
+    }
   for(std::size_t t : iv.transitions)
     for(int side : {1, -1})
       for(const Slab_component& comp : transition_components(iv, t, side)) {
-        // the cap at layer t over these faces
-        int cap = -1;
-        for(std::size_t c = 0; c < caps.size() && cap < 0; ++c)
-          if(std::size_t(cap_layer[c]) == t && cap_faces_up[c] == -side &&
-             std::count(cap_faces[c].begin(), cap_faces[c].end(), comp.faces[0]))
-            cap = int(c);
-        if(cap < 0) throw Sweep_failure("internal: no cap over face " + std::to_string(comp.faces[0]) + " on layer " + std::to_string(t));
-        const std::size_t c = std::size_t(cap);
-        if(!surface_quads[caps[c]].empty()) continue;  // meshed before
+        // Several caps side by side on a layer (a flat top and a chamfer) are one part: each
+        // node is placed along the sweep onto the cap over its own face.
         if(std::none_of(comp.movable.begin(), comp.movable.end(), [&](U a) { return iv.node(a, t) == NONE; })) continue;
-        if(!geo[c]) geo[c].reset(new Meshed_surface_geometry(brep, caps[c]));
+        auto cap_over = [&](std::size_t f) {
+          for(std::size_t c = 0; c < caps.size(); ++c)
+            if(std::size_t(cap_layer[c]) == t && cap_faces_up[c] == -side && std::count(cap_faces[c].begin(), cap_faces[c].end(), f))
+              return c;
+          throw Sweep_failure("internal: no cap over face " + std::to_string(f) + " on layer " + std::to_string(t));
+        };
         const auto pos = morph_slab_component(iv, comp, mesh, std::vector<std::size_t>(1, t));
         for(std::size_t j = 0; j < comp.movable.size(); ++j)
           if(iv.node(comp.movable[j], t) == NONE) {
-            new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, geo[c]->project(pos[0][j]));
+            std::size_t f = comp.faces[0];
+            for(std::size_t g : node_faces[comp.movable[j]])
+              if(std::binary_search(comp.faces.begin(), comp.faces.end(), g)) { f = g; break; }
+            const std::size_t c = cap_over(f);
+            if(!geo[c]) geo[c].reset(new Cap_along_sweep(brep, caps[c], iv.up));
+            new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, (*geo[c])(pos[0][j]));
             new_owner.push_back(brep.surfaces[caps[c]].id);
           }
       }
