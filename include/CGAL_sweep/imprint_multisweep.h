@@ -118,6 +118,8 @@ struct Imprinted_volume
   /// occupied[f][k]: face f is inside the volume between node layers k and k + 1.
   std::vector<std::vector<char>> occupied;
   std::vector<std::size_t> transitions;     ///< node layers of the caps, increasing (0 and `layers` included)
+  /// The node layer whose frame the arrangement is in (the other layers are mapped into it).
+  std::size_t frame_layer = 0;
   /// Mesh node of arrangement node a on node layer k, `invalid` where the sweep places one.
   std::vector<Mesh_node_index> node_at;
   static constexpr Mesh_node_index invalid = Mesh_node_index(-1);
@@ -594,14 +596,25 @@ private:
   std::vector<std::vector<std::size_t>> cells_;
 };
 
+/// The layer whose frame the arrangement is in (Cai & Tautges 2014, Algorithm 2: the loops of the
+/// other layers are mapped into it by the chained SrcToTgt / TgtToSrc slab maps).
+enum class Arrangement_frame
+{
+  FINEST_CAP_LAYER,  ///< the cap layer with the most cap-loop nodes (ties: the lowest)
+  LOWEST_LAYER,      ///< the bottom cap layer, every column mapped from the slab below it first
+  GIVEN_LAYER        ///< the cap layer `frame_layer` of imprint_volume()
+};
+
 /// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
 /// of its linking surfaces (`surface_quads`, by surface index) and the curve meshes of its caps.
 /// Caps with quads already (`surface_quads` not empty) keep them. On success the new cap nodes
 /// are added to `mesh` and the caps' quads to `surface_quads`.
 /// \throws Sweep_failure with the reason when the volume cannot be imprinted.
+/// `frame_choice` (and `frame_layer`): the layer whose frame the arrangement is in.
 inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
                                        Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
-                                       const Paving_options& paving)
+                                       const Paving_options& paving, Arrangement_frame frame_choice = Arrangement_frame::FINEST_CAP_LAYER,
+                                       std::size_t frame_layer = 0)
 {
   typedef Faceted_brep::Vector_3 Vector_3;
   typedef std::uint32_t U;
@@ -902,22 +915,31 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     // the layer whose imprints are finest is then mapped exactly, and the others, with fewer or
     // larger loops, through the chained maps (where tiny caps, a chamfer's corners, sit on a layer
     // whose walls lean, mapping them into another layer's frame distorts them most).
+    // (cap_layer is counted from the bottom cap here.) With LOWEST_LAYER, the placement
+    // before the frame choice: every column through the slab below its lowest node first.
+    const bool lowest = frame_choice == Arrangement_frame::LOWEST_LAYER;
     std::size_t ref = 0;
-    {
+    if(frame_choice == Arrangement_frame::FINEST_CAP_LAYER) {
       std::map<std::size_t, std::size_t> nodes_on;
       for(std::size_t c = 0; c < caps.size(); ++c)
-        for(const auto& l : cap_loops[c]) nodes_on[std::size_t(cap_layer[c] - lo)] += l.size();
+        for(const auto& l : cap_loops[c]) nodes_on[std::size_t(cap_layer[c])] += l.size();
       std::size_t best = 0;
       for(const auto& x : nodes_on)
         if(x.second > best) { best = x.second; ref = x.first; }
+    } else if(!lowest) {
+      ref = std::size_t(frame_layer);
+      if(!std::binary_search(iv.transitions.begin(), iv.transitions.end(), ref))
+        throw Sweep_failure("the arrangement's frame, layer " + std::to_string(ref) + ", is no cap layer");
     }
+    iv.frame_layer = ref;
     std::vector<U> order(columns.size());
     for(U c = 0; c < columns.size(); ++c) order[c] = c;
     auto distance_to_ref = [&](U c) {
       const std::size_t klo = column_low[c], khi = klo + columns[c].size() - 1;
       return klo > ref ? klo - ref : khi < ref ? ref - khi : std::size_t(0);
     };
-    std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return distance_to_ref(x) < distance_to_ref(y); });
+    if(lowest) std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return column_low[x] < column_low[y]; });
+    else std::stable_sort(order.begin(), order.end(), [&](U x, U y) { return distance_to_ref(x) < distance_to_ref(y); });
     std::size_t left = columns.size();
     while(left > 0) {
       bool progress = false;
@@ -933,6 +955,14 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         const bool in_above = has_above && walls_ok[2 * sa] && frames_covers(walls[2 * sa], phi);
         const Layer_frame_map* F = nullptr;
         SPoint_2 p = plo;
+        if(lowest) {
+          if(in_below || (!in_above && has_below)) F = frame(2 * (sb - 1) + 1);
+          else if(in_above) { F = frame(2 * sa); p = phi; }
+          else { column_uv[c] = plo; assigned[c] = 1; --left; progress = true; continue; }
+          if(!F) continue;
+          column_uv[c] = F->is_identity() ? plo : (*F)(p);
+          assigned[c] = 1; --left; progress = true; continue;
+        }
         if(klo <= ref && ref <= khi) { column_uv[c] = project(columns[c][ref - klo]); assigned[c] = 1; --left; progress = true; continue; }
         const bool down = khi < ref;  // below the frame's layer: TgtToSrc first
         if(!down && (in_below || (!in_above && has_below))) F = frame(2 * (sb - 1) + 1);

@@ -30,6 +30,7 @@
 #include <CGAL_sweep/mesh_curves.h>
 #include <CGAL_sweep/mesh_mapped_surfaces.h>
 #include <CGAL_sweep/mesh_source_surfaces.h>
+#include <CGAL_sweep/multisweep_hexahedra.h>
 
 #include <algorithm>
 #include <map>
@@ -286,7 +287,7 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       std::vector<char> before(caps.size());
       for(std::size_t c = 0; c < caps.size(); ++c) before[c] = state[caps[c]] == 1;
       try {
-        Imprinted_volume iv = internal::imprint_volume(brep, vi, sw, r.curves, r.mesh, quads, opt.paving);
+        Imprinted_volume iv = internal::imprint_volume_checked(brep, vi, sw, r.curves, r.mesh, quads, opt.paving);
         for(std::size_t c = 0; c < caps.size(); ++c)
           if(!before[c]) record(caps[c], vid, Surface_mesh_method::IMPRINT, true, "");
         r.imprinted.push_back(std::move(iv));

@@ -23,6 +23,7 @@
 #include <CGAL_sweep/imprint_multisweep.h>
 #include <CGAL_sweep/sweep_hexahedra.h>
 
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -105,7 +106,9 @@ inline std::size_t untangle_placed_nodes(const std::vector<Sweep_mesh::Hexahedro
   return moves;
 }
 
-inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep_mesh& mesh, double threshold)
+/// The hexahedra of one imprinted volume; with `commit` false, the verdict only (`mesh` is left as
+/// it is).
+inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep_mesh& mesh, double threshold, bool commit = true)
 {
   typedef std::uint32_t U;
   const Mesh_node_index NONE = Imprinted_volume::invalid;
@@ -209,6 +212,11 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
                ", the first in layer " + std::to_string(r.layer);
     return r;
   }
+  if(!commit) {
+    r.status = Hex_status::MESHED;
+    r.hexahedra = hexes.size();
+    return r;
+  }
   mesh.nodes.insert(mesh.nodes.end(), extra.begin(), extra.end());
   mesh.node_owners.insert(mesh.node_owners.end(), extra.size(), Mesh_node_owner{3, iv.volume});
   auto it = std::lower_bound(mesh.volumes.begin(), mesh.volumes.end(), iv.volume,
@@ -223,6 +231,74 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
   r.hexahedra = hexes.size();
   r.interior_nodes = extra.size();
   return r;
+}
+
+/// Imprints volume `vi` (imprint_volume()) with the arrangement in the frame of its finest cap
+/// layer (`first`) and, where that frame is not the bottom layer and the sweep of the pieces leaves
+/// an inverted hexahedron (or cannot place a node), again in the frame of the bottom layer, every
+/// column mapped from the slab below it first (the placement before the frame choice). The first
+/// of the two whose sweep is valid is kept; where neither is, the first (its hexahedra are then
+/// refused, with the reason, by multisweep_hexahedra()). \throws Sweep_failure as imprint_volume()
+/// (the first frame's reason when both fail).
+inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
+                                               Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
+                                               const Paving_options& paving, Arrangement_frame first = Arrangement_frame::FINEST_CAP_LAYER,
+                                               std::size_t first_layer = 0)
+{
+  std::vector<Index> caps;
+  for(int id : sw.sources) caps.push_back(brep.surface_index(id));
+  for(int id : sw.targets) caps.push_back(brep.surface_index(id));
+  std::vector<char> empty(caps.size());
+  for(std::size_t c = 0; c < caps.size(); ++c) empty[c] = surface_quads[caps[c]].empty();
+  const std::size_t n0 = mesh.nodes.size();
+  // what an imprint added: the new cap nodes (at the end of the mesh) and the caps' quads
+  struct Added
+  {
+    std::vector<SPoint_3> nodes;
+    std::vector<Mesh_node_owner> owners;
+    std::vector<std::vector<Sweep_mesh::Quad>> quads;
+  };
+  auto take_back = [&]() {
+    Added a;
+    a.nodes.assign(mesh.nodes.begin() + std::ptrdiff_t(n0), mesh.nodes.end());
+    a.owners.assign(mesh.node_owners.begin() + std::ptrdiff_t(n0), mesh.node_owners.end());
+    mesh.nodes.resize(n0);
+    mesh.node_owners.resize(n0);
+    for(std::size_t c = 0; c < caps.size(); ++c) {
+      a.quads.emplace_back();
+      if(empty[c]) std::swap(a.quads.back(), surface_quads[caps[c]]);
+    }
+    return a;
+  };
+  auto put_back = [&](Added& a) {
+    mesh.nodes.insert(mesh.nodes.end(), a.nodes.begin(), a.nodes.end());
+    mesh.node_owners.insert(mesh.node_owners.end(), a.owners.begin(), a.owners.end());
+    for(std::size_t c = 0; c < caps.size(); ++c)
+      if(empty[c]) std::swap(a.quads[c], surface_quads[caps[c]]);
+  };
+  auto valid = [&](const Imprinted_volume& iv) {
+    const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
+    return h.status != Hex_status::INVERTED && h.status != Hex_status::PLACEMENT_FAILED;
+  };
+  Imprinted_volume a;
+  std::exception_ptr why;
+  try {
+    a = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, first, first_layer);
+    if(a.frame_layer == 0 || valid(a)) return a;
+  } catch(const std::exception&) {
+    why = std::current_exception();
+  }
+  Added kept;
+  if(!why) kept = take_back();
+  try {
+    Imprinted_volume b = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, Arrangement_frame::LOWEST_LAYER);
+    if(why || valid(b)) return b;
+    take_back();
+  } catch(const std::exception&) {
+    if(why) std::rethrow_exception(why);
+  }
+  put_back(kept);
+  return a;
 }
 
 } // namespace internal
