@@ -974,7 +974,8 @@ BOOST_AUTO_TEST_CASE(layer_frame_maps_reproduce_affine_motions_of_the_loops)
 // along the linking surfaces, not along the first target's normal (a 30-degree cone); the columns
 // of the mapped walls lean, and the top caps' loops, mapped through the slab's cage, no longer
 // cross. The caps tilted 31 degrees to the sweep (the cone, the chamfer's corners) are height fields
-// over the plane across it and are imprinted in their own geometry: four pieces per slab. The
+// over the plane across it and are imprinted in their own geometry: four pieces per slab, meshed in
+// the frame of the bottom layer (the fallback of imprint_volume_checked()). The
 // chamfered cube (swept across, two 45-degree bevels among its four caps) likewise: it is meshed.
 BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
 {
@@ -988,8 +989,24 @@ BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
       BOOST_TEST(iv.pieces.size() == 4u);
       BOOST_TEST(iv.sources.size() == 4u);
       BOOST_TEST(iv.targets.size() == 1u);
+      BOOST_TEST(iv.frame_layer == 0u);  // in the top's frame (layer 10), 20 hexahedra next to the cone invert
     }
   BOOST_TEST(seen == 2);
+  {
+    internal::Triangle_projector input;
+    const double diag = input_triangulation(r->brep, input);
+    for(int id : {4, 6})
+      BOOST_TEST_CONTEXT("t20 volume " << id)
+      {
+        const Volume_hexahedra* v = r->hex.volume(id);
+        BOOST_REQUIRE(v != nullptr);
+        BOOST_TEST(v->reason == "");
+        BOOST_REQUIRE(v->meshed());
+        BOOST_TEST(v->hexahedra == 300u);
+        BOOST_TEST(v->min_scaled_jacobian() > 0.02);  // 0.029 measured: a quad of a sliver cap's 3-degree corner
+        check_volume(*r, *v, input, diag);
+      }
+  }
   const auto c = run_model("geo/forging/chamfered_cube.msh", Sweep_placement::HARMONIC);
   BOOST_TEST(c->surfaces.skipped.empty());
   const Volume_hexahedra* v = c->hex.volume(1);
