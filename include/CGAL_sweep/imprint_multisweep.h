@@ -59,7 +59,9 @@
 /// than 15 degrees (a cone or a chamfer as the target), normal to the direction the linking
 /// surfaces are most nearly parallel to. The frame of the arrangement is the cap layer with the
 /// most cap-loop nodes; the other layers are mapped into it by the chained slab maps (SrcToTgt above
-/// it, TgtToSrc below it). Multisweeps whose layers turn (revolved many-to-one volumes) are refused
+/// it, TgtToSrc below it). Where the pieces swept in that frame leave an inverted hexahedron, the
+/// volume is imprinted again in the frame of the bottom layer (imprint_volume_checked() in
+/// multisweep_hexahedra.h). Multisweeps whose layers turn (revolved many-to-one volumes) are refused
 /// by the checks above rather than meshed wrongly.
 
 #include <CGAL_sweep/Error.h>
@@ -352,10 +354,10 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
 /// The map of one cap layer into the arrangement's plane (Cai & Tautges 2014, Algorithm 2,
 /// SrcToTgt / TgtToSrc: the imprint of a loop on the next layer is its image under the harmonic
 /// cage that maps the boundary loops of one layer onto those of the next). It is built per slab
-/// from the slab's boundary loops at its upper cap layer (the columns' nodes there, projected
+/// from the slab's boundary loops at one of its cap layers (the columns' nodes there, projected
 /// across the sweep) and the positions of the same columns in the arrangement, which the slabs
-/// below have already mapped: composing the slab maps takes every layer into the frame of the
-/// lowest one. A point of the layer moves by the interpolated displacement of the loops: harmonic
+/// nearer the frame's layer have already mapped: composing the slab maps takes every layer into
+/// the frame of that one (Arrangement_frame). A point of the layer moves by the interpolated displacement of the loops: harmonic
 /// coordinates on the multiply-connected cage of the slab's cross-section (Cai & Tautges 2014,
 /// §3.3, eqs. 6-7) inside it, mean value coordinates of all its loops (Hormann & Floater 2006,
 /// eq. 11) outside it, where no cage holds the point (a cap facing down over the slab, a hole).
@@ -802,9 +804,9 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       iv.e2 = CGAL::cross_product(iv.up, iv.e1);
     }
   }
-  // Positions of the columns in the arrangement: the projection of the lowest node of each, mapped
-  // layer by layer into the frame of layer 0 by the cages of the slabs below it (Cai & Tautges 2014,
-  // Algorithm 2; Layer_frame_map). Where the linking surfaces are parallel to the sweep every map is
+  // Positions of the columns in the arrangement: the projection of a node of each, mapped layer by
+  // layer into the frame of the arrangement's layer (Arrangement_frame) by the cages of the slabs
+  // between (Cai & Tautges 2014, Algorithm 2; Layer_frame_map). Where the linking surfaces are parallel to the sweep every map is
   // the identity and a column is where its lowest node projects.
   auto project = [&](Mesh_node_index n) {
     const Vector_3 p = mesh.nodes[n] - CGAL::ORIGIN;
