@@ -766,6 +766,7 @@ struct Expected_multisweep
   std::size_t pieces;                   // one-to-one pieces after imprinting
   std::vector<int> imprinted;           // caps split by the imprints
   double min_quality;                   // measured minimum scaled Jacobian, minus a margin
+  std::size_t hexahedra = 0;            // when not 0, the hexahedra counted on the mesh
 };
 
 } // namespace
@@ -803,6 +804,13 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/multisweep/overhang_step.msh", 3, 2, {2}, 0.25},
       {"geo/multisweep/drafted_steps.msh", 4, 3, {2}, 0.45},
       {"geo/multisweep/drafted_hole.msh", 3, 2, {5}, 0.3},
+      // a strongly tapered blind hole (r 0.5 to 0.9 over 1.4): the arrangement in the frame of the
+      // top, where the hole is widest
+      {"geo/multisweep/tapered_hole.msh", 3, 2, {5}, 0.22},
+      // tilted caps (35 degrees to the sweep), imprinted in their own geometry: the bosses' tops cut
+      // by one tilted plane; a plate's bottom cut by a tilted plane, the boss circles imprinted on it
+      {"geo/multisweep/tilted_bosses.msh", 6, 3, {5}, 0.4, 1224},
+      {"geo/multisweep/tilted_floor.msh", 6, 3, {5}, 0.45, 762},
   };
 
   std::string last;
@@ -827,6 +835,7 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       BOOST_REQUIRE(v->meshed());
       BOOST_TEST(v->pieces == em.pieces);
       BOOST_TEST(v->imprinted_surfaces == em.imprinted);
+      if(em.hexahedra) BOOST_TEST(v->hexahedra == em.hexahedra);
       BOOST_TEST(v->min_scaled_jacobian() >= em.min_quality);
       BOOST_TEST(v->min_scaled_jacobian() >= 0.2);
       // every cap has quads on it, and the layers of the pieces end on caps
@@ -878,6 +887,63 @@ BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_vali
     }
 }
 
+// The frame of the arrangement (Cai & Tautges 2014, Algorithm 2): the cap layer with the most
+// cap-loop nodes, here the bottom of cylinder_window (36 nodes, as many as the top; the lowest wins;
+// the notch's floor and ceiling have 10 each). In the frame of the notch's ceiling (node layer 9 of
+// 12) the ceiling's and the floor's arcs, imprinted a fraction of a column apart, swap sides and two
+// hexahedra invert; imprint_volume_checked() then imprints again in the frame of the bottom layer,
+// which sweeps validly, and the mesh keeps the nodes of that imprint only.
+BOOST_AUTO_TEST_CASE(an_arrangement_frame_that_inverts_hexahedra_falls_back_to_the_bottom_layer)
+{
+  const Faceted_brep brep = read_gmsh(data_dir + "geo/multisweep/cylinder_window.msh");
+  const Assembly_detection det = detect_assembly(brep, parameters::number_of_threads(1));
+  const Surface_meshing sm = mesh_surfaces(brep, det);
+  const Index vi = brep.volume_index(1);
+  const Sweep_scheme& sw = det.detection.volumes[vi].sweep;
+  BOOST_REQUIRE(sw.variety == Sweep_variety::MANY_TO_MANY);
+  // the surface meshes before the volume's caps were imprinted
+  std::vector<std::vector<Sweep_mesh::Quad>> quads(brep.surfaces.size());
+  for(const auto& p : sm.mesh.surfaces) quads[brep.surface_index(p.id)] = p.quads;
+  for(int id : sw.sources) quads[brep.surface_index(id)].clear();
+  for(int id : sw.targets) quads[brep.surface_index(id)].clear();
+  const Paving_options paving = Surface_meshing_options().paving;
+
+  Sweep_mesh m0 = sm.mesh;
+  auto q0 = quads;
+  const Imprinted_volume finest = internal::imprint_volume(brep, vi, sw, sm.curves, m0, q0, paving);
+  BOOST_TEST(finest.frame_layer == 0u);
+  BOOST_TEST((finest.transitions == std::vector<std::size_t>{0, 4, 9, 12}));
+  BOOST_TEST(internal::sweep_imprinted_volume(finest, m0, 0., false).meshed());
+
+  Sweep_mesh m1 = sm.mesh;
+  auto q1 = quads;
+  const Imprinted_volume ceiling =
+      internal::imprint_volume(brep, vi, sw, sm.curves, m1, q1, paving, internal::Arrangement_frame::GIVEN_LAYER, 9);
+  BOOST_TEST(ceiling.frame_layer == 9u);
+  const Volume_hexahedra h1 = internal::sweep_imprinted_volume(ceiling, m1, 0., false);
+  BOOST_TEST(h1.status == Hex_status::INVERTED);
+  BOOST_TEST(h1.layer == 11);
+  BOOST_TEST(m1.nodes.size() > sm.mesh.nodes.size());  // the new cap nodes
+
+  Sweep_mesh m2 = sm.mesh;
+  auto q2 = quads;
+  const Imprinted_volume checked =
+      internal::imprint_volume_checked(brep, vi, sw, sm.curves, m2, q2, paving, internal::Arrangement_frame::GIVEN_LAYER, 9);
+  BOOST_TEST(checked.frame_layer == 0u);
+  BOOST_TEST(m2.nodes.size() == m0.nodes.size());
+  BOOST_TEST(m2.node_owners.size() == m2.nodes.size());
+  BOOST_TEST(q2 == q0);
+  const Volume_hexahedra h2 = internal::sweep_imprinted_volume(checked, m2, 0.);
+  BOOST_TEST(h2.reason == "");
+  BOOST_TEST(h2.meshed());
+  BOOST_TEST(h2.min_scaled_jacobian() > 0.04);
+  // a frame that is no cap layer is refused
+  Sweep_mesh m3 = sm.mesh;
+  auto q3 = quads;
+  BOOST_CHECK_THROW(internal::imprint_volume(brep, vi, sw, sm.curves, m3, q3, paving, internal::Arrangement_frame::GIVEN_LAYER, 5),
+                    internal::Sweep_failure);
+}
+
 // The map of a layer into the arrangement (Cai & Tautges 2014, Algorithm 2): the identity where
 // no loop point moves; an affine motion of the loops is reproduced inside the cage (harmonic
 // coordinates), in its hole and outside it (mean value coordinates).
@@ -907,30 +973,81 @@ BOOST_AUTO_TEST_CASE(layer_frame_maps_reproduce_affine_motions_of_the_loops)
 // gmsh's t20 (slabs of a hexagonal part with a conical bottom and a chamfered top): the sweep runs
 // along the linking surfaces, not along the first target's normal (a 30-degree cone); the columns
 // of the mapped walls lean, and the top caps' loops, mapped through the slab's cage, no longer
-// cross. The volumes are then refused for their tilted caps (31 degrees to the sweep).
-BOOST_AUTO_TEST_CASE(t20_slabs_are_refused_for_their_tilted_caps_not_for_crossing_imprints)
+// cross. The caps tilted 31 degrees to the sweep (the cone, the chamfer's corners) are height fields
+// over the plane across it and are imprinted in their own geometry: four pieces per slab, meshed in
+// the frame of the bottom layer (the fallback of imprint_volume_checked()). The
+// chamfered cube (swept across, two 45-degree bevels among its four caps) likewise: it is meshed.
+BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
 {
   const auto r = run_model("cad/gmsh/msh/tutorials/t20.msh", Sweep_placement::HARMONIC);
-  int seen = 0;
   for(const auto& s : r->surfaces.skipped)
-    if(s.volume == 4 || s.volume == 6) {
+    BOOST_TEST((s.volume != 4 && s.volume != 6), "volume " << s.volume << ": " << s.reason);
+  int seen = 0;
+  for(const auto& iv : r->surfaces.imprinted)
+    if(iv.volume == 4 || iv.volume == 6) {
       ++seen;
-      BOOST_TEST_CONTEXT("volume " << s.volume)
-      {
-        BOOST_TEST(s.reason.find("a tilted cap") != std::string::npos, s.reason);
-        BOOST_TEST(s.reason.find("cross each other") == std::string::npos, s.reason);
-      }
+      BOOST_TEST(iv.pieces.size() == 4u);
+      BOOST_TEST(iv.sources.size() == 4u);
+      BOOST_TEST(iv.targets.size() == 1u);
+      BOOST_TEST(iv.frame_layer == 0u);  // in the top's frame (layer 10), 20 hexahedra next to the cone invert
     }
   BOOST_TEST(seen == 2);
+  {
+    internal::Triangle_projector input;
+    const double diag = input_triangulation(r->brep, input);
+    for(int id : {4, 6})
+      BOOST_TEST_CONTEXT("t20 volume " << id)
+      {
+        const Volume_hexahedra* v = r->hex.volume(id);
+        BOOST_REQUIRE(v != nullptr);
+        BOOST_TEST(v->reason == "");
+        BOOST_REQUIRE(v->meshed());
+        BOOST_TEST(v->hexahedra == 300u);
+        BOOST_TEST(v->min_scaled_jacobian() > 0.02);  // 0.029 measured: a quad of a sliver cap's 3-degree corner
+        check_volume(*r, *v, input, diag);
+      }
+  }
+  const auto c = run_model("geo/forging/chamfered_cube.msh", Sweep_placement::HARMONIC);
+  BOOST_TEST(c->surfaces.skipped.empty());
+  const Volume_hexahedra* v = c->hex.volume(1);
+  BOOST_REQUIRE(v != nullptr);
+  BOOST_TEST(v->meshed(), v->reason);
+  BOOST_TEST(v->pieces == 2u);
+  BOOST_TEST(v->min_scaled_jacobian() >= 0.35);
+  internal::Triangle_projector input;
+  const double diag = input_triangulation(c->brep, input);
+  check_volume(*c, *v, input, diag);
 }
 
-// What imprinting refuses, with the reason: imprints that cross, caps that are not flat across the
-// sweep (a forged composite cap with bevels), a face whose all-quad mesh folds.
+// A cap that is no height field over the plane across the sweep (a hemisphere: its triangles reach
+// 90 degrees to the axis) is refused with the triangle and its angle; a tilted planar one is not.
+BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refused)
+{
+  const Faceted_brep b = read_gmsh(data_dir + "geo/forging/hemisphere_on_cube.msh");
+  int refused = 0, accepted = 0;
+  for(Index s = 0; s < b.surfaces.size(); ++s) {
+    const Faceted_brep::Vector_3 n = internal::mean_normal(b, s);
+    std::string why;
+    if(internal::is_height_field(b, s, n, why)) ++accepted;
+    else {
+      ++refused;
+      BOOST_TEST(why.find("is not a height field") != std::string::npos, why);
+      BOOST_TEST(why.find("degrees to the sweep") != std::string::npos, why);
+    }
+  }
+  BOOST_TEST(refused == 1);  // the hemisphere
+  BOOST_TEST(accepted == int(b.surfaces.size()) - 1);
+  const Faceted_brep f = read_gmsh(data_dir + "geo/multisweep/tilted_floor.msh");
+  std::string why;
+  BOOST_TEST(internal::is_height_field(f, f.surface_index(5), Faceted_brep::Vector_3(0, 0, -1), why), why);
+  BOOST_TEST(!internal::is_height_field(f, f.surface_index(5), Faceted_brep::Vector_3(1, 0, 0), why));  // 90 degrees off
+}
+
+// What imprinting refuses, with the reason: imprints that cross.
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
       {"geo/multisweep/blind_holes_crossing.msh", "cross each other"},
-      {"geo/forging/chamfered_cube.msh", "a tilted cap"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)
