@@ -850,18 +850,22 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
   BOOST_TEST(a->surfaces.mesh.volumes[0].hexahedra == b->surfaces.mesh.volumes[0].hexahedra);
 }
 
-// A cylinder with a window in its wall on the wall's seam (cylinder_window.geo): the wall is a
-// periodic linking surface with a hole (mesh_periodic_surface_with_holes()); the notch's floor and
-// ceiling are imprinted on the caps, four pieces. Valid, conformal; the minimum scaled Jacobian
-// is low (0.05, measured) where the floor's arc, whose columns come up from the bottom rim, and the
-// ceiling's are imprinted on each other a fraction of a column apart.
+// Cylinders with windows in their walls (cylinder_window.geo: one window on the wall's seam;
+// cylinder_two_windows.geo: two windows on overlapping levels; cylinder_t_window.geo: a T-shaped
+// window whose bar's top arc runs over three arcs below it): each wall is a periodic linking
+// surface with holes (mesh_periodic_surface_with_holes()) whose columns stand at the angles of the
+// windows' vertices (Interval_options::hole_columns), so a rim under a window and the rim over it
+// are one loop of the arrangement and the windows' arcs lie on the rims' columns. Valid,
+// conformal (measured min scaled Jacobians 0.465, 0.017, 0.623; before the sector columns the
+// first was 0.050 and the other two were refused: their imprints crossed).
 // HexMe i01o_m1 (MAMBO M1): the face of the arrangement between two imprinted loops whose spacing
 // differs sharply (graded_ring.geo in data/geo/meshing is that face) is meshed by the finer split
 // of the all-quad mesher; three pieces, valid (0.18 measured).
 BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_valid)
 {
   struct Case { const char* file; std::size_t pieces; std::vector<int> imprinted; double min_quality; };
-  for(const Case& c : {Case{"geo/multisweep/cylinder_window.msh", 4, {6, 9, 11}, 0.04}, Case{"cad/hexme/msh/i01o_m1.msh", 3, {3}, 0.15}})
+  for(const Case& c : {Case{"geo/multisweep/cylinder_window.msh", 3, {9, 11}, 0.4}, Case{"geo/multisweep/cylinder_two_windows.msh", 5, {15, 17}, 0.01},
+                       Case{"geo/multisweep/cylinder_t_window.msh", 7, {8, 9, 13}, 0.5}, Case{"cad/hexme/msh/i01o_m1.msh", 3, {3}, 0.15}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
@@ -876,6 +880,55 @@ BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_vali
       BOOST_TEST(v->min_scaled_jacobian() >= c.min_quality);
       check_volume(*r, *v, input, diag);
     }
+}
+
+// The sector columns of a windowed wall (cylinder_t_window.geo, axis z): the T window's vertices
+// lie at four angles about the axis; on every lattice column of the wall the nodes of the
+// window's arcs stand at the angle of the rim's node of that column (the columns are straight),
+// and the curves that cross a sector break are meshed piece by piece.
+BOOST_AUTO_TEST_CASE(windowed_walls_have_columns_at_the_windows_vertices)
+{
+  const auto r = run_model("geo/multisweep/cylinder_t_window.msh", Sweep_placement::HARMONIC);
+  const Sweep_mesh& m = r->surfaces.mesh;
+  const Index s = r->brep.surface_index(7);
+  BOOST_REQUIRE(s != invalid_index);
+  BOOST_REQUIRE_EQUAL(r->brep.surfaces[s].loops.size(), 3u);
+  const Structured_surface_mesh* g = r->surfaces.structured_mesh(7);
+  BOOST_REQUIRE(g != nullptr);
+  BOOST_REQUIRE(g->periodic && g->submap);
+  auto angle = [&](Mesh_node_index q) { return std::atan2(m.nodes[q].y(), m.nodes[q].x()); };
+  std::set<Mesh_node_index> hole_nodes;
+  for(const auto& L : r->brep.surfaces[s].loops)
+    for(const auto& u : L.uses) {
+      const auto& cn = r->surfaces.curves.curve_nodes[u.curve];
+      if(std::abs(m.nodes[cn.front()].z() - m.nodes[cn.back()].z()) > 1e-9 || m.nodes[cn.front()].z() < 1 || m.nodes[cn.front()].z() > 9) continue;
+      hole_nodes.insert(cn.begin(), cn.end());  // the window's arcs (z 3, 6, 8)
+    }
+  BOOST_TEST(hole_nodes.size() >= 10u);
+  std::size_t checked = 0, vertices = 0;
+  for(std::size_t i = 0; i < g->ni; ++i)
+    for(std::size_t j = 1; j < g->nj; ++j) {
+      const Mesh_node_index q = g->at(i, j);
+      if(q == Structured_surface_mesh::none || !hole_nodes.count(q)) continue;
+      double d = angle(q) - angle(g->at(i, 0));
+      d -= 2 * CGAL_PI * std::floor((d + CGAL_PI) / (2 * CGAL_PI));
+      // a corner exactly; the arcs' other nodes within 1 % of a column (even spacing by arc length
+      // on the arcs' and the rim's polylines, whose facets differ)
+      const bool corner = m.node_owners[q].dimension == 0;
+      const double tol = corner ? 1e-5 : 0.01 * 2 * CGAL_PI / double(g->ni);
+      BOOST_TEST(std::abs(d) < tol, "column " << i << " row " << j << ": " << d << " rad off the rim's node");
+      ++checked;
+      vertices += corner;
+    }
+  BOOST_TEST(checked == hole_nodes.size());
+  BOOST_TEST(vertices == 8u);  // the window's eight corners
+  // the bar's top arc (z 8) has as many intervals as the three arcs under it (z 6, 3, 6) together,
+  // and each of those as many as the rim's nodes between the same angles
+  const auto& ia = r->surfaces.intervals;
+  BOOST_TEST(ia.feasible);
+  std::size_t pieced = 0;
+  for(Index c = 0; c < r->brep.curves.size(); ++c) pieced += ia.curve_pieces[c].size() > 1;
+  BOOST_TEST(pieced >= 3u);  // both rims and the bar's top arc cross sector breaks
 }
 
 // The map of a layer into the arrangement (Cai & Tautges 2014, Algorithm 2): the identity where

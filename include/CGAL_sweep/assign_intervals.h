@@ -26,7 +26,11 @@
 ///    of holes summing to -4, Shepherd et al. 2000, §2.2.1) closes in (i, j) space like a submapped
 ///    loop, is narrower than the flat loops and lies strictly between them: its row (the lattice j
 ///    of its first vertex, an integer variable with the goal of its place along the axis between
-///    the flat loops) and the j walked along it stay within 1 .. layers - 1;
+///    the flat loops) and the j walked along it stay within 1 .. layers - 1. The angles about the
+///    axis of the loops' vertices cut a periodic surface into sectors, one integer count each, and
+///    every curve along i is the sum of the sectors it spans (internal::periodic_hole_sectors(),
+///    Interval_options::hole_columns; a group of its own, dropped where its component has no
+///    solution with it), so that the columns stand at the windows' vertices;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
@@ -83,6 +87,11 @@ struct Interval_options
   /// than 30) on a paved or submapped surface: the all-quad mesher puts every other boundary node on
   /// a coarse polygon, and an odd side leaves a corner off it. A soft constraint: 0 disables it.
   double odd_side_cost = 0.5;
+  /// On a periodic surface with holes, put a column at the angle about the axis of every vertex
+  /// of its loops (internal::periodic_hole_sectors(): the holes' sides along the axis become
+  /// column lines and the arcs over each other get equal counts, sector by sector). Where the
+  /// component has no solution with these rows it is solved without them.
+  bool hole_columns = true;
   /// Seconds GLPK may spend on one component; the best solution found by then is kept (a
   /// component without any solution by then is reported as such, without a conflict search).
   double time_limit = 0.5;
@@ -114,6 +123,11 @@ struct Interval_assignment
   /// by surface index and loop: on a periodic surface with holes, the lattice row (j, 0 on the flat
   /// loop walked +i) of the first vertex of each hole loop; -1 on the flat loops; empty elsewhere.
   std::vector<std::vector<int>> surface_hole_rows;
+  /// by curve index: empty where the curve's nodes are spaced evenly by arc length; else its
+  /// pieces in the curve's node order, each (arc-length fraction of the curve at the piece's end,
+  /// intervals in the piece), the counts summing to curve_intervals: the curves along the sectors
+  /// of a periodic surface with holes (Interval_options::hole_columns) are meshed sector by sector.
+  std::vector<std::vector<std::pair<double, int>>> curve_pieces;
   /// When infeasible: an irreducible (or, after max_conflict_solves, a small) set of conflicting
   /// constraint groups: surfaces (their scheme), sweeps (volume id, linking or cap surface id) and
   /// hard counts (curve ids).
@@ -692,6 +706,208 @@ inline void improve_loop_parities(const Iv_program& P, std::size_t nc, const std
   }
 }
 
+// The column structure of a periodic surface with holes (a wall with windows, Shepherd et al.
+// 2000, §2.2.1). The columns of a linking surface are the sweep's (Cai & Tautges 2014, Algorithm
+// 1: the layers link the caps' nodes into columns), so a column that runs from a flat loop to a
+// hole's arc must meet it at the angle about the axis at which it leaves the flat loop, or it
+// slants and the imprints of the rim and of the window cross. The angles of the loops' vertices
+// (the two ends of a hole's side along the axis, a j curve, as one) cut the surface into `K`
+// sectors about the axis; every i curve (of a flat loop or a hole) spans a run of them. Rows
+// n_c = sum of the counts of the sectors c spans, and nodes placed sector by sector along each
+// curve (Interval_assignment::curve_pieces), put every vertex of a hole on the column of a flat
+// loop's node at the same angle and give the arcs over each other equal counts. Returns false
+// (the surface keeps the closing rows of its holes only) when a curve has no i/j direction, when
+// the two ends of a side along the axis are more than `tol` apart in angle, when an i curve
+// spans no sector or several times, or when its turn about the axis does not match its sectors.
+struct Periodic_sector_span
+{
+  Index curve;
+  std::vector<std::size_t> sectors;  // in the curve's node order
+  std::vector<double> ends;          // arc-length fraction along the curve at the end of each sector
+};
+
+inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::vector<std::vector<int>>& directions,
+                                  Index f0, Index f1, double tol, std::vector<double>& widths,
+                                  std::vector<Periodic_sector_span>& spans)
+{
+  typedef Faceted_brep::Vector_3 V3;
+  const auto& S = brep.surfaces[s];
+  widths.clear();
+  spans.clear();
+  // the axis through the area centroids of the flat loops' polygons (the mean of their nodes is
+  // off the centre where a closed curve's first node is counted twice or the facets are uneven)
+  auto centroid = [&](Index l) {
+    std::vector<V3> p;
+    for(const auto& u : S.loops[l].uses) {
+      std::vector<Node_index> nn = brep.curves[u.curve].nodes;
+      if(u.reversed) std::reverse(nn.begin(), nn.end());
+      for(std::size_t t = 0; t + 1 < nn.size(); ++t) p.push_back(brep.points[nn[t]] - CGAL::ORIGIN);
+    }
+    V3 nrm(0, 0, 0), mean(0, 0, 0);
+    for(std::size_t t = 0; t < p.size(); ++t) { nrm = nrm + CGAL::cross_product(p[t] - p[0], p[(t + 1) % p.size()] - p[0]); mean = mean + p[t]; }
+    if(p.empty()) return mean;
+    mean = mean / double(p.size());
+    if(!(nrm.squared_length() > 0)) return mean;
+    nrm = nrm / std::sqrt(nrm.squared_length());
+    V3 acc(0, 0, 0);
+    double w = 0;
+    for(std::size_t t = 1; t + 1 < p.size(); ++t) {
+      const double a = CGAL::cross_product(p[t] - p[0], p[t + 1] - p[0]) * nrm;
+      acc = acc + (a / 3) * (p[0] + p[t] + p[t + 1]);
+      w += a;
+    }
+    return w > 0 ? acc / w : mean;
+  };
+  const V3 c0 = centroid(f0), c1 = centroid(f1);
+  const double al = std::sqrt((c1 - c0).squared_length());
+  if(!(al > 0) || directions.size() != S.loops.size()) return false;
+  const V3 ax = (c1 - c0) / al;
+  // the flat loops must lie across the axis (a wall of revolution or a prism, not a bent tube,
+  // whose end loops are not coaxial and whose columns are not at fixed angles about one axis)
+  for(Index l : {f0, f1}) {
+    double lo = 1e300, hi = -1e300;
+    for(const auto& u : S.loops[l].uses)
+      for(Node_index q : brep.curves[u.curve].nodes) {
+        const double h = ((brep.points[q] - CGAL::ORIGIN) - c0) * ax;
+        lo = (std::min)(lo, h);
+        hi = (std::max)(hi, h);
+      }
+    if(hi - lo > 0.05 * al) return false;
+  }
+  V3 e1(0, 0, 0);
+  for(const auto& L : S.loops)
+    for(const auto& u : L.uses) {
+      if(e1.squared_length() > 0) break;
+      const V3 d = (brep.points[brep.vertices[u.start_vertex].node] - CGAL::ORIGIN) - c0;
+      const V3 r = d - (d * ax) * ax;
+      if(r.squared_length() > 1e-12 * d.squared_length() && r.squared_length() > 0) e1 = r / std::sqrt(r.squared_length());
+    }
+  if(!(e1.squared_length() > 0)) return false;
+  const V3 e2 = CGAL::cross_product(ax, e1);
+  auto angle_of = [&](Node_index q) {
+    const V3 d = (brep.points[q] - CGAL::ORIGIN) - c0;
+    return std::atan2(d * e2, d * e1);
+  };
+  auto wrap = [](double x) { return x - 2 * CGAL_PI * std::floor((x + CGAL_PI) / (2 * CGAL_PI)); };  // to [-pi, pi)
+  // the vertices, joined along the j curves
+  std::map<Index, std::size_t> local;
+  std::vector<Index> verts;
+  for(const auto& L : S.loops)
+    for(const auto& u : L.uses)
+      if(local.emplace(u.start_vertex, verts.size()).second) verts.push_back(u.start_vertex);
+  Union_find uf(verts.size());
+  for(Index l = 0; l < S.loops.size(); ++l) {
+    const auto& L = S.loops[l];
+    if(directions[l].size() != L.uses.size()) return false;
+    for(std::size_t k = 0; k < L.uses.size(); ++k) {
+      const int d = directions[l][k];
+      if(d < 0 || d > 3) return false;
+      if(d % 2 == 1) uf.unite(local[L.uses[k].start_vertex], local[L.uses[(k + 1) % L.uses.size()].start_vertex]);
+    }
+  }
+  // one angle per class (circular mean), classes within `tol` of each other merged
+  std::vector<double> vangle(verts.size());
+  for(std::size_t v = 0; v < verts.size(); ++v) vangle[v] = angle_of(brep.vertices[verts[v]].node);
+  auto class_angles = [&]() {  // (angle, class root), sorted
+    std::map<std::size_t, std::pair<double, double>> sum;
+    for(std::size_t v = 0; v < verts.size(); ++v) {
+      auto& q = sum[uf.find(v)];
+      q.first += std::cos(vangle[v]);
+      q.second += std::sin(vangle[v]);
+    }
+    std::vector<std::pair<double, std::size_t>> cls;
+    for(const auto& q : sum) cls.emplace_back(std::atan2(q.second.second, q.second.first), q.first);
+    std::sort(cls.begin(), cls.end());
+    return cls;
+  };
+  {
+    const std::vector<std::pair<double, std::size_t>> cls = class_angles();
+    for(std::size_t t = 0; t + 1 < cls.size() + (cls.size() > 2 ? 1 : 0); ++t) {
+      const auto& a = cls[t];
+      const auto& b = cls[(t + 1) % cls.size()];
+      if(std::abs(wrap(b.first - a.first)) < tol) uf.unite(a.second, b.second);
+    }
+  }
+  const std::vector<std::pair<double, std::size_t>> breaks = class_angles();
+  const std::size_t K = breaks.size();
+  std::map<std::size_t, std::size_t> break_of;
+  for(std::size_t b = 0; b < K; ++b) break_of[breaks[b].second] = b;
+  for(std::size_t v = 0; v < verts.size(); ++v)
+    if(std::abs(wrap(vangle[v] - breaks[break_of[uf.find(v)]].first)) > tol) return false;  // a side that turns about the axis
+  widths.assign(K, 0);
+  for(std::size_t b = 0; b < K; ++b) {
+    widths[b] = b + 1 < K ? breaks[b + 1].first - breaks[b].first : breaks[0].first + 2 * CGAL_PI - breaks[b].first;
+    if(!(widths[b] > 0)) return false;
+  }
+  // every i curve: the sectors it spans, walked from its start vertex
+  std::set<Index> seen;
+  for(Index l = 0; l < S.loops.size(); ++l) {
+    const auto& L = S.loops[l];
+    for(std::size_t k = 0; k < L.uses.size(); ++k) {
+      if(directions[l][k] % 2 != 0) continue;
+      const auto& u = L.uses[k];
+      if(!seen.insert(u.curve).second) return false;
+      std::vector<Node_index> nn = brep.curves[u.curve].nodes;
+      if(u.reversed) std::reverse(nn.begin(), nn.end());
+      std::vector<double> th(nn.size(), angle_of(nn[0])), acc(nn.size(), 0);
+      for(std::size_t t = 1; t < nn.size(); ++t) {
+        th[t] = th[t - 1] + wrap(angle_of(nn[t]) - angle_of(nn[t - 1]));
+        acc[t] = acc[t - 1] + std::sqrt(CGAL::squared_distance(brep.points[nn[t - 1]], brep.points[nn[t]]));
+      }
+      const double turn = th.back() - th.front();
+      if(!(acc.back() > 0) || turn == 0) return false;
+      const int sg = turn > 0 ? 1 : -1;
+      const std::size_t a = break_of[uf.find(local[u.start_vertex])];
+      const std::size_t b = break_of[uf.find(local[L.uses[(k + 1) % L.uses.size()].start_vertex])];
+      std::size_t steps = sg > 0 ? (b + K - a) % K : (a + K - b) % K;
+      if(steps == 0) {
+        if(std::abs(turn) < CGAL_PI) return false;
+        steps = K;
+      }
+      Periodic_sector_span sp;
+      sp.curve = u.curve;
+      double covered = 0;
+      std::vector<double> cum;  // angle from the start break to the end of each sector
+      for(std::size_t t = 0; t < steps; ++t) {
+        const std::size_t sec = sg > 0 ? (a + t) % K : (a + K - 1 - t) % K;
+        sp.sectors.push_back(sec);
+        covered += widths[sec];
+        cum.push_back(covered);
+      }
+      if(std::abs(covered - std::abs(turn)) > 0.25 * std::abs(turn) + 2 * tol) return false;
+      // arc-length fraction where the curve reaches each break (the start break's angle, not the
+      // start node's, is the origin)
+      const double off = sg * wrap(th[0] - breaks[a].first);  // how far the start node is past its break
+      std::size_t seg = 0;
+      for(std::size_t t = 0; t + 1 < steps; ++t) {
+        const double target = cum[t] - off;  // along sg from th[0]
+        while(seg + 2 < nn.size() && sg * (th[seg + 1] - th[0]) < target) ++seg;
+        // the point of the segment at the break's angle exactly (a chord is not linear in angle)
+        const double ct = std::cos(th[0] + sg * target), st = std::sin(th[0] + sg * target);
+        const V3 pa = (brep.points[nn[seg]] - CGAL::ORIGIN) - c0, pb = (brep.points[nn[seg + 1]] - CGAL::ORIGIN) - c0;
+        const double ax1 = pa * e1, ay1 = pa * e2, bx1 = pb * e1, by1 = pb * e2;
+        const double den = (bx1 - ax1) * st - (by1 - ay1) * ct;
+        double w = std::abs(den) > 0 ? (ay1 * ct - ax1 * st) / den : 0.0;
+        w = (std::min)(1.0, (std::max)(0.0, w));
+        sp.ends.push_back((acc[seg] + w * (acc[seg + 1] - acc[seg])) / acc.back());
+      }
+      sp.ends.push_back(1.0);
+      for(std::size_t t = 1; t < sp.ends.size(); ++t)
+        if(!(sp.ends[t] > sp.ends[t - 1])) return false;
+      if(!(sp.ends[0] > 0)) return false;
+      if(u.reversed) {  // to the curve's node order
+        std::reverse(sp.sectors.begin(), sp.sectors.end());
+        std::vector<double> e;
+        for(std::size_t t = sp.ends.size() - 1; t-- > 0;) e.push_back(1.0 - sp.ends[t]);
+        e.push_back(1.0);
+        sp.ends = e;
+      }
+      spans.push_back(sp);
+    }
+  }
+  return true;
+}
+
 } // namespace internal
 
 /// Assigns the number of intervals of every curve of `brep` (see the file comment for the integer
@@ -749,6 +965,12 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     return n ? c / double(n) : c;
   };
   std::vector<std::vector<std::size_t>> hole_row_var(ns);
+  // the sector columns of periodic surfaces with holes: group, count variable of each sector,
+  // sectors of each i curve; a curve gets the sectors of one surface only
+  std::vector<std::size_t> column_group(ns, std::size_t(-1));
+  std::vector<std::vector<std::size_t>> sector_vars(ns);
+  std::vector<std::vector<internal::Periodic_sector_span>> sector_spans(ns);
+  std::vector<char> spanned_curve(nc, 0);
   std::vector<std::size_t> periodic_var(ns, std::size_t(-1));
   auto loop_distance = [&](Index s) {
     // mean distance across the surface between its two loops: its area over the mean length of
@@ -865,6 +1087,32 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             }
           }
         }
+      }
+      // columns at the angles of the loops' vertices (internal::periodic_hole_sectors()): one
+      // count per sector, the i curves' counts their sums; a group of its own, dropped where
+      // the component has no solution with it. Also without holes: flat loops of several curves
+      // whose vertices lie at other angles would otherwise twist the columns.
+      double rim = 0;
+      for(Index l : {f0, f1})
+        for(const auto& u : S.loops[l].uses) rim += r.curve_lengths[u.curve] / 2;
+      std::vector<double> widths;
+      std::vector<internal::Periodic_sector_span> spans;
+      if(opt.hole_columns && rim > 0 &&
+         internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans) &&
+         widths.size() > 1 &&
+         std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
+        column_group[s] = P.add_group(P_t::SURFACE, S.id);
+        for(double w : widths) {
+          sector_vars[s].push_back(P.add_var(1, 1e301, true, (std::max)(1.0, w / (2 * CGAL_PI) * rim / r.size)));
+          hard_group_of_var.push_back(std::size_t(-1));
+        }
+        for(const auto& sp : spans) {
+          spanned_curve[sp.curve] = 1;
+          P_t::Row& R = P.add_row(0, 0, column_group[s]);
+          R.terms.emplace_back(sp.curve, 1.0);
+          for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[s][sec], -1.0);
+        }
+        sector_spans[s] = spans;
       }
     } else {  // paved
       for(const auto& L : S.loops) {
@@ -1129,64 +1377,75 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
 #else
     bool timed_out = false, complete = false, solved = false;
     const int node_limit = opt.even_paved_curves ? 0 : opt.node_limit;
+    // the sector columns of periodic surfaces with holes are asked for where they can be had:
+    // without a solution with them, the component is solved again without them
     for(;;) {
-      solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out,
-                                            opt.time_limit, node_limit, &complete);
-      // stopped early (the loop parities make a branch and bound that GLPK does not close on large
-      // assemblies: their relaxation ignores the parities): solve the component with every curve of
-      // its paved loops even (each such curve 2 y, nearly totally unimodular, solved at once), which
-      // satisfies the loop parities, improve that by moves that keep them, and keep the better of
-      // it and GLPK's incumbent
-      if((solved && !complete) || (!solved && timed_out)) {
-        ++r.number_of_stopped_components;
-        std::vector<std::pair<std::size_t, std::size_t>> even_curves;  // curve, group of its loop
-        for(std::size_t rr : comp_rows[k])
-          if(P.rows[rr].kind == P_t::LOOP_PARITY && !off[P.rows[rr].group])
-            for(const auto& q : P.rows[rr].terms)
-              if(q.first < nc) even_curves.push_back({q.first, P.rows[rr].group});
-        std::sort(even_curves.begin(), even_curves.end());
-        even_curves.erase(std::unique(even_curves.begin(), even_curves.end(),
-                                      [](const std::pair<std::size_t, std::size_t>& a, const std::pair<std::size_t, std::size_t>& b) {
-                                        return a.first == b.first;
-                                      }), even_curves.end());
-        if(!even_curves.empty()) {
-          const std::size_t nv0 = P.vars.size(), nr0 = P.rows.size();
-          std::vector<std::size_t> ev_vars = comp_vars[k], ev_rows = comp_rows[k];
-          for(const auto& cg : even_curves) {
-            const std::size_t y = P.add_var(0, 1e301, true);
-            hard_group_of_var.push_back(std::size_t(-1));
-            ev_vars.push_back(y);
-            P_t::Row& row = P.add_row(0, 0, cg.second);
-            row.terms.emplace_back(cg.first, 1.0);
-            row.terms.emplace_back(y, -2.0);
-            ev_rows.push_back(P.rows.size() - 1);
-          }
-          std::vector<double> ev = value;
-          ev.resize(P.vars.size(), 0);
-          bool ev_timed_out = false;
-          if(internal::solve_iv_component(P, ev_vars, ev_rows, off, hard_group_of_var, ev, 0.02, &ev_timed_out,
-                                          (std::max)(opt.time_limit, 10.0))) {
-            internal::improve_loop_parities(P, nc, comp_vars[k], comp_rows[k], off, ev);
-            if(!solved || internal::iv_objective(P, comp_vars[k], ev) < internal::iv_objective(P, comp_vars[k], value) - 1e-9) {
-              for(std::size_t v : comp_vars[k]) value[v] = ev[v];
-              ++r.number_of_improved_starts;
+      for(;;) {
+        solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out,
+                                              opt.time_limit, node_limit, &complete);
+        // stopped early (the loop parities make a branch and bound that GLPK does not close on large
+        // assemblies: their relaxation ignores the parities): solve the component with every curve of
+        // its paved loops even (each such curve 2 y, nearly totally unimodular, solved at once), which
+        // satisfies the loop parities, improve that by moves that keep them, and keep the better of
+        // it and GLPK's incumbent
+        if((solved && !complete) || (!solved && timed_out)) {
+          ++r.number_of_stopped_components;
+          std::vector<std::pair<std::size_t, std::size_t>> even_curves;  // curve, group of its loop
+          for(std::size_t rr : comp_rows[k])
+            if(P.rows[rr].kind == P_t::LOOP_PARITY && !off[P.rows[rr].group])
+              for(const auto& q : P.rows[rr].terms)
+                if(q.first < nc) even_curves.push_back({q.first, P.rows[rr].group});
+          std::sort(even_curves.begin(), even_curves.end());
+          even_curves.erase(std::unique(even_curves.begin(), even_curves.end(),
+                                        [](const std::pair<std::size_t, std::size_t>& a, const std::pair<std::size_t, std::size_t>& b) {
+                                          return a.first == b.first;
+                                        }), even_curves.end());
+          if(!even_curves.empty()) {
+            const std::size_t nv0 = P.vars.size(), nr0 = P.rows.size();
+            std::vector<std::size_t> ev_vars = comp_vars[k], ev_rows = comp_rows[k];
+            for(const auto& cg : even_curves) {
+              const std::size_t y = P.add_var(0, 1e301, true);
+              hard_group_of_var.push_back(std::size_t(-1));
+              ev_vars.push_back(y);
+              P_t::Row& row = P.add_row(0, 0, cg.second);
+              row.terms.emplace_back(cg.first, 1.0);
+              row.terms.emplace_back(y, -2.0);
+              ev_rows.push_back(P.rows.size() - 1);
             }
-            solved = true;
-          }
-          P.vars.resize(nv0);
-          P.rows.resize(nr0);
-          hard_group_of_var.resize(nv0);
-        } else if(!solved)  // no loop parity: the limit only stopped it early; solve again without it
-          solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out,
-                                                opt.time_limit, 0, &complete);
+            std::vector<double> ev = value;
+            ev.resize(P.vars.size(), 0);
+            bool ev_timed_out = false;
+            if(internal::solve_iv_component(P, ev_vars, ev_rows, off, hard_group_of_var, ev, 0.02, &ev_timed_out,
+                                            (std::max)(opt.time_limit, 10.0))) {
+              internal::improve_loop_parities(P, nc, comp_vars[k], comp_rows[k], off, ev);
+              if(!solved || internal::iv_objective(P, comp_vars[k], ev) < internal::iv_objective(P, comp_vars[k], value) - 1e-9) {
+                for(std::size_t v : comp_vars[k]) value[v] = ev[v];
+                ++r.number_of_improved_starts;
+              }
+              solved = true;
+            }
+            P.vars.resize(nv0);
+            P.rows.resize(nr0);
+            hard_group_of_var.resize(nv0);
+          } else if(!solved)  // no loop parity: the limit only stopped it early; solve again without it
+            solved = internal::solve_iv_component(P, comp_vars[k], comp_rows[k], off, hard_group_of_var, value, 0.02, &timed_out,
+                                                  opt.time_limit, 0, &complete);
+        }
+        // submapped loops that touch themselves: enable their surfaces' simplicity rows and solve
+        // again (at most once per submapped surface of the component)
+        if(!solved) break;
+        bool added = false;
+        for(Index s : comp_submaps[k])
+          if(off[simple_group[s]] && !simple_loops(s)) { off[simple_group[s]] = 0; added = true; }
+        if(!added) break;
       }
-      // submapped loops that touch themselves: enable their surfaces' simplicity rows and solve
-      // again (at most once per submapped surface of the component)
-      if(!solved) break;
-      bool added = false;
-      for(Index s : comp_submaps[k])
-        if(off[simple_group[s]] && !simple_loops(s)) { off[simple_group[s]] = 0; added = true; }
-      if(!added) break;
+      if(solved || timed_out) break;
+      bool dropped = false;
+      for(std::size_t rr : comp_rows[k]) {
+        const std::size_t g = P.rows[rr].group;
+        if(!off[g] && std::find(column_group.begin(), column_group.end(), g) != column_group.end()) { off[g] = 1; dropped = true; }
+      }
+      if(!dropped) break;
     }
     if(solved) {
       r.objective += internal::iv_objective(P, comp_vars[k], value);
@@ -1248,6 +1507,15 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     r.surface_hole_rows.assign(ns, std::vector<int>());
     for(Index s = 0; s < ns; ++s)
       for(std::size_t v : hole_row_var[s]) r.surface_hole_rows[s].push_back(v == std::size_t(-1) ? -1 : int(std::lround(value[v])));
+    r.curve_pieces.assign(nc, std::vector<std::pair<double, int>>());
+    for(Index s = 0; s < ns; ++s) {
+      if(column_group[s] == std::size_t(-1) || off[column_group[s]]) continue;
+      for(const auto& sp : sector_spans[s]) {
+        auto& pc = r.curve_pieces[sp.curve];
+        for(std::size_t t = 0; t < sp.sectors.size(); ++t) pc.emplace_back(sp.ends[t], int(std::lround(value[sector_vars[s][sp.sectors[t]]])));
+        if(pc.size() < 2) pc.clear();  // one piece: even spacing
+      }
+    }
     return r;
   }
   for(std::size_t g : conflict_groups) {

@@ -61,6 +61,7 @@
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 #include <CGAL_sweep/internal/surface_measures.h>
+#include <CGAL_sweep/internal/union_find.h>
 #include <CGAL_sweep/internal/sweep/layer_maps.h>
 #include <CGAL_sweep/internal/sweep/sweep_layers.h>
 #include <CGAL_sweep/mesh_curves.h>
@@ -486,10 +487,16 @@ private:
 /// of its linking surfaces (`surface_quads`, by surface index) and the curve meshes of its caps.
 /// Caps with quads already (`surface_quads` not empty) keep them. On success the new cap nodes
 /// are added to `mesh` and the caps' quads to `surface_quads`.
+/// `same_columns`: pairs of nodes of the linking surfaces that lie on one lattice column of a
+/// periodic surface with holes, below and above a hole (mesh_periodic_surface_with_holes()): the
+/// rim under a window and the rim over it are one circle, so their columns are one node of the
+/// arrangement even where the faceted input puts their nodes a little apart (a column is merged
+/// only within a quarter of the shortest edge of the caps' loops).
 /// \throws Sweep_failure with the reason when the volume cannot be imprinted.
 inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
                                        Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
-                                       const Paving_options& paving)
+                                       const Paving_options& paving,
+                                       const std::vector<std::pair<Mesh_node_index, Mesh_node_index>>& same_columns = {})
 {
   typedef Faceted_brep::Vector_3 Vector_3;
   typedef std::uint32_t U;
@@ -844,9 +851,18 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         if(std::abs(column_uv[x].y() - column_uv[y].y()) <= snap) { rep[x] = rep[y] != U(-1) ? rep[y] : y; break; }
       }
     }
+    Union_find same(columns.size());
+    for(U c = 0; c < columns.size(); ++c)
+      if(rep[c] != U(-1)) same.unite(c, rep[c]);
+    for(const auto& ab : same_columns) {
+      auto ia = column_index.find(ab.first), ib = column_index.find(ab.second);
+      if(ia == column_index.end() || ib == column_index.end()) continue;
+      if(CGAL::squared_distance(column_uv[ia->second], column_uv[ib->second]) <= CGAL::square(0.25 * shortest))
+        same.unite(ia->second, ib->second);
+    }
     std::vector<U> id_of(columns.size(), U(-1));
     for(U c = 0; c < columns.size(); ++c) {
-      const U r = rep[c] == U(-1) ? c : rep[c];
+      const U r = U(same.find(c));
       if(id_of[r] == U(-1)) {
         id_of[r] = U(first_column.size());
         first_column.push_back(c);

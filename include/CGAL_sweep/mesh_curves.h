@@ -4,7 +4,8 @@
 
 /// \file mesh_curves.h
 /// Curve meshes: the nodes of every curve placed by arc length on the curve's polyline of the
-/// faceted B-rep, with the counts of an Interval_assignment. Each B-rep vertex is one mesh node,
+/// faceted B-rep, with the counts of an Interval_assignment (evenly, or evenly within each of the
+/// curve's pieces, Interval_assignment::curve_pieces). Each B-rep vertex is one mesh node,
 /// each curve is meshed once (the surfaces that share it share its nodes), a closed curve starts
 /// and ends at its one vertex, and every node lies exactly on the input triangulation (on a
 /// polyline edge, stored with the edge and its parameter).
@@ -78,9 +79,25 @@ inline Curve_meshes mesh_curves(const Faceted_brep& brep, const Interval_assignm
     auto& loc = cm.locations[c];
     out.push_back(cm.vertex_nodes[C.source_vertex]);
     loc.push_back(Curve_node_location{0, 0});
+    // arc-length positions of the interior nodes: even, or even within each piece
+    std::vector<double> at;
+    const std::vector<std::pair<double, int>>* pieces = c < ia.curve_pieces.size() ? &ia.curve_pieces[c] : nullptr;
+    int in_pieces = 0;
+    if(pieces)
+      for(const auto& pc : *pieces) in_pieces += pc.second;
+    if(pieces && !pieces->empty() && in_pieces == n) {
+      double from = 0;
+      for(std::size_t p = 0; p < pieces->size(); ++p) {
+        const double to = (*pieces)[p].first;
+        const int m = (*pieces)[p].second;
+        for(int i = 1; i <= m; ++i)
+          if(p + 1 < pieces->size() || i < m) at.push_back(len * (from + (to - from) * i / m));
+        from = to;
+      }
+    } else
+      for(int i = 1; i < n; ++i) at.push_back(len * i / n);
     std::size_t e = 0;
-    for(int i = 1; i < n; ++i) {
-      const double s = len * i / n;
+    for(double s : at) {
       while(e + 2 < C.nodes.size() && acc[e + 1] < s) ++e;
       const double el = acc[e + 1] - acc[e];
       double t = el > 0 ? (s - acc[e]) / el : 0;

@@ -285,8 +285,27 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       for(int id : sw.targets) caps.push_back(brep.surface_index(id));
       std::vector<char> before(caps.size());
       for(std::size_t c = 0; c < caps.size(); ++c) before[c] = state[caps[c]] == 1;
+      // the lattice columns of its periodic linking surfaces with holes, across the holes
+      std::vector<std::pair<Mesh_node_index, Mesh_node_index>> same_columns;
+      for(int id : sw.linking) {
+        const Index s = brep.surface_index(id);
+        if(grid_of[s] < 0) continue;
+        const Structured_surface_mesh& g = r.structured[std::size_t(grid_of[s])];
+        if(!g.periodic || !g.submap) continue;
+        for(std::size_t i = 0; i < g.ni; ++i) {
+          Mesh_node_index below = Structured_surface_mesh::none;
+          bool gap = false;
+          for(std::size_t j = 0; j <= g.nj; ++j) {
+            const Mesh_node_index q = g.at(i, j);
+            if(q == Structured_surface_mesh::none) { gap = true; continue; }
+            if(gap && below != Structured_surface_mesh::none) same_columns.emplace_back(below, q);
+            below = q;
+            gap = false;
+          }
+        }
+      }
       try {
-        Imprinted_volume iv = internal::imprint_volume(brep, vi, sw, r.curves, r.mesh, quads, opt.paving);
+        Imprinted_volume iv = internal::imprint_volume(brep, vi, sw, r.curves, r.mesh, quads, opt.paving, same_columns);
         for(std::size_t c = 0; c < caps.size(); ++c)
           if(!before[c]) record(caps[c], vid, Surface_mesh_method::IMPRINT, true, "");
         r.imprinted.push_back(std::move(iv));
