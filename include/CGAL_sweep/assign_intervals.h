@@ -89,8 +89,9 @@ struct Interval_options
   double odd_side_cost = 0.5;
   /// On a periodic surface with holes, put a column at the angle about the axis of every vertex
   /// of its loops (internal::periodic_hole_sectors(): the holes' sides along the axis become
-  /// column lines and the arcs over each other get equal counts, sector by sector). Where the
-  /// component has no solution with these rows it is solved without them.
+  /// column lines and the arcs over each other get equal counts, sector by sector); on a periodic
+  /// surface without holes only where it links a multisweep (whose imprints need straight
+  /// columns). Where the component has no solution with these rows it is solved without them.
   bool hole_columns = true;
   /// Seconds GLPK may spend on one component; the best solution found by then is kept (a
   /// component without any solution by then is reported as such, without a conflict search).
@@ -971,6 +972,13 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   std::vector<std::vector<std::size_t>> sector_vars(ns);
   std::vector<std::vector<internal::Periodic_sector_span>> sector_spans(ns);
   std::vector<char> spanned_curve(nc, 0);
+  std::vector<char> multisweep_linking(ns, 0);
+  for(const Volume_detection& vd : det.volumes)
+    if(vd.sweep.has_sweep() && vd.sweep.variety != Sweep_variety::ONE_TO_ONE)
+      for(int id : vd.sweep.linking) {
+        const Index ls = brep.surface_index(id);
+        if(ls != invalid_index) multisweep_linking[ls] = 1;
+      }
   std::vector<std::size_t> periodic_var(ns, std::size_t(-1));
   auto loop_distance = [&](Index s) {
     // mean distance across the surface between its two loops: its area over the mean length of
@@ -1091,13 +1099,15 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       // columns at the angles of the loops' vertices (internal::periodic_hole_sectors()): one
       // count per sector, the i curves' counts their sums; a group of its own, dropped where
       // the component has no solution with it. Also without holes: flat loops of several curves
-      // whose vertices lie at other angles would otherwise twist the columns.
+      // whose vertices lie at other angles would otherwise twist the columns; that matters to the
+      // imprints of a multisweep only (a one-to-one sweep follows twisted columns, and the uneven
+      // spacing of the sectors costs its hexahedra a little quality), so only there.
       double rim = 0;
       for(Index l : {f0, f1})
         for(const auto& u : S.loops[l].uses) rim += r.curve_lengths[u.curve] / 2;
       std::vector<double> widths;
       std::vector<internal::Periodic_sector_span> spans;
-      if(opt.hole_columns && rim > 0 &&
+      if(opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) &&
          internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans) &&
          widths.size() > 1 &&
          std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
