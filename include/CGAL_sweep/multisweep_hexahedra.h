@@ -239,11 +239,12 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
 /// column mapped from the slab below it first (the placement before the frame choice). The first
 /// of the two whose sweep is valid is kept; where neither is, the first (its hexahedra are then
 /// refused, with the reason, by multisweep_hexahedra()). \throws Sweep_failure as imprint_volume()
-/// (the first frame's reason when both fail).
+/// (the first frame's reason when both fail). `same_columns` as for imprint_volume().
 inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
                                                Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
                                                const Paving_options& paving, Arrangement_frame first = Arrangement_frame::FINEST_CAP_LAYER,
-                                               std::size_t first_layer = 0)
+                                               std::size_t first_layer = 0,
+                                               const std::vector<std::pair<Mesh_node_index, Mesh_node_index>>& same_columns = {})
 {
   std::vector<Index> caps;
   for(int id : sw.sources) caps.push_back(brep.surface_index(id));
@@ -283,7 +284,7 @@ inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index v
   Imprinted_volume a;
   std::exception_ptr why;
   try {
-    a = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, first, first_layer);
+    a = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, first, first_layer, same_columns);
     if(a.frame_layer == 0 || valid(a)) return a;
   } catch(const std::exception&) {
     why = std::current_exception();
@@ -291,7 +292,7 @@ inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index v
   Added kept;
   if(!why) kept = take_back();
   try {
-    Imprinted_volume b = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, Arrangement_frame::LOWEST_LAYER);
+    Imprinted_volume b = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, Arrangement_frame::LOWEST_LAYER, 0, same_columns);
     if(why || valid(b)) return b;
     take_back();
   } catch(const std::exception&) {
