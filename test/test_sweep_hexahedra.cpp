@@ -21,6 +21,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <set>
@@ -892,60 +893,84 @@ BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_vali
 }
 
 // The frame of the arrangement (Cai & Tautges 2014, Algorithm 2): the cap layer with the most
-// cap-loop nodes, here the bottom of cylinder_window (36 nodes, as many as the top; the lowest wins;
-// the notch's floor and ceiling have 10 each). In the frame of the notch's ceiling (node layer 9 of
-// 12) the ceiling's and the floor's arcs, imprinted a fraction of a column apart, swap sides and two
-// hexahedra invert; imprint_volume_checked() then imprints again in the frame of the bottom layer,
-// which sweeps validly, and the mesh keeps the nodes of that imprint only.
+// cap-loop nodes, counted from the bottom cap. cylinder_window: the bottom (36 nodes, as many as
+// the top; the lowest wins; the notch's floor and ceiling have 10 each), although step 1 counts its
+// layers from another cap; a given cap layer (the notch's ceiling, layer 9) is kept where its sweep
+// is valid, and a layer that is no cap layer is refused. gmsh's t20 volume 4: the finest cap layer
+// is the top (layer 10), whose frame inverts hexahedra next to the cone; imprint_volume_checked()
+// imprints again in the frame of the bottom layer, which sweeps validly, and the mesh keeps the
+// nodes and quads of that imprint only (those of a direct imprint in that frame).
 BOOST_AUTO_TEST_CASE(an_arrangement_frame_that_inverts_hexahedra_falls_back_to_the_bottom_layer)
 {
-  const Faceted_brep brep = read_gmsh(data_dir + "geo/multisweep/cylinder_window.msh");
-  const Assembly_detection det = detect_assembly(brep, parameters::number_of_threads(1));
-  const Surface_meshing sm = mesh_surfaces(brep, det);
-  const Index vi = brep.volume_index(1);
-  const Sweep_scheme& sw = det.detection.volumes[vi].sweep;
-  BOOST_REQUIRE(sw.variety == Sweep_variety::MANY_TO_MANY);
-  // the surface meshes before the volume's caps were imprinted
-  std::vector<std::vector<Sweep_mesh::Quad>> quads(brep.surfaces.size());
-  for(const auto& p : sm.mesh.surfaces) quads[brep.surface_index(p.id)] = p.quads;
-  for(int id : sw.sources) quads[brep.surface_index(id)].clear();
-  for(int id : sw.targets) quads[brep.surface_index(id)].clear();
+  struct Setup
+  {
+    Faceted_brep brep;
+    Assembly_detection det;
+    Surface_meshing sm;
+    Index vi = 0;
+    std::vector<std::vector<Sweep_mesh::Quad>> quads;  // the surface meshes before the caps were imprinted
+  };
+  auto setup = [](const std::string& file, int volume) {
+    auto u = std::make_unique<Setup>();
+    u->brep = read_gmsh(data_dir + file);
+    u->det = detect_assembly(u->brep, parameters::number_of_threads(1));
+    u->sm = mesh_surfaces(u->brep, u->det);
+    u->vi = u->brep.volume_index(volume);
+    const Sweep_scheme& sw = u->det.detection.volumes[u->vi].sweep;
+    u->quads.assign(u->brep.surfaces.size(), {});
+    for(const auto& p : u->sm.mesh.surfaces) u->quads[u->brep.surface_index(p.id)] = p.quads;
+    for(int id : sw.sources) u->quads[u->brep.surface_index(id)].clear();
+    for(int id : sw.targets) u->quads[u->brep.surface_index(id)].clear();
+    return u;
+  };
   const Paving_options paving = Surface_meshing_options().paving;
-
-  Sweep_mesh m0 = sm.mesh;
-  auto q0 = quads;
-  const Imprinted_volume finest = internal::imprint_volume(brep, vi, sw, sm.curves, m0, q0, paving);
-  BOOST_TEST(finest.frame_layer == 0u);
-  BOOST_TEST((finest.transitions == std::vector<std::size_t>{0, 4, 9, 12}));
-  BOOST_TEST(internal::sweep_imprinted_volume(finest, m0, 0., false).meshed());
-
-  Sweep_mesh m1 = sm.mesh;
-  auto q1 = quads;
-  const Imprinted_volume ceiling =
-      internal::imprint_volume(brep, vi, sw, sm.curves, m1, q1, paving, internal::Arrangement_frame::GIVEN_LAYER, 9);
-  BOOST_TEST(ceiling.frame_layer == 9u);
-  const Volume_hexahedra h1 = internal::sweep_imprinted_volume(ceiling, m1, 0., false);
-  BOOST_TEST(h1.status == Hex_status::INVERTED);
-  BOOST_TEST(h1.layer == 11);
-  BOOST_TEST(m1.nodes.size() > sm.mesh.nodes.size());  // the new cap nodes
-
-  Sweep_mesh m2 = sm.mesh;
-  auto q2 = quads;
-  const Imprinted_volume checked =
-      internal::imprint_volume_checked(brep, vi, sw, sm.curves, m2, q2, paving, internal::Arrangement_frame::GIVEN_LAYER, 9);
-  BOOST_TEST(checked.frame_layer == 0u);
-  BOOST_TEST(m2.nodes.size() == m0.nodes.size());
-  BOOST_TEST(m2.node_owners.size() == m2.nodes.size());
-  BOOST_TEST(q2 == q0);
-  const Volume_hexahedra h2 = internal::sweep_imprinted_volume(checked, m2, 0.);
-  BOOST_TEST(h2.reason == "");
-  BOOST_TEST(h2.meshed());
-  BOOST_TEST(h2.min_scaled_jacobian() > 0.04);
-  // a frame that is no cap layer is refused
-  Sweep_mesh m3 = sm.mesh;
-  auto q3 = quads;
-  BOOST_CHECK_THROW(internal::imprint_volume(brep, vi, sw, sm.curves, m3, q3, paving, internal::Arrangement_frame::GIVEN_LAYER, 5),
-                    internal::Sweep_failure);
+  {
+    const auto u = setup("geo/multisweep/cylinder_window.msh", 1);
+    const Sweep_scheme& sw = u->det.detection.volumes[u->vi].sweep;
+    BOOST_REQUIRE(sw.variety == Sweep_variety::MANY_TO_MANY);
+    Sweep_mesh m0 = u->sm.mesh;
+    auto q0 = u->quads;
+    const Imprinted_volume finest = internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m0, q0, paving);
+    BOOST_TEST(finest.frame_layer == 0u);
+    BOOST_TEST((finest.transitions == std::vector<std::size_t>{0, 4, 9, 12}));
+    BOOST_TEST(internal::sweep_imprinted_volume(finest, m0, 0., false).meshed());
+    Sweep_mesh m1 = u->sm.mesh;
+    auto q1 = u->quads;
+    const Imprinted_volume ceiling =
+        internal::imprint_volume_checked(u->brep, u->vi, sw, u->sm.curves, m1, q1, paving, internal::Arrangement_frame::GIVEN_LAYER, 9);
+    BOOST_TEST(ceiling.frame_layer == 9u);
+    BOOST_TEST(m1.nodes.size() > u->sm.mesh.nodes.size());  // the new cap nodes
+    BOOST_TEST(internal::sweep_imprinted_volume(ceiling, m1, 0., false).meshed());
+    Sweep_mesh m3 = u->sm.mesh;
+    auto q3 = u->quads;
+    BOOST_CHECK_THROW(internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m3, q3, paving, internal::Arrangement_frame::GIVEN_LAYER, 5),
+                      internal::Sweep_failure);
+  }
+  {
+    const auto u = setup("cad/gmsh/msh/tutorials/t20.msh", 4);
+    const Sweep_scheme& sw = u->det.detection.volumes[u->vi].sweep;
+    Sweep_mesh m0 = u->sm.mesh;
+    auto q0 = u->quads;
+    const Imprinted_volume top = internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m0, q0, paving);
+    BOOST_TEST(top.frame_layer == 10u);
+    const Volume_hexahedra h0 = internal::sweep_imprinted_volume(top, m0, 0., false);
+    BOOST_TEST(h0.status == Hex_status::INVERTED);
+    Sweep_mesh m1 = u->sm.mesh;
+    auto q1 = u->quads;
+    const Imprinted_volume bottom =
+        internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m1, q1, paving, internal::Arrangement_frame::LOWEST_LAYER);
+    Sweep_mesh m2 = u->sm.mesh;
+    auto q2 = u->quads;
+    const Imprinted_volume checked = internal::imprint_volume_checked(u->brep, u->vi, sw, u->sm.curves, m2, q2, paving);
+    BOOST_TEST(checked.frame_layer == 0u);
+    BOOST_TEST(m2.nodes.size() == m1.nodes.size());
+    BOOST_TEST(m2.node_owners.size() == m2.nodes.size());
+    BOOST_TEST(q2 == q1);
+    const Volume_hexahedra h2 = internal::sweep_imprinted_volume(checked, m2, 0.);
+    BOOST_TEST(h2.reason == "");
+    BOOST_TEST(h2.meshed());
+    BOOST_TEST(h2.min_scaled_jacobian() > 0.02);
+  }
 }
 
 // The sector columns of a windowed wall (cylinder_t_window.geo, axis z): the T window's vertices
