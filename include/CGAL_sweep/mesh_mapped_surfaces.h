@@ -764,9 +764,16 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
         if(unk[k] != std::size_t(-1)) u[k] = (std::min)(1.0, (std::max)(0.0, x[Eigen::Index(unk[k])]));
     }
   }
-  // u and its gradient at a point of the surface (closest triangle)
+  // u and its gradient at a point of the surface (closest triangle); `near` is the walk's last
+  // closest point, from which the tree's search starts (the result is the exact closest point:
+  // the hint only bounds the search, so that a column's steps cost short searches)
+  std::pair<P3, std::size_t> near;
+  auto closest = [&](const P3& p) {
+    near = geo.closest(p, near);
+    return near.first;
+  };
   auto eval = [&](const P3& p, double& val, internal::SVector_3& grad) {
-    const Index t = S.triangles[geo.closest_triangle(p)];
+    const Index t = S.triangles[(near = geo.closest(p, near)).second];
     const auto& tr = brep.triangles[t];
     const P3 &a = brep.points[tr[0]], &b = brep.points[tr[1]], &c = brep.points[tr[2]];
     const double ua = u[lid[tr[0]]], ub = u[lid[tr[1]]], uc = u[lid[tr[2]]];
@@ -785,6 +792,7 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
   std::vector<P3> landing(n);
   for(std::size_t c = 0; c < n; ++c) {
     P3 p = mesh.nodes[A[c]];
+    near = geo.closest(p);
     path[c].push_back(p);
     double up = 0, uv;
     internal::SVector_3 g;
@@ -796,7 +804,7 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
       const double gl = std::sqrt(g.squared_length());
       if(!(gl > 0)) break;
       const double step = (std::min)(hmean, 1.0 / (gl * double(m))) / 8;
-      P3 q = geo.project(p + (step / gl) * g);
+      P3 q = closest(p + (step / gl) * g);
       double uq;
       internal::SVector_3 gq;
       eval(q, uq, gq);
@@ -804,7 +812,7 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
       while(rc.size() + 1 < m && uq >= double(rc.size() + 1) / double(m)) {
         const double target = double(rc.size() + 1) / double(m);
         const double w = uq > uv ? (target - uv) / (uq - uv) : 1;
-        rc.push_back(geo.project(p + w * (q - p)));
+        rc.push_back(closest(p + w * (q - p)));
       }
       p = q;
       path[c].push_back(p);
@@ -817,7 +825,7 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
       const double gl = std::sqrt(g.squared_length());
       if(!(gl > 0) || uv >= 1 - 1e-9) break;
       const double step = (std::min)(hmean, (1 - uv) / gl) / 4 + 1e-12;
-      P3 q = geo.project(p + (step / gl) * g);
+      P3 q = closest(p + (step / gl) * g);
       if(CGAL::squared_distance(q, p) < 1e-24) break;
       p = q;
       path[c].push_back(p);
