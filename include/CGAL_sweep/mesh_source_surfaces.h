@@ -276,9 +276,9 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
   // of the soft minimum sum exp(-beta sj) over the corners of a node's quads (a smooth surrogate
   // of the max-min whose minimisers are joint optima, not node-wise ones) moves them together; a
   // move is kept only when it keeps the node's quads above the mesh's worst quad, and the whole
-  // step is undone unless it raises the mesh's worst quad; repeated while it does (the next
+  // step is undone unless it raises the mesh's worst quad; repeated once while it does (the next
   // worst spot).
-  for(int spot = 0; spot < 4; ++spot) {
+  for(int spot = 0; spot < 2; ++spot) {
     double qmin = 2;
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
@@ -325,7 +325,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     std::vector<SPoint_2> before(patch.size());
     for(std::size_t k = 0; k < patch.size(); ++k) before[k] = m.uv[patch[k]];
     static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
-    for(int round = 0; round < 4 * iterations; ++round) {
+    for(int round = 0; round < iterations; ++round) {
       bool moved = false;
       for(std::size_t v : patch) {
         double len = 0;
