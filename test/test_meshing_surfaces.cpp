@@ -967,7 +967,8 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
 // h = 0.025, sweep_mesh --size 0.025; the 63 quads within 0.1 of (1.262, 1.446), on the large hole,
 // their outer ring fixed): a boundary node whose three quads share its angle as 94 / 44 / 44
 // degrees, worst quad 0.700. One-node-at-a-time smoothing stops at 0.707 (raising one of the 44s
-// lowers the other); the joint soft-minimum descent at the worst quads lifts it above 0.74.
+// lowers the other); the joint soft-minimum descent at the worst quads (lift_worst_spots())
+// lifts it above 0.74.
 // Fixed nodes stay, the quads and the area are unchanged.
 BOOST_AUTO_TEST_CASE(the_worst_spot_of_a_paved_mesh_is_lifted_jointly)
 {
@@ -1033,6 +1034,8 @@ BOOST_AUTO_TEST_CASE(the_worst_spot_of_a_paved_mesh_is_lifted_jointly)
   const I::Chart_quad_mesh before = m;
   BOOST_CHECK_CLOSE(I::min_chart_quality(m), 0.6999, 0.05);
   I::smooth_chart_mesh(m, SW::Paving_options().smoothing_iterations);
+  BOOST_CHECK_LT(I::min_chart_quality(m), 0.71);
+  I::lift_worst_spots(m, SW::Paving_options().smoothing_iterations);
   BOOST_CHECK_GT(I::min_chart_quality(m), 0.74);
   BOOST_CHECK_EQUAL(m.quads.size(), before.quads.size());
   for(std::size_t k = 0; k < m.uv.size(); ++k)

@@ -269,16 +269,40 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     }
     if(!moved) break;
   }
-  // Last, the worst spot of the mesh. The pattern search above improves one node at a time and
-  // stops where the worst quads of a node tie with each other (raising one lowers another): a
-  // corner shared out unevenly among the quads of a boundary node stays so when lifting it needs
-  // two nodes to move together. Around the quads within 0.05 of the worst, a coordinate descent
-  // of the soft minimum sum exp(-beta sj) over the corners of a node's quads (a smooth surrogate
-  // of the max-min whose minimisers are joint optima, not node-wise ones) moves them together; a
-  // move is kept only when it keeps the node's quads above the mesh's worst quad, and the whole
-  // step is undone unless it raises the mesh's worst quad; repeated once while it does (the next
-  // worst spot).
-  for(int spot = 0; spot < 2; ++spot) {
+}
+
+// The worst spots of a smoothed chart mesh (pave_chart() and morph_source_mesh() call it once on
+// the mesh they keep). smooth_chart_mesh()'s pattern search improves one node at a time and stops
+// where the worst quads of a node tie with each other (raising one lowers another): a corner
+// shared out unevenly among the quads of a boundary node stays so when lifting it needs two
+// nodes to move together. Around the quads within 0.05 of the worst, a coordinate descent of the
+// soft minimum sum exp(-beta sj) over the corners of a node's quads (a smooth surrogate of the
+// max-min whose minimisers are joint optima, not node-wise ones) moves them together; a move is
+// kept only when it keeps the node's quads above the mesh's worst quad, and the whole step is
+// undone unless it raises the mesh's worst quad; repeated while it does (the next worst spot,
+// four at most).
+inline void lift_worst_spots(Chart_quad_mesh& m, int iterations)
+{
+  const std::size_t n = m.uv.size();
+  std::vector<std::vector<std::size_t>> vq(n), nb(n);
+  for(std::size_t q = 0; q < m.quads.size(); ++q)
+    for(int k = 0; k < 4; ++k) {
+      vq[m.quads[q][k]].push_back(q);
+      nb[m.quads[q][k]].push_back(m.quads[q][(k + 1) % 4]);
+      nb[m.quads[q][(k + 1) % 4]].push_back(m.quads[q][k]);
+    }
+  for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
+  auto local_quality = [&](std::size_t v, double bound) {
+    double w = 1;
+    SPoint_2 y[4];
+    for(std::size_t q : vq[v]) {
+      for(int k = 0; k < 4; ++k) y[k] = m.uv[m.quads[q][k]];
+      w = (std::min)(w, quad_sj_2(y, bound));
+      if(w <= bound) return w;
+    }
+    return w;
+  };
+  for(int spot = 0; spot < 4; ++spot) {
     double qmin = 2;
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
@@ -325,7 +349,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     std::vector<SPoint_2> before(patch.size());
     for(std::size_t k = 0; k < patch.size(); ++k) before[k] = m.uv[patch[k]];
     static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
-    for(int round = 0; round < iterations; ++round) {
+    for(int round = 0; round < 4 * iterations; ++round) {
       bool moved = false;
       for(std::size_t v : patch) {
         double len = 0;
@@ -979,14 +1003,14 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
   double best_q = 0;
   if(pave_chart_by_split(cq, loops, orientation, opt, reason)) {
     best_q = min_chart_quality(cq);
-    if(best_q >= poor) return true;
+    if(best_q >= poor) { lift_worst_spots(cq, opt.smoothing_iterations); return true; }
     if(best_q > 0) best = cq;
   }
   const std::string first = reason.empty() ? "a quad folds" : reason;
   cq = boundary;
   if(pave_chart_by_matching(cq, loops, opt, reason)) {
     const double q = min_chart_quality(cq);
-    if(q >= poor) return true;
+    if(q >= poor) { lift_worst_spots(cq, opt.smoothing_iterations); return true; }
     if(q > best_q) { best_q = q; best = cq; }
   }
   const std::string second = reason.empty() ? "a quad is nearly degenerate" : reason;
@@ -1019,6 +1043,7 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
   }
   if(best_q > 0) {
     cq = best;
+    lift_worst_spots(cq, opt.smoothing_iterations);
     return true;
   }
   cq = boundary;
@@ -1198,7 +1223,10 @@ inline bool morph_source_mesh(const Faceted_brep& brep, Index ss, Index ts, cons
     for(auto& q : sq.quads) std::swap(q[1], q[3]);
     source_quality = (std::max)(source_quality, min_chart_quality(sq));
   }
-  if(chart_ok && min_chart_quality(cq) < source_quality - 1e-3) smooth_chart_mesh(cq, smoothing_iterations);
+  if(chart_ok && min_chart_quality(cq) < source_quality - 1e-3) {
+    smooth_chart_mesh(cq, smoothing_iterations);
+    lift_worst_spots(cq, smoothing_iterations);
+  }
   const int ts_id = brep.surfaces[ts].id;
   for(std::size_t k = nb; k < cq.uv.size(); ++k) {
     SPoint_3 p = chart_ok ? geo.lift(cq.uv[k]) : geo.project(tp.lift(cq.uv[k]));
