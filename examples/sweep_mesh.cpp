@@ -35,7 +35,7 @@ static void usage(std::ostream& os)
         "  --surfaces-only  write the quadrilaterals of the surfaces only\n"
         "  --json           print the result as JSON (every curve's interval count)\n"
         "  --method M       interior nodes of the sweep layers: harmonic (default) or least-squares\n"
-        "  --threads N      volumes swept on N threads (default: all cores; the output does not depend on it)\n"
+        "  --threads N      threads for the surfaces and the sweeps (default: all cores; the output does not depend on it)\n"
         "  --min-quality Q  smallest accepted scaled Jacobian of a hexahedron (default 0: valid)\n"
         "  --quiet          no progress on stderr\n"
         "  --timings        seconds per stage on stderr (read, detect, surfaces, hexahedra, write)\n";
@@ -123,6 +123,7 @@ int main(int argc, char** argv)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
     stage("detect");
+    opt.number_of_threads = threads;  // 0: all cores
     SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
     stage("surfaces");
     // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.

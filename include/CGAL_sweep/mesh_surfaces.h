@@ -11,7 +11,9 @@
 ///  2. its source gets an all-quad mesh (structured when the source is a map, submap or periodic
 ///     surface; a submapped source that cannot be submapped, e.g. a hole that does not fit the
 ///     lattice, is paved with a warning; otherwise mesh_paved_surface()), unless an earlier volume
-///     meshed it already;
+///     meshed it already. A paved source needs only its curve meshes: with two threads or more it is
+///     paved on a copy of the mesh while step 1 runs, and its new nodes are appended after those of
+///     the linking surfaces, so the mesh is the serial one;
 ///  3. its target gets the source mesh morphed by the harmonic cage (morph_source_mesh());
 ///  4. the layers of the sweep are read off the linking quads (internal::linking_columns(), which
 ///     follows columns across submapped linking surfaces too): `Swept_volume_surfaces::layer_loops`
@@ -33,9 +35,11 @@
 #include <CGAL_sweep/multisweep_hexahedra.h>
 
 #include <algorithm>
+#include <future>
 #include <map>
 #include <set>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -49,6 +53,9 @@ struct Surface_meshing_options
   Interval_options intervals;
   Paving_options paving;
   int smoothing_iterations = 20;  ///< structured meshes
+  /// Threads (0: all cores). With two or more, the paved source of a one-to-one volume is meshed
+  /// while its linking surfaces are; the result does not depend on the number.
+  unsigned number_of_threads = 0;
 };
 
 /// How a surface was meshed.
@@ -204,6 +211,7 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
   }
   r.curves = mesh_curves(brep, r.intervals, r.mesh);
   const std::size_t ns = brep.surfaces.size();
+  const unsigned threads = opt.number_of_threads ? opt.number_of_threads : (std::max)(1u, std::thread::hardware_concurrency());
   std::vector<int> state(ns, 0);  // 0 not meshed, 1 meshed, -1 failed
   std::vector<std::vector<Sweep_mesh::Quad>> quads(ns);
   std::vector<int> grid_of(ns, -1);
@@ -266,6 +274,26 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     auto skip = [&](const std::string& why) { r.skipped.push_back(Skipped_volume{vid, why}); };
     if(!sw.has_sweep()) { skip("not sweepable" + (sw.reason.empty() ? std::string() : ": " + sw.reason)); continue; }
     std::string why;
+    // 2 (early). a paved source, on a copy of the mesh while the linking surfaces are meshed
+    struct Paved_source
+    {
+      Sweep_mesh mesh;
+      std::vector<Sweep_mesh::Quad> quads;
+      std::string why;
+      bool done = false;
+    };
+    std::future<Paved_source> early;
+    const std::size_t early_base = r.mesh.nodes.size();
+    if(threads > 1 && sw.variety == Sweep_variety::ONE_TO_ONE && sw.sources.size() == 1 &&
+       state[brep.surface_index(sw.sources[0])] == 0 && det.surfaces[brep.surface_index(sw.sources[0])].scheme == Surface_scheme::PAVE) {
+      const Index ss = brep.surface_index(sw.sources[0]);
+      early = std::async(std::launch::async, [&brep, &r, &opt, ss, base = r.mesh]() mutable {
+        Paved_source p;
+        p.mesh = std::move(base);
+        p.done = mesh_paved_surface(brep, ss, r.curves, p.mesh, p.quads, p.why, opt.paving);
+        return p;
+      });
+    }
     // 1. linking surfaces
     bool ok = true;
     for(int id : sw.linking) {
@@ -320,7 +348,19 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     }
     const Index ss = brep.surface_index(sw.sources[0]), ts = brep.surface_index(sw.targets[0]);
     // 2. source
-    if(state[ss] == 0) {
+    if(early.valid()) {
+      Paved_source p = early.get();
+      const Mesh_node_index shift = Mesh_node_index(r.mesh.nodes.size() - early_base);
+      r.mesh.nodes.insert(r.mesh.nodes.end(), p.mesh.nodes.begin() + std::ptrdiff_t(early_base), p.mesh.nodes.end());
+      r.mesh.node_owners.insert(r.mesh.node_owners.end(), p.mesh.node_owners.begin() + std::ptrdiff_t(early_base),
+                                p.mesh.node_owners.end());
+      for(auto& q : p.quads)
+        for(Mesh_node_index& n : q)
+          if(n >= early_base) n += shift;
+      quads[ss] = std::move(p.quads);
+      record(ss, vid, Surface_mesh_method::PAVE, p.done, p.why);
+      why = p.why;
+    } else if(state[ss] == 0) {
       const Surface_scheme sch = det.surfaces[ss].scheme;
       if(sch == Surface_scheme::MAP || sch == Surface_scheme::PERIODIC) mesh_structured(ss, vid, why);
       else if(!(sch == Surface_scheme::SUBMAP && mesh_structured(ss, vid, why))) {
