@@ -123,7 +123,7 @@ int main(int argc, char** argv)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
     stage("detect");
-    opt.number_of_threads = threads;  // 0: all cores
+    opt.paving.number_of_threads = threads;  // 0: all cores
     SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
     stage("surfaces");
     // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.

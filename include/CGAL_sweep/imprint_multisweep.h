@@ -67,6 +67,7 @@
 #include <CGAL_sweep/Error.h>
 #include <CGAL_sweep/Sweep_mesh.h>
 #include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/parallel.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 #include <CGAL_sweep/internal/surface_measures.h>
 #include <CGAL_sweep/internal/union_find.h>
@@ -79,10 +80,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -1266,26 +1269,57 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       iv.quad_face.push_back(U(f));
     }
   }
+  // the faces are paved independently (on several threads), then taken in their order
+  struct Face_paving
+  {
+    std::size_t face;
+    Chart_quad_mesh cq;
+    std::vector<U> global;
+    std::vector<std::vector<std::size_t>> loops;
+    std::string why;
+    bool done = false;
+    std::exception_ptr error;
+  };
+  std::vector<Face_paving> pavings;
   for(std::size_t f = 0; f < nf; ++f) {
     bool any = false;
     for(char o : iv.occupied[f]) any = any || o;
     if(!any || face_done[f]) continue;
-    Chart_quad_mesh cq;
-    std::vector<U> global;
-    std::vector<std::vector<std::size_t>> loops;
+    pavings.emplace_back();
+    Face_paving& fp = pavings.back();
+    fp.face = f;
     for(const auto& L : iv.face_loops[f]) {
-      loops.emplace_back();
+      fp.loops.emplace_back();
       for(U a : L) {
-        loops.back().push_back(cq.uv.size());
-        cq.uv.push_back(iv.uv[a]);
-        cq.fixed.push_back(1);
-        global.push_back(a);
+        fp.loops.back().push_back(fp.cq.uv.size());
+        fp.cq.uv.push_back(iv.uv[a]);
+        fp.cq.fixed.push_back(1);
+        fp.global.push_back(a);
       }
     }
-    std::string why;
-    if(!pave_chart(cq, loops, 1., paving, why))
-      throw Sweep_failure("face " + std::to_string(f) + " of the arrangement (between " + std::to_string(loops.size()) +
-                          " imprinted loops): " + why);
+  }
+  {
+    // the largest faces first, so that the threads finish together
+    std::vector<std::size_t> by_size(pavings.size());
+    for(std::size_t k = 0; k < by_size.size(); ++k) by_size[k] = k;
+    std::stable_sort(by_size.begin(), by_size.end(),
+                     [&](std::size_t x, std::size_t y) { return pavings[x].cq.uv.size() > pavings[y].cq.uv.size(); });
+    const unsigned threads = paving.number_of_threads ? paving.number_of_threads : (std::max)(1u, std::thread::hardware_concurrency());
+    parallel_for(by_size.size(), threads, [&](std::size_t k) {
+      Face_paving& fp = pavings[by_size[k]];
+      try {
+        fp.done = pave_chart(fp.cq, fp.loops, 1., paving, fp.why);
+      } catch(...) { fp.error = std::current_exception(); }
+    });
+  }
+  for(Face_paving& fp : pavings) {
+    const std::size_t f = fp.face;
+    if(fp.error) std::rethrow_exception(fp.error);
+    Chart_quad_mesh& cq = fp.cq;
+    std::vector<U>& global = fp.global;
+    if(!fp.done)
+      throw Sweep_failure("face " + std::to_string(f) + " of the arrangement (between " + std::to_string(fp.loops.size()) +
+                          " imprinted loops): " + fp.why);
     {
       double worst = 1;
       SPoint_2 x[4];

@@ -71,6 +71,10 @@ struct Paving_options
   /// Shape bound of the Delaunay refinement (0.125: angles >= 20.7 degrees).
   double shape_bound = 0.125;
   int smoothing_iterations = 12;
+  /// Threads for paving several domains at once (0: all cores): the paved source of a one-to-one
+  /// volume while its linking surfaces are meshed (mesh_surfaces()), the faces of a multisweep's
+  /// arrangement (imprint_multisweep.h). The meshes do not depend on it.
+  unsigned number_of_threads = 0;
 };
 
 namespace internal {
@@ -277,7 +281,8 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
 // shared out unevenly among the quads of a boundary node stays so when lifting it needs two
 // nodes to move together. Around the quads within 0.05 of the worst, a coordinate descent of the
 // soft minimum sum exp(-beta sj) over the corners of a node's quads (a smooth surrogate of the
-// max-min whose minimisers are joint optima, not node-wise ones) moves them together; a move is
+// max-min whose minimisers are joint optima, not node-wise ones; each node steps down its analytic
+// gradient, halving the step from a tenth of its mean edge) moves them together; a move is
 // kept only when it keeps the node's quads above the mesh's worst quad, and the whole step is
 // undone unless it raises the mesh's worst quad; repeated while it does (the next worst spot,
 // four at most).
@@ -346,24 +351,67 @@ inline void lift_worst_spots(Chart_quad_mesh& m, int iterations)
       }
       return f;
     };
+    // its gradient at v: d sj / du = (w_y, -w_x) / (|u| |w|) - sj u / |u|^2 and d sj / dw =
+    // (-u_y, u_x) / (|u| |w|) - sj w / |w|^2 for the edge vectors u = a - p, w = b - p of a
+    // corner p; v is p (both move by -dv), a or b of the corners of its quads
+    auto soft_gradient = [&](std::size_t v, double* g) {
+      g[0] = g[1] = 0;
+      for(std::size_t q : vq[v]) {
+        int kv = 0;
+        for(int k = 0; k < 4; ++k) {
+          x[k] = m.uv[m.quads[q][k]];
+          if(m.quads[q][k] == v) kv = k;
+        }
+        for(int i = 0; i < 4; ++i) {
+          const int role = i == kv ? 0 : (i + 1) % 4 == kv ? 1 : (i + 3) % 4 == kv ? 2 : -1;
+          if(role < 0) continue;
+          const SPoint_2 &p = x[i], &a = x[(i + 1) % 4], &b = x[(i + 3) % 4];
+          const double ux = a.x() - p.x(), uy = a.y() - p.y(), wx = b.x() - p.x(), wy = b.y() - p.y();
+          const double la2 = ux * ux + uy * uy, lb2 = wx * wx + wy * wy, l = std::sqrt(la2 * lb2);
+          if(!(l > 0)) continue;
+          const double sj = (ux * wy - uy * wx) / l, e = -beta * std::exp(-beta * (sj - qmin));
+          const double gu[2] = {wy / l - sj * ux / la2, -wx / l - sj * uy / la2};
+          const double gw[2] = {-uy / l - sj * wx / lb2, ux / l - sj * wy / lb2};
+          for(int c = 0; c < 2; ++c) g[c] += e * (role == 0 ? -(gu[c] + gw[c]) : role == 1 ? gu[c] : gw[c]);
+        }
+      }
+    };
     std::vector<SPoint_2> before(patch.size());
     for(std::size_t k = 0; k < patch.size(); ++k) before[k] = m.uv[patch[k]];
-    static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
+    // a node's search depends only on the nodes of its quads: one that found no move is skipped
+    // until one of them moves (the same result as searching it again)
+    std::vector<char> settled(n, 0);
     for(int round = 0; round < 4 * iterations; ++round) {
       bool moved = false;
       for(std::size_t v : patch) {
+        if(settled[v]) continue;
+        settled[v] = 1;
         double len = 0;
         for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
         len /= double(nb[v].size());
-        double f0 = soft(v);
+        double f0 = soft(v), g[2] = {0, 0};
+        bool fresh = false;  // g is the gradient at the node's position
+        // down the gradient, steps from a tenth of the node's mean edge halved
         for(double d = 0.1 * len; d > 0.002 * len; d /= 2) {
-          const SPoint_2 c = m.uv[v];
-          for(const auto& dd : dir) {
-            m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
-            const double f = soft(v);
-            if(f < f0 * (1 - 1e-9) && local_quality(v, qmin) > qmin) { f0 = f; moved = true; break; }
-            m.uv[v] = c;
+          if(!fresh) {
+            soft_gradient(v, g);
+            const double gl = std::sqrt(g[0] * g[0] + g[1] * g[1]);
+            if(!(gl > 0)) break;
+            g[0] /= gl;
+            g[1] /= gl;
+            fresh = true;
           }
+          const SPoint_2 c = m.uv[v];
+          m.uv[v] = SPoint_2(c.x() - d * g[0], c.y() - d * g[1]);
+          const double f = soft(v);
+          if(f < f0 * (1 - 1e-9) && local_quality(v, qmin) > qmin) {
+            f0 = f;
+            moved = true;
+            fresh = false;
+            for(std::size_t q : vq[v])
+              for(std::size_t u : m.quads[q]) settled[u] = 0;
+          } else
+            m.uv[v] = c;
         }
       }
       if(!moved) break;

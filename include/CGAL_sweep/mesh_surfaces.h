@@ -53,9 +53,6 @@ struct Surface_meshing_options
   Interval_options intervals;
   Paving_options paving;
   int smoothing_iterations = 20;  ///< structured meshes
-  /// Threads (0: all cores). With two or more, the paved source of a one-to-one volume is meshed
-  /// while its linking surfaces are; the result does not depend on the number.
-  unsigned number_of_threads = 0;
 };
 
 /// How a surface was meshed.
@@ -211,7 +208,7 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
   }
   r.curves = mesh_curves(brep, r.intervals, r.mesh);
   const std::size_t ns = brep.surfaces.size();
-  const unsigned threads = opt.number_of_threads ? opt.number_of_threads : (std::max)(1u, std::thread::hardware_concurrency());
+  const unsigned threads = opt.paving.number_of_threads ? opt.paving.number_of_threads : (std::max)(1u, std::thread::hardware_concurrency());
   std::vector<int> state(ns, 0);  // 0 not meshed, 1 meshed, -1 failed
   std::vector<std::vector<Sweep_mesh::Quad>> quads(ns);
   std::vector<int> grid_of(ns, -1);
