@@ -98,25 +98,28 @@ inline double quad_sj_2(const SPoint_2* x, double bound = -2)
   return m;
 }
 
-// Guarded Laplacian smoothing of the free nodes: a node moves to the mean of its edge
-// neighbours (or halfway) only when the worst scaled Jacobian of its quads does not drop.
-inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
+// The quads around each node of a chart mesh and its edge neighbours (sorted), for the smoothers
+// that move one node at a time; the quads do not change, the nodes' uv may.
+struct Chart_adjacency
 {
-  const std::size_t n = m.uv.size();
-  std::vector<std::vector<std::size_t>> vq(n);
-  for(std::size_t q = 0; q < m.quads.size(); ++q)
-    for(int k = 0; k < 4; ++k) vq[m.quads[q][k]].push_back(q);
-  std::vector<std::vector<std::size_t>> nb(n);
-  for(const auto& q : m.quads)
-    for(int k = 0; k < 4; ++k) {
-      std::size_t a = q[k], b = q[(k + 1) % 4];
-      nb[a].push_back(b);
-      nb[b].push_back(a);
-    }
-  for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
+  const Chart_quad_mesh& m;
+  std::vector<std::vector<std::size_t>> vq;  // quads of a node
+  std::vector<std::vector<std::size_t>> nb;  // edge neighbours of a node
+
+  explicit Chart_adjacency(const Chart_quad_mesh& mesh) : m(mesh), vq(mesh.uv.size()), nb(mesh.uv.size())
+  {
+    for(std::size_t q = 0; q < m.quads.size(); ++q)
+      for(int k = 0; k < 4; ++k) {
+        vq[m.quads[q][k]].push_back(q);
+        nb[m.quads[q][k]].push_back(m.quads[q][(k + 1) % 4]);
+        nb[m.quads[q][(k + 1) % 4]].push_back(m.quads[q][k]);
+      }
+    for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
+  }
   // the worst scaled Jacobian of the quads of v; it returns as soon as one is at or below
-  // `bound` (each test below only asks whether a move keeps the quality above a bound)
-  auto local_quality = [&](std::size_t v, double bound = -2) {
+  // `bound` (the smoothers only ask whether a move keeps the quality above a bound)
+  double star_quality(std::size_t v, double bound = -2) const
+  {
     double w = 1;
     SPoint_2 x[4];
     for(std::size_t q : vq[v]) {
@@ -125,7 +128,17 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       if(w <= bound) return w;
     }
     return w;
-  };
+  }
+};
+
+// Guarded Laplacian smoothing of the free nodes: a node moves to the mean of its edge
+// neighbours (or halfway) only when the worst scaled Jacobian of its quads does not drop.
+inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
+{
+  const std::size_t n = m.uv.size();
+  const Chart_adjacency adj(m);
+  const auto& vq = adj.vq;
+  const auto& nb = adj.nb;
   // Each pass below is deterministic in a node's position and in the nodes of its quads: a node
   // that a pass left where it was is skipped by the next passes of the same kind until it or one
   // of the nodes of its quads moves (`settled`), which gives the same result at a fraction of
@@ -141,11 +154,11 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       double sx = 0, sy = 0;
       for(std::size_t u : nb[v]) { sx += m.uv[u].x(); sy += m.uv[u].y(); }
       const SPoint_2 old = m.uv[v], target(sx / nb[v].size(), sy / nb[v].size());
-      const double q0 = local_quality(v);
+      const double q0 = adj.star_quality(v);
       m.uv[v] = target;
-      if(local_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
+      if(adj.star_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
       m.uv[v] = SPoint_2((old.x() + target.x()) / 2, (old.y() + target.y()) / 2);
-      if(local_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
+      if(adj.star_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
       m.uv[v] = old;
       settled[v] = 1;
     }
@@ -251,7 +264,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       double len = 0;
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
-      double best = local_quality(v);
+      double best = adj.star_quality(v);
       for(double d = 0.25 * len; d > 0.01 * len; d /= 2) {
         bool improved = true;
         while(improved) {
@@ -260,7 +273,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
           static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
           for(const auto& dd : dir) {
             m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
-            double q = local_quality(v, best + 1e-6);
+            double q = adj.star_quality(v, best + 1e-6);
             if(q > best + 1e-6) { best = q; improved = true; moved = true; unsettle(v); break; }
             m.uv[v] = c;
           }
@@ -269,6 +282,18 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
     }
     if(!moved) break;
   }
+}
+
+// The smallest scaled Jacobian of the quads of a chart mesh (<= 0: a fold).
+inline double min_chart_quality(const Chart_quad_mesh& m)
+{
+  double w = 1;
+  SPoint_2 x[4];
+  for(const auto& q : m.quads) {
+    for(int k = 0; k < 4; ++k) x[k] = m.uv[q[std::size_t(k)]];
+    w = (std::min)(w, quad_sj_2(x));
+  }
+  return w;
 }
 
 // The worst spots of a smoothed chart mesh (pave_chart() and morph_source_mesh() call it once on
@@ -284,31 +309,12 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
 inline void lift_worst_spots(Chart_quad_mesh& m, int iterations)
 {
   const std::size_t n = m.uv.size();
-  std::vector<std::vector<std::size_t>> vq(n), nb(n);
-  for(std::size_t q = 0; q < m.quads.size(); ++q)
-    for(int k = 0; k < 4; ++k) {
-      vq[m.quads[q][k]].push_back(q);
-      nb[m.quads[q][k]].push_back(m.quads[q][(k + 1) % 4]);
-      nb[m.quads[q][(k + 1) % 4]].push_back(m.quads[q][k]);
-    }
-  for(auto& v : nb) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
-  auto local_quality = [&](std::size_t v, double bound) {
-    double w = 1;
-    SPoint_2 y[4];
-    for(std::size_t q : vq[v]) {
-      for(int k = 0; k < 4; ++k) y[k] = m.uv[m.quads[q][k]];
-      w = (std::min)(w, quad_sj_2(y, bound));
-      if(w <= bound) return w;
-    }
-    return w;
-  };
+  const Chart_adjacency adj(m);
+  const auto& vq = adj.vq;
+  const auto& nb = adj.nb;
   for(int spot = 0; spot < 4; ++spot) {
-    double qmin = 2;
+    const double qmin = min_chart_quality(m);
     SPoint_2 x[4];
-    for(const auto& q : m.quads) {
-      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
-      qmin = (std::min)(qmin, quad_sj_2(x));
-    }
     if(!(qmin > 0) || qmin >= 0.9) return;
     std::vector<std::pair<double, std::size_t>> worst;
     for(std::size_t q = 0; q < m.quads.size(); ++q) {
@@ -361,18 +367,14 @@ inline void lift_worst_spots(Chart_quad_mesh& m, int iterations)
           for(const auto& dd : dir) {
             m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
             const double f = soft(v);
-            if(f < f0 * (1 - 1e-9) && local_quality(v, qmin) > qmin) { f0 = f; moved = true; break; }
+            if(f < f0 * (1 - 1e-9) && adj.star_quality(v, qmin) > qmin) { f0 = f; moved = true; break; }
             m.uv[v] = c;
           }
         }
       }
       if(!moved) break;
     }
-    double after = 2;
-    for(const auto& q : m.quads) {
-      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
-      after = (std::min)(after, quad_sj_2(x));
-    }
+    const double after = min_chart_quality(m);
     if(!(after > qmin + 1e-4)) {
       if(!(after > qmin))
         for(std::size_t k = 0; k < patch.size(); ++k) m.uv[patch[k]] = before[k];
@@ -442,18 +444,6 @@ void mark_domain_by_nesting(CDT& cdt)
   }
   for(auto& p : lev)
     if(p.second % 2 == 1) p.first->set_in_domain(true);
-}
-
-// The smallest scaled Jacobian of the quads of a chart mesh (<= 0: a fold).
-inline double min_chart_quality(const Chart_quad_mesh& m)
-{
-  double w = 1;
-  SPoint_2 x[4];
-  for(const auto& q : m.quads) {
-    for(int k = 0; k < 4; ++k) x[k] = m.uv[q[std::size_t(k)]];
-    w = (std::min)(w, quad_sj_2(x));
-  }
-  return w;
 }
 
 // One step of join_leftover_triangles(): the path from triangle `start` to the nearest other
