@@ -770,6 +770,25 @@ struct Expected_multisweep
   std::size_t hexahedra = 0;            // when not 0, the hexahedra counted on the mesh
 };
 
+// The checks of one row: volume `em.volume` of the model run `r` meshed without a reason, with
+// the expected pieces, imprinted caps, hexahedra (when given) and at least the expected quality,
+// and valid as check_volume() has it. Returns the volume's result for further checks.
+const Volume_hexahedra& check_multisweep_row(const Model_run& r, const Expected_multisweep& em)
+{
+  internal::Triangle_projector input;
+  const double diag = input_triangulation(r.brep, input);
+  const Volume_hexahedra* v = r.hex.volume(em.volume);
+  BOOST_REQUIRE(v != nullptr);
+  BOOST_TEST(v->reason == "");
+  BOOST_REQUIRE(v->meshed());
+  BOOST_TEST(v->pieces == em.pieces);
+  BOOST_TEST(v->imprinted_surfaces == em.imprinted);
+  if(em.hexahedra) BOOST_TEST(v->hexahedra == em.hexahedra);
+  BOOST_TEST(v->min_scaled_jacobian() >= em.min_quality);
+  check_volume(r, *v, input, diag);
+  return *v;
+}
+
 } // namespace
 
 // Many-to-one and many-to-many volumes: imprinted, split into one-to-one pieces, swept into one
@@ -820,25 +839,8 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
     BOOST_TEST_CONTEXT(em.file << " volume " << em.volume)
     {
       if(em.file != last) { r = run_model(em.file, Sweep_placement::HARMONIC); last = em.file; }
-      std::vector<internal::SK::Triangle_3> tris;
-      CGAL::Bbox_3 box;
-      for(const auto& t : r->brep.triangles) {
-        tris.emplace_back(r->brep.points[t[0]], r->brep.points[t[1]], r->brep.points[t[2]]);
-        box += tris.back().bbox();
-      }
-      internal::Triangle_projector input;
-      input.build(tris);
-      const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-      const Volume_hexahedra* v = r->hex.volume(em.volume);
-      BOOST_REQUIRE(v != nullptr);
-      BOOST_TEST(v->reason == "");
-      BOOST_REQUIRE(v->meshed());
-      BOOST_TEST(v->pieces == em.pieces);
-      BOOST_TEST(v->imprinted_surfaces == em.imprinted);
-      if(em.hexahedra) BOOST_TEST(v->hexahedra == em.hexahedra);
-      BOOST_TEST(v->min_scaled_jacobian() >= em.min_quality);
-      BOOST_TEST(v->min_scaled_jacobian() >= 0.2);
+      const Volume_hexahedra& v = check_multisweep_row(*r, em);
+      BOOST_TEST(v.min_scaled_jacobian() >= 0.2);
       // every cap has quads on it, and the layers of the pieces end on caps
       const Sweep_scheme& s = r->detection.detection.volumes[r->brep.volume_index(em.volume)].sweep;
       const Imprinted_volume* iv = nullptr;
@@ -851,7 +853,6 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
         BOOST_TEST(p.quads > 0u);
         BOOST_TEST(std::count(s.targets.begin(), s.targets.end(), p.bottom) + std::count(s.sources.begin(), s.sources.end(), p.bottom) == 1);
       }
-      check_volume(*r, *v, input, diag);
     }
   // the same mesh on a second run
   const auto a = run_model("geo/multisweep/two_bosses_through_hole.msh", Sweep_placement::HARMONIC);
@@ -873,22 +874,17 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
 // of the all-quad mesher; three pieces, valid (0.18 measured).
 BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_valid)
 {
-  struct Case { const char* file; std::size_t pieces; std::vector<int> imprinted; double min_quality; };
-  for(const Case& c : {Case{"geo/multisweep/cylinder_window.msh", 3, {9, 11}, 0.4}, Case{"geo/multisweep/cylinder_two_windows.msh", 5, {15, 17}, 0.01},
-                       Case{"geo/multisweep/cylinder_t_window.msh", 7, {8, 9, 13}, 0.5}, Case{"cad/hexme/msh/i01o_m1.msh", 3, {3}, 0.15}})
-    BOOST_TEST_CONTEXT(c.file)
+  const std::vector<Expected_multisweep> models = {
+      {"geo/multisweep/cylinder_window.msh", 1, 3, {9, 11}, 0.4},
+      {"geo/multisweep/cylinder_two_windows.msh", 1, 5, {15, 17}, 0.01},
+      {"geo/multisweep/cylinder_t_window.msh", 1, 7, {8, 9, 13}, 0.5},
+      {"cad/hexme/msh/i01o_m1.msh", 1, 3, {3}, 0.15},
+  };
+  for(const Expected_multisweep& em : models)
+    BOOST_TEST_CONTEXT(em.file)
     {
-      const auto r = run_model(c.file, Sweep_placement::HARMONIC);
-      internal::Triangle_projector input;
-      const double diag = input_triangulation(r->brep, input);
-      const Volume_hexahedra* v = r->hex.volume(1);
-      BOOST_REQUIRE(v != nullptr);
-      BOOST_TEST(v->reason == "");
-      BOOST_REQUIRE(v->meshed());
-      BOOST_TEST(v->pieces == c.pieces);
-      BOOST_TEST(v->imprinted_surfaces == c.imprinted);
-      BOOST_TEST(v->min_scaled_jacobian() >= c.min_quality);
-      check_volume(*r, *v, input, diag);
+      const auto r = run_model(em.file, Sweep_placement::HARMONIC);
+      check_multisweep_row(*r, em);
     }
 }
 
