@@ -95,16 +95,19 @@ struct Structured_surface_mesh
 
 namespace internal {
 
-// Builds the quads of a grid and sets `flipped` so that they follow the surface orientation.
-inline std::vector<Sweep_mesh::Quad> grid_quads(const Sweep_mesh& m, Structured_surface_mesh& g, const Meshed_surface_geometry& geo)
+// Builds the quads of a grid in `q` and sets `flipped` so that they follow the surface
+// orientation. `frame` ends bound to `q` with the surface normals at the nodes as they are (those
+// of the orientation vote), for smooth_stencils() and grid_quality().
+inline void grid_quads(const Sweep_mesh& m, Structured_surface_mesh& g, const Meshed_surface_geometry& geo,
+                       std::vector<Sweep_mesh::Quad>& q, Quad_normal_frame& frame)
 {
-  std::vector<Sweep_mesh::Quad> q;
+  q.clear();
   const std::size_t ci = g.periodic ? g.ni : g.ni;
   for(std::size_t j = 0; j < g.nj; ++j)
     for(std::size_t i = 0; i < ci; ++i)
       if(g.has_cell(i, j)) q.push_back({g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1), g.at(i, j + 1)});
   // orientation vote against the surface normal
-  Quad_normal_frame frame(q);
+  frame.set_quads(q);
   frame.take_normals(m, geo);
   double s = 0;
   for(std::size_t i = 0; i < q.size(); ++i) {
@@ -113,9 +116,19 @@ inline std::vector<Sweep_mesh::Quad> grid_quads(const Sweep_mesh& m, Structured_
     s += n * frame.quad_normal(i);
   }
   g.flipped = s < 0;
-  if(g.flipped)
+  if(g.flipped) {
     for(auto& f : q) std::swap(f[1], f[3]);
-  return q;
+    frame.set_quads(q);  // the same nodes: their normals stay
+  }
+}
+
+// min_quad_quality() of the quads of `frame` (grid_quads()), the normals taken again for the
+// nodes as they are now (only the searches that can differ are repeated).
+inline double grid_quality(const Sweep_mesh& m, Quad_normal_frame& frame, const Meshed_surface_geometry& geo,
+                           std::size_t* folded = nullptr)
+{
+  frame.take_normals(m, geo);
+  return frame.min_quality(m, folded);
 }
 
 // One interior node of a structured mesh and its four lattice neighbours (-i, +i, -j, +j).
@@ -126,13 +139,12 @@ typedef std::array<Mesh_node_index, 5> Lattice_stencil;
 // minimum quality does not decrease; the smoothing stops when no node moves by more than 1e-9 of
 // the mesh's extent (a fixed point: a map of a plane or a cylinder by equal steps is one). Each
 // node's projection starts from its last one (a near hint) and gives the surface normal under it
-// for the quality, so an iteration costs one short tree search per node.
-inline void smooth_stencils(Sweep_mesh& m, const std::vector<Lattice_stencil>& st, const std::vector<Sweep_mesh::Quad>& quads,
+// for the quality, so an iteration costs one short tree search per node. `frame`: the quads with
+// the normals at the nodes as they are (grid_quads()); the smoothing moves its own copy's.
+inline void smooth_stencils(Sweep_mesh& m, const std::vector<Lattice_stencil>& st, Quad_normal_frame frame,
                             const Meshed_surface_geometry& geo, int iterations)
 {
   if(st.empty()) return;
-  Quad_normal_frame frame(quads);
-  frame.take_normals(m, geo);
   CGAL::Bbox_3 box;
   for(Mesh_node_index v : frame.nodes) box += m.nodes[v].bbox();
   const double still = 1e-9 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
@@ -183,7 +195,7 @@ inline void smooth_stencils(Sweep_mesh& m, const std::vector<Lattice_stencil>& s
 }
 
 // smooth_stencils() on the interior nodes of a map or periodic grid.
-inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const std::vector<Sweep_mesh::Quad>& quads,
+inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const Quad_normal_frame& frame,
                         const Meshed_surface_geometry& geo, int iterations)
 {
   if(g.nj < 2 || (!g.periodic && g.ni < 2)) return;
@@ -194,7 +206,7 @@ inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const s
       const std::size_t im = g.periodic ? (i + g.ni - 1) % g.ni : i - 1;
       st.push_back({{g.at(i, j), g.at(im, j), g.at(i + 1, j), g.at(i, j - 1), g.at(i, j + 1)}});
     }
-  smooth_stencils(m, st, quads, geo, iterations);
+  smooth_stencils(m, st, frame, geo, iterations);
 }
 
 // A map of a disk-like surface onto the unit square (u, v) in [0, 1]^2: the loop's four sides
@@ -341,10 +353,11 @@ inline bool mesh_map_surface(const Faceted_brep& brep, Index s, const Surface_cl
                ((1 - u) * (1 - v) * P00[k] + u * (1 - v) * P10[k] + (1 - u) * v * P01[k] + u * v * P11[k]);
       set(i, j, mesh.add_node(geo.project(P3(c[0], c[1], c[2])), Mesh_node_owner{2, S.id}));
     }
-  quads = internal::grid_quads(mesh, out, geo);
-  internal::smooth_grid(mesh, out, quads, geo, smoothing_iterations);
+  internal::Quad_normal_frame frame;
+  internal::grid_quads(mesh, out, geo, quads, frame);
+  internal::smooth_grid(mesh, out, frame, geo, smoothing_iterations);
   std::size_t folded = 0;
-  const double quality = internal::min_quad_quality(mesh, quads, geo, &folded);
+  const double quality = internal::grid_quality(mesh, frame, geo, &folded);
   // On a strongly curved surface (a half torus) the interpolation in 3-D falls through the
   // surface and its projection folds: interpolate in a one-to-one map of the surface onto the
   // unit square instead (internal::Square_map) and keep the better of the two meshes.
@@ -379,10 +392,10 @@ inline bool mesh_map_surface(const Faceted_brep& brep, Index s, const Surface_cl
         }
       const bool keep_flipped = out.flipped;
       std::vector<Sweep_mesh::Quad> keep_quads = quads;
-      quads = internal::grid_quads(mesh, out, geo);
-      internal::smooth_grid(mesh, out, quads, geo, smoothing_iterations);
+      internal::grid_quads(mesh, out, geo, quads, frame);
+      internal::smooth_grid(mesh, out, frame, geo, smoothing_iterations);
       std::size_t folded2 = 0;
-      const double quality2 = internal::min_quad_quality(mesh, quads, geo, &folded2);
+      const double quality2 = internal::grid_quality(mesh, frame, geo, &folded2);
       if(folded2 < folded || (folded2 == folded && quality2 > quality)) folded = folded2;
       else {
         std::size_t k = 0;
@@ -680,7 +693,8 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
                            : geo.project(P3(x(unk[v], 0), x(unk[v], 1), x(unk[v], 2)));
     out.nodes[v] = mesh.add_node(p, Mesh_node_owner{2, S.id});
   }
-  quads = internal::grid_quads(mesh, out, geo);
+  internal::Quad_normal_frame frame;
+  internal::grid_quads(mesh, out, geo, quads, frame);
   std::vector<internal::Lattice_stencil> st;
   for(const IJ& c : inner) {
     internal::Lattice_stencil t;
@@ -688,9 +702,9 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
     for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = out.nodes[id(std::size_t(c[0] + nb[k][0]), std::size_t(c[1] + nb[k][1]))];
     st.push_back(t);
   }
-  internal::smooth_stencils(mesh, st, quads, geo, smoothing_iterations);
+  internal::smooth_stencils(mesh, st, frame, geo, smoothing_iterations);
   std::size_t folded = 0;
-  internal::min_quad_quality(mesh, quads, geo, &folded);
+  internal::grid_quality(mesh, frame, geo, &folded);
   if(folded) return fail(name + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
   return true;
 }
@@ -879,10 +893,11 @@ inline bool mesh_periodic_surface(const Faceted_brep& brep, Index s, int layers,
       out.nodes[r * n + c] = mesh.add_node(q, Mesh_node_owner{2, S.id});
     }
   }
-  quads = internal::grid_quads(mesh, out, geo);
-  internal::smooth_grid(mesh, out, quads, geo, smoothing_iterations);
+  internal::Quad_normal_frame frame;
+  internal::grid_quads(mesh, out, geo, quads, frame);
+  internal::smooth_grid(mesh, out, frame, geo, smoothing_iterations);
   std::size_t folded = 0;
-  internal::min_quad_quality(mesh, quads, geo, &folded);
+  internal::grid_quality(mesh, frame, geo, &folded);
   if(folded) { reason = std::to_string(folded) + " folded quad(s)"; return false; }
   return true;
 }
@@ -1157,7 +1172,8 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
       out.nodes[id(inner[k][0], inner[k][1])] = mesh.add_node(geo.project(q), Mesh_node_owner{2, S.id});
     }
   }
-  quads = internal::grid_quads(mesh, out, geo);
+  internal::Quad_normal_frame frame;
+  internal::grid_quads(mesh, out, geo, quads, frame);
   std::vector<internal::Lattice_stencil> st;
   for(const IJ& c : inner) {
     internal::Lattice_stencil t;
@@ -1165,9 +1181,9 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
     for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = out.nodes[id(c[0] + nb[k][0], c[1] + nb[k][1])];
     st.push_back(t);
   }
-  internal::smooth_stencils(mesh, st, quads, geo, smoothing_iterations);
+  internal::smooth_stencils(mesh, st, frame, geo, smoothing_iterations);
   std::size_t folded = 0;
-  internal::min_quad_quality(mesh, quads, geo, &folded);
+  internal::grid_quality(mesh, frame, geo, &folded);
   if(folded) return fail(name + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
   return true;
 }

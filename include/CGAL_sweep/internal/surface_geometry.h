@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -220,29 +221,45 @@ private:
 
 // The distinct corner nodes of a list of quads, each quad's corners as positions in that list,
 // and a surface normal per node: the scaled Jacobians of the quads against the normalised sum of
-// their corners' normals (quad_surface_normal()) without a normal query per quad corner.
+// their corners' normals (quad_surface_normal()) without a normal query per quad corner. The
+// closest-point searches of the last take_normals() are kept, so that taking the normals again
+// after some nodes moved (smoothing) searches again only where the result can differ.
 struct Quad_normal_frame
 {
   std::vector<Mesh_node_index> nodes;             // sorted
   std::vector<std::array<std::uint32_t, 4>> local; // per quad
   std::vector<SVector_3> normals;                 // per node
 
-  explicit Quad_normal_frame(const std::vector<Sweep_mesh::Quad>& quads) : quads_(&quads)
+  Quad_normal_frame() = default;
+  explicit Quad_normal_frame(const std::vector<Sweep_mesh::Quad>& quads) { set_quads(quads); }
+  // binds the frame to `quads` (kept by reference); where their corners are the nodes of the
+  // last binding (the same quads turned the other way), the normals and searches are kept
+  void set_quads(const std::vector<Sweep_mesh::Quad>& quads)
   {
-    for(const auto& q : quads) nodes.insert(nodes.end(), q.begin(), q.end());
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    quads_ = &quads;
+    std::vector<Mesh_node_index> corners;
+    for(const auto& q : quads) corners.insert(corners.end(), q.begin(), q.end());
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    if(corners != nodes) {
+      nodes.swap(corners);
+      normals.assign(nodes.size(), SVector_3(0, 0, 0));
+      hits_.clear();
+      at_.clear();
+    }
+    local.clear();
     local.reserve(quads.size());
     for(const auto& q : quads) {
       std::array<std::uint32_t, 4> l;
       for(int k = 0; k < 4; ++k) l[k] = std::uint32_t(std::lower_bound(nodes.begin(), nodes.end(), q[k]) - nodes.begin());
       local.push_back(l);
     }
-    normals.assign(nodes.size(), SVector_3(0, 0, 0));
   }
   // takes each node's normal from the surface (Meshed_surface_geometry::normal_at()); the
   // nodes go in index order, which follows the mesh closely, so each search starts from the
-  // last one's result
+  // last one's result. A search is a function of its point and its start: taken again with the
+  // same geometry, a node at the place of the last take (bit for bit) whose start is the last
+  // take's keeps its result, which gives the normals of a fresh take
   template <class Geometry>
   void take_normals(const Sweep_mesh& m, const Geometry& g)
   {
@@ -251,10 +268,21 @@ struct Quad_normal_frame
       std::fill(normals.begin(), normals.end(), g.normal_at(m.nodes[nodes.front()]));
       return;
     }
+    const bool again = geometry_ == static_cast<const void*>(&g) && hits_.size() == nodes.size();
+    geometry_ = &g;
+    hits_.resize(nodes.size());
+    at_.resize(nodes.size());
+    bool same_start = true;  // the start of node k's search is the last take's
     std::pair<SPoint_3, std::size_t> h;
     for(std::size_t k = 0; k < nodes.size(); ++k) {
       const SPoint_3& p = m.nodes[nodes[k]];
-      h = k == 0 ? g.closest(p) : g.closest(p, h);
+      if(again && same_start && same_bits(p, at_[k])) h = hits_[k];
+      else {
+        h = k == 0 ? g.closest(p) : g.closest(p, h);
+        same_start = again && same_bits(h.first, hits_[k].first) && h.second == hits_[k].second;
+        hits_[k] = h;
+        at_[k] = p;
+      }
       normals[k] = g.triangle_normal(h.second);
     }
   }
@@ -280,7 +308,19 @@ struct Quad_normal_frame
   }
 
 private:
-  const std::vector<Sweep_mesh::Quad>* quads_;
+  static bool same_bits(const SPoint_3& a, const SPoint_3& b)
+  {
+    for(int i = 0; i < 3; ++i) {
+      const double x = a[i], y = b[i];
+      if(std::memcmp(&x, &y, sizeof(double)) != 0) return false;
+    }
+    return true;
+  }
+
+  const std::vector<Sweep_mesh::Quad>* quads_ = nullptr;
+  const void* geometry_ = nullptr;                     // of the kept searches
+  std::vector<std::pair<SPoint_3, std::size_t>> hits_; // the last take's search per node
+  std::vector<SPoint_3> at_;                           // and the node's place then
 };
 
 // Normal of the surface under a quad: the normalised sum of the surface's normals at its four
