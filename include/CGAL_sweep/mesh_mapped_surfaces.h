@@ -209,6 +209,150 @@ inline void smooth_grid(Sweep_mesh& m, const Structured_surface_mesh& g, const Q
   smooth_stencils(m, st, frame, geo, iterations);
 }
 
+// A point (i, j) of the lattice of a submapped grid.
+typedef std::array<long, 2> Lattice_point;
+
+// Walks loop `L` with one lattice step per curve interval along its curves' directions `dir`
+// (+i, +j, -i, -j) from (0, 0), appending its nodes to `ln` and their lattice points to `lc`
+// (each curve's last node is the next curve's first), the intervals per direction in `sum`.
+// Returns why it cannot, named `lname` (a curve without a direction, a loop that does not close
+// in (i, j) space); empty when it can.
+inline std::string walk_lattice_loop(const Faceted_brep& brep, const Faceted_brep::Loop& L, const std::vector<int>& dir,
+                                     const Curve_meshes& cm, const std::string& lname, std::vector<Mesh_node_index>& ln,
+                                     std::vector<Lattice_point>& lc, long* sum)
+{
+  static const long step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  std::fill(sum, sum + 4, 0L);
+  Lattice_point p = {{0, 0}};
+  for(std::size_t k = 0; k < L.uses.size(); ++k) {
+    const int d = dir[k];
+    if(d < 0 || d > 3) return lname + ": curve " + std::to_string(brep.curves[L.uses[k].curve].id) + " has no i/j direction";
+    const std::vector<Mesh_node_index> n = cm.use_nodes(L.uses[k]);
+    sum[d] += long(n.size()) - 1;
+    for(std::size_t t = 0; t + 1 < n.size(); ++t) {
+      ln.push_back(n[t]);
+      lc.push_back(p);
+      p[0] += step[d][0];
+      p[1] += step[d][1];
+    }
+  }
+  if(sum[0] != sum[2] || sum[1] != sum[3])
+    return lname + " does not close in (i, j) space: +i " + std::to_string(sum[0]) + ", -i " + std::to_string(sum[2]) + ", +j " +
+           std::to_string(sum[1]) + ", -j " + std::to_string(sum[3]) + " intervals";
+  return std::string();
+}
+
+// The winding numbers `w[j * wi + i]` of the lattice cells (i0 + i, j0 + j), i < wi, j < wj,
+// about the closed lattice loops `loops`: a ray from a cell's centre towards +i crosses the
+// loops' +j steps with +1, their -j steps with -1.
+inline std::vector<int> lattice_windings(const std::vector<const std::vector<Lattice_point>*>& loops, long i0, long j0,
+                                         std::size_t wi, std::size_t wj)
+{
+  std::vector<int> w(wi * wj, 0), crossings((wi + 1) * wj, 0);
+  for(const std::vector<Lattice_point>* l : loops)
+    for(std::size_t k = 0; k < l->size(); ++k) {
+      const Lattice_point &p = (*l)[k], &q = (*l)[(k + 1) % l->size()];
+      if(p[0] == q[0]) crossings[std::size_t((std::min)(p[1], q[1]) - j0) * (wi + 1) + std::size_t(p[0] - i0)] += q[1] > p[1] ? 1 : -1;
+    }
+  for(std::size_t j = 0; j < wj; ++j) {
+    int acc = 0;
+    for(std::size_t i = wi; i-- > 0;) {
+      acc += crossings[j * (wi + 1) + i + 1];
+      w[j * wi + i] = acc;
+    }
+  }
+  return w;
+}
+
+// What the submap meshers (mesh_submap_surface(), mesh_periodic_surface_with_holes()) share: the
+// grid, started empty; the undo of a failure (`reason` set, the nodes added since the start
+// removed, the quads and the grid cleared, so that `mesh` is as it was); the lattice points once
+// the cells and loop nodes are set; and the end once every lattice point has its node: the quads,
+// the smoothing of the interior points with the lattice kept (smooth_stencils()), the fold check.
+class Lattice_surface_mesher
+{
+public:
+  Lattice_surface_mesher(const std::string& name, int surface, bool periodic, Sweep_mesh& mesh, Structured_surface_mesh& out,
+                         std::vector<Sweep_mesh::Quad>& quads, std::string& reason)
+    : name_(name), mesh_(mesh), out_(out), quads_(quads), reason_(reason)
+  {
+    out = Structured_surface_mesh();
+    out.surface = surface;
+    out.periodic = periodic;
+    out.submap = true;
+    quads.clear();
+    first_new_ = mesh.nodes.size();
+  }
+  const std::string& name() const { return name_; }
+  bool fail(const std::string& why) const
+  {
+    reason_ = why;
+    mesh_.nodes.resize(first_new_);
+    mesh_.node_owners.resize(first_new_);
+    quads_.clear();
+    out_.nodes.clear();
+    out_.cells.clear();
+    return false;
+  }
+  // Lattice cell (i, j) is inside (i wraps around on a periodic grid).
+  bool cell(long i, long j) const
+  {
+    const long ni = long(out_.ni);
+    if(j < 0 || j >= long(out_.nj) || (!out_.periodic && (i < 0 || i >= ni))) return false;
+    return out_.cells[std::size_t(j) * out_.ni + std::size_t(out_.periodic ? ((i % ni) + ni) % ni : i)] != 0;
+  }
+  // The lattice points with all four cells inside and no loop node (`inner`) and the loop nodes
+  // with three (`reflex`), in lattice order. Returns why a point is neither well inside nor on
+  // the border (a loop node on no cell inside; a point on the border of `inside`, on no loop);
+  // empty when none is.
+  std::string lattice_points(const std::string& inside, std::vector<Lattice_point>& inner, std::vector<Lattice_point>& reflex) const
+  {
+    const std::size_t w = out_.columns();
+    for(std::size_t j = 0; j <= out_.nj; ++j)
+      for(std::size_t i = 0; i < w; ++i) {
+        const long li = long(i), lj = long(j);
+        const int around = int(cell(li - 1, lj - 1)) + int(cell(li, lj - 1)) + int(cell(li - 1, lj)) + int(cell(li, lj));
+        const bool boundary = out_.nodes[j * w + i] != Structured_surface_mesh::none;
+        auto at = [&] { return "(" + std::to_string(li) + ", " + std::to_string(lj) + ")"; };
+        if(boundary && around == 0) return name_ + ": boundary lattice point " + at() + " is on no cell inside the surface";
+        if(!boundary && around != 0 && around != 4)
+          return name_ + ": lattice point " + at() + " is on the border of " + inside + " but on no loop";
+        if(boundary && around == 3) reflex.push_back({{li, lj}});
+        if(!boundary && around == 4) inner.push_back({{li, lj}});
+      }
+    return std::string();
+  }
+  // the quads, the smoothing of the points `inner` (lattice_points()), the fold check
+  bool finish(const Meshed_surface_geometry& geo, const std::vector<Lattice_point>& inner, int smoothing_iterations) const
+  {
+    static const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+    Quad_normal_frame frame;
+    grid_quads(mesh_, out_, geo, quads_, frame);
+    const long w = long(out_.columns());
+    auto node = [&](long i, long j) { return out_.nodes[std::size_t(j * w + (out_.periodic ? ((i % w) + w) % w : i))]; };
+    std::vector<Lattice_stencil> st;
+    for(const Lattice_point& c : inner) {
+      Lattice_stencil t;
+      t[0] = node(c[0], c[1]);
+      for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = node(c[0] + nb[k][0], c[1] + nb[k][1]);
+      st.push_back(t);
+    }
+    smooth_stencils(mesh_, st, frame, geo, smoothing_iterations);
+    std::size_t folded = 0;
+    grid_quality(mesh_, frame, geo, &folded);
+    if(folded) return fail(name_ + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
+    return true;
+  }
+
+private:
+  std::string name_;
+  Sweep_mesh& mesh_;
+  Structured_surface_mesh& out_;
+  std::vector<Sweep_mesh::Quad>& quads_;
+  std::string& reason_;
+  std::size_t first_new_ = 0;
+};
+
 // A map of a disk-like surface onto the unit square (u, v) in [0, 1]^2: the loop's four sides
 // (the curve directions of its scheme: +i, +j, -i, -j) go to the square's sides by arc length,
 // the interior nodes of the surface's triangulation solve the linear system of Floater's mean
@@ -432,68 +576,27 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
                                 std::string& reason, int smoothing_iterations = 20)
 {
   typedef internal::SPoint_3 P3;
-  typedef std::array<long, 2> IJ;
+  typedef internal::Lattice_point IJ;
   const Mesh_node_index none = Structured_surface_mesh::none;
   const auto& S = brep.surfaces[s];
-  out = Structured_surface_mesh();
-  out.surface = S.id;
-  out.submap = true;
-  quads.clear();
-  const std::size_t first_new = mesh.nodes.size();
-  const std::string name = "submapped surface " + std::to_string(S.id);
-  auto fail = [&](const std::string& why) {
-    reason = why;
-    mesh.nodes.resize(first_new);
-    mesh.node_owners.resize(first_new);
-    quads.clear();
-    out.nodes.clear();
-    out.cells.clear();
-    return false;
-  };
+  const internal::Lattice_surface_mesher lattice("submapped surface " + std::to_string(S.id), S.id, false, mesh, out, quads, reason);
+  const std::string& name = lattice.name();
   const Index outer = sc.outer_loop;
-  if(outer >= S.loops.size() || sc.directions.size() != S.loops.size()) return fail(name + ": no outer loop");
+  if(outer >= S.loops.size() || sc.directions.size() != S.loops.size()) return lattice.fail(name + ": no outer loop");
   // 1. lattice coordinates of the boundary nodes, loop by loop
-  static const long step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   std::vector<std::vector<Mesh_node_index>> ln(S.loops.size());
   std::vector<std::vector<IJ>> lc(S.loops.size());
   for(Index l = 0; l < S.loops.size(); ++l) {
-    const auto& L = S.loops[l];
-    const std::string lname = name + ", loop " + std::to_string(l);
-    long sum[4] = {0, 0, 0, 0};
-    IJ p = {{0, 0}};
-    for(std::size_t k = 0; k < L.uses.size(); ++k) {
-      const int d = sc.directions[l][k];
-      if(d < 0 || d > 3) return fail(lname + ": curve " + std::to_string(brep.curves[L.uses[k].curve].id) + " has no i/j direction");
-      const std::vector<Mesh_node_index> n = cm.use_nodes(L.uses[k]);
-      sum[d] += long(n.size()) - 1;
-      for(std::size_t t = 0; t + 1 < n.size(); ++t) {
-        ln[l].push_back(n[t]);
-        lc[l].push_back(p);
-        p[0] += step[d][0];
-        p[1] += step[d][1];
-      }
-    }
-    if(sum[0] != sum[2] || sum[1] != sum[3])
-      return fail(lname + " does not close in (i, j) space: +i " + std::to_string(sum[0]) + ", -i " + std::to_string(sum[2]) +
-                  ", +j " + std::to_string(sum[1]) + ", -j " + std::to_string(sum[3]) + " intervals");
+    long sum[4];
+    const std::string why = internal::walk_lattice_loop(brep, S.loops[l], sc.directions[l], cm, name + ", loop " + std::to_string(l),
+                                                        ln[l], lc[l], sum);
+    if(!why.empty()) return lattice.fail(why);
   }
-  // winding numbers of the lattice cells (i0 + i, j0 + j), i < wi, j < wj, about the loops `which`:
-  // a ray from a cell's centre towards +i crosses the loops' +j steps with +1, their -j steps with -1
+  // winding numbers of the lattice cells (i0 + i, j0 + j), i < wi, j < wj, about the loops `which`
   auto windings = [&](const std::vector<Index>& which, long i0, long j0, std::size_t wi, std::size_t wj) {
-    std::vector<int> w(wi * wj, 0), crossings((wi + 1) * wj, 0);
-    for(Index l : which)
-      for(std::size_t k = 0; k < lc[l].size(); ++k) {
-        const IJ &p = lc[l][k], &q = lc[l][(k + 1) % lc[l].size()];
-        if(p[0] == q[0]) crossings[std::size_t((std::min)(p[1], q[1]) - j0) * (wi + 1) + std::size_t(p[0] - i0)] += q[1] > p[1] ? 1 : -1;
-      }
-    for(std::size_t j = 0; j < wj; ++j) {
-      int acc = 0;
-      for(std::size_t i = wi; i-- > 0;) {
-        acc += crossings[j * (wi + 1) + i + 1];
-        w[j * wi + i] = acc;
-      }
-    }
-    return w;
+    std::vector<const std::vector<IJ>*> loops;
+    for(Index l : which) loops.push_back(&lc[l]);
+    return internal::lattice_windings(loops, i0, j0, wi, wj);
   };
   auto box_of = [&](Index l, long* lo, long* hi) {
     lo[0] = hi[0] = lc[l][0][0];
@@ -519,7 +622,7 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
       R += x * Eigen::RowVector2d(double(lc[outer][k][0]), double(lc[outer][k][1]));
     }
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(N);
-    if(!lu.isInvertible()) return fail(name + ": its outer loop is degenerate (no plane to place the holes in)");
+    if(!lu.isInvertible()) return lattice.fail(name + ": its outer loop is degenerate (no plane to place the holes in)");
     const Eigen::Matrix<double, 3, 2> C = lu.solve(R);
     const std::size_t wi = std::size_t(hi[0] - lo[0]), wj = std::size_t(hi[1] - lo[1]);
     const std::vector<int> w = windings(std::vector<Index>(1, outer), lo[0], lo[1], wi, wj);
@@ -563,7 +666,7 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
         break;
       }
       if(!placed)
-        return fail(name + ", loop " + std::to_string(l) + ": the hole (" + std::to_string(hhi[0] - hlo[0]) + " x " +
+        return lattice.fail(name + ", loop " + std::to_string(l) + ": the hole (" + std::to_string(hhi[0] - hlo[0]) + " x " +
                     std::to_string(hhi[1] - hlo[1]) + " intervals) does not fit inside the outer loop (" +
                     std::to_string(wi) + " x " + std::to_string(wj) + ") in (i, j) space");
     }
@@ -572,7 +675,7 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
   for(auto& v : lc)
     for(IJ& c : v) { c[0] -= lo[0]; c[1] -= lo[1]; }
   const std::size_t ni = std::size_t(hi[0] - lo[0]), nj = std::size_t(hi[1] - lo[1]);
-  if(ni < 1 || nj < 1) return fail(name + ": its lattice polygon is flat (" + std::to_string(ni) + " x " + std::to_string(nj) + ")");
+  if(ni < 1 || nj < 1) return lattice.fail(name + ": its lattice polygon is flat (" + std::to_string(ni) + " x " + std::to_string(nj) + ")");
   out.ni = ni;
   out.nj = nj;
   out.nodes.assign((ni + 1) * (nj + 1), none);
@@ -581,7 +684,7 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
     for(std::size_t k = 0; k < ln[l].size(); ++k) {
       Mesh_node_index& slot = out.nodes[id(std::size_t(lc[l][k][0]), std::size_t(lc[l][k][1]))];
       if(slot != none)
-        return fail(name + ", loop " + std::to_string(l) + ": its loops touch or cross at lattice point " +
+        return lattice.fail(name + ", loop " + std::to_string(l) + ": its loops touch or cross at lattice point " +
                     point_name(lc[l][k][0], lc[l][k][1]) + " (the interval counts do not make a simple rectilinear polygon)");
       slot = ln[l][k];
     }
@@ -592,28 +695,18 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
   out.cells.assign(ni * nj, 0);
   for(std::size_t c = 0; c < w.size(); ++c) {
     if(w[c] != 0 && w[c] != 1)
-      return fail(name + ": its loops overlap in (i, j) space at cell " + point_name(long(c % ni), long(c / ni)) +
+      return lattice.fail(name + ": its loops overlap in (i, j) space at cell " + point_name(long(c % ni), long(c / ni)) +
                   " (loops turning the wrong way)");
     out.cells[c] = char(w[c]);
   }
-  if(out.number_of_cells() == 0) return fail(name + ": no lattice cell inside its loops");
+  if(out.number_of_cells() == 0) return lattice.fail(name + ": no lattice cell inside its loops");
   // 5. interior lattice points: all four cells around them inside; reflex boundary points: three
   std::vector<IJ> inner, reflex;
-  auto cell = [&](long ci, long cj) {
-    return ci >= 0 && cj >= 0 && ci < long(ni) && cj < long(nj) && out.cells[std::size_t(cj) * ni + std::size_t(ci)] != 0;
-  };
-  for(std::size_t j = 0; j <= nj; ++j)
-    for(std::size_t i = 0; i <= ni; ++i) {
-      const long li = long(i), lj = long(j);
-      const int around = int(cell(li - 1, lj - 1)) + int(cell(li, lj - 1)) + int(cell(li - 1, lj)) + int(cell(li, lj));
-      const bool boundary = out.nodes[id(i, j)] != none;
-      if(boundary && around == 0)
-        return fail(name + ": boundary lattice point " + point_name(li, lj) + " is on no cell inside the surface");
-      if(!boundary && around != 0 && around != 4)
-        return fail(name + ": lattice point " + point_name(li, lj) + " is on the border of the surface but on no loop");
-      if(boundary && around == 3) reflex.push_back({{li, lj}});
-      if(!boundary && around == 4) inner.push_back({{li, lj}});
-    }
+  auto cell = [&](long ci, long cj) { return lattice.cell(ci, cj); };
+  {
+    const std::string why = lattice.lattice_points("the surface", inner, reflex);
+    if(!why.empty()) return lattice.fail(why);
+  }
   // 6. placement. The cuts along i from every reflex point to the boundary split the polygon into
   //    logical rectangles (the submap's decomposition, Whiteley et al. 1996), the cuts along j from
   //    every reflex point to the boundary or the first i cut split them further; cut nodes are
@@ -684,7 +777,7 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
     Eigen::SparseMatrix<double> A(nu, nu);
     A.setFromTriplets(trip.begin(), trip.end());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-    if(solver.info() != Eigen::Success) return fail(name + ": the lattice Laplacian could not be factorised");
+    if(solver.info() != Eigen::Success) return lattice.fail(name + ": the lattice Laplacian could not be factorised");
     x = solver.solve(rhs);
   }
   for(const IJ& c : inner) {  // in lattice order
@@ -693,20 +786,7 @@ inline bool mesh_submap_surface(const Faceted_brep& brep, Index s, const Surface
                            : geo.project(P3(x(unk[v], 0), x(unk[v], 1), x(unk[v], 2)));
     out.nodes[v] = mesh.add_node(p, Mesh_node_owner{2, S.id});
   }
-  internal::Quad_normal_frame frame;
-  internal::grid_quads(mesh, out, geo, quads, frame);
-  std::vector<internal::Lattice_stencil> st;
-  for(const IJ& c : inner) {
-    internal::Lattice_stencil t;
-    t[0] = out.nodes[id(std::size_t(c[0]), std::size_t(c[1]))];
-    for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = out.nodes[id(std::size_t(c[0] + nb[k][0]), std::size_t(c[1] + nb[k][1]))];
-    st.push_back(t);
-  }
-  internal::smooth_stencils(mesh, st, frame, geo, smoothing_iterations);
-  std::size_t folded = 0;
-  internal::grid_quality(mesh, frame, geo, &folded);
-  if(folded) return fail(name + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
-  return true;
+  return lattice.finish(geo, inner, smoothing_iterations);
 }
 
 /// Meshes a periodic surface (two loops with equal interval counts) with `layers` rows of quads
@@ -927,25 +1007,11 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
 {
   typedef internal::SPoint_3 P3;
   typedef internal::SVector_3 V3;
-  typedef std::array<long, 2> IJ;
+  typedef internal::Lattice_point IJ;
   const Mesh_node_index none = Structured_surface_mesh::none;
   const auto& S = brep.surfaces[s];
-  out = Structured_surface_mesh();
-  out.surface = S.id;
-  out.periodic = true;
-  out.submap = true;
-  quads.clear();
-  const std::size_t first_new = mesh.nodes.size();
-  const std::string name = "periodic surface " + std::to_string(S.id);
-  auto fail = [&](const std::string& why) {
-    reason = why;
-    mesh.nodes.resize(first_new);
-    mesh.node_owners.resize(first_new);
-    quads.clear();
-    out.nodes.clear();
-    out.cells.clear();
-    return false;
-  };
+  const internal::Lattice_surface_mesher lattice("periodic surface " + std::to_string(S.id), S.id, true, mesh, out, quads, reason);
+  const std::string& name = lattice.name();
   // 1. the flat loops: all +i (row 0) and all -i (row `layers`)
   Index f0 = invalid_index, f1 = invalid_index;
   for(Index l = 0; l < S.loops.size() && l < sc.directions.size(); ++l) {
@@ -955,11 +1021,11 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
     else if(f1 == invalid_index && std::all_of(d.begin(), d.end(), [](int x) { return x == 2; })) f1 = l;
   }
   if(f0 == invalid_index || f1 == invalid_index || sc.directions.size() != S.loops.size())
-    return fail(name + ": no two flat loops (+i and -i) in its scheme");
-  if(layers < 2) return fail(name + ": " + std::to_string(layers) + " layer(s) across it leave no row for its holes");
+    return lattice.fail(name + ": no two flat loops (+i and -i) in its scheme");
+  if(layers < 2) return lattice.fail(name + ": " + std::to_string(layers) + " layer(s) across it leave no row for its holes");
   std::vector<Mesh_node_index> A = cm.loop_nodes(S.loops[f0]), B = cm.loop_nodes(S.loops[f1]);
   if(A.size() != B.size() || A.size() < 3)
-    return fail(name + ": the two flat loops have different interval counts (" + std::to_string(A.size()) + "/" +
+    return lattice.fail(name + ": the two flat loops have different interval counts (" + std::to_string(A.size()) + "/" +
                 std::to_string(B.size()) + ")");
   std::reverse(B.begin(), B.end());  // walked -i: reversed it runs +i
   const std::size_t n = A.size(), m = std::size_t(layers);
@@ -971,14 +1037,14 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
   const double len = std::sqrt(ax.squared_length());
   double perimeter = 0;
   for(std::size_t c = 0; c < n; ++c) perimeter += std::sqrt(CGAL::squared_distance(mesh.nodes[A[c]], mesh.nodes[A[(c + 1) % n]]));
-  if(!(len > 1e-3 * perimeter)) return fail(name + ": the centres of its flat loops coincide (no axis to place its holes about)");
+  if(!(len > 1e-3 * perimeter)) return lattice.fail(name + ": the centres of its flat loops coincide (no axis to place its holes about)");
   ax = ax / len;
   V3 e1(0, 0, 0);
   for(std::size_t c = 0; c < n && !(e1.squared_length() > 0); ++c) {
     const V3 d = mesh.nodes[A[c]] - c0;
     e1 = d - (d * ax) * ax;
   }
-  if(!(e1.squared_length() > 0)) return fail(name + ": its first flat loop lies on the axis");
+  if(!(e1.squared_length() > 0)) return lattice.fail(name + ": its first flat loop lies on the axis");
   e1 = e1 / std::sqrt(e1.squared_length());
   const V3 e2 = CGAL::cross_product(ax, e1);
   auto angle = [&](const P3& p) {
@@ -1003,9 +1069,9 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
   std::vector<double> thA, thB;
   const double windA = unwrapped(A, thA);
   const double sigma = windA > 0 ? 1.0 : -1.0;
-  if(std::abs(std::abs(windA) - 2 * CGAL_PI) > 1e-3) return fail(name + ": its flat loop does not wind once about the axis between the loops");
+  if(std::abs(std::abs(windA) - 2 * CGAL_PI) > 1e-3) return lattice.fail(name + ": its flat loop does not wind once about the axis between the loops");
   for(std::size_t c = 1; c <= n; ++c)
-    if(!((thA[c] - thA[c - 1]) * sigma > 0)) return fail(name + ": its flat loop turns back about the axis");
+    if(!((thA[c] - thA[c - 1]) * sigma > 0)) return lattice.fail(name + ": its flat loop turns back about the axis");
   // pair the other flat loop by angle
   {
     std::size_t best = 0;
@@ -1018,7 +1084,7 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
     std::rotate(B.begin(), B.begin() + long(best), B.end());
   }
   const double windB = unwrapped(B, thB);
-  if(std::abs(windB - windA) > 1e-3) return fail(name + ": its flat loops wind about the axis in opposite senses");
+  if(std::abs(windB - windA) > 1e-3) return lattice.fail(name + ": its flat loops wind about the axis in opposite senses");
   // the fractional column of an angle (by the angles of the nodes of the first flat loop)
   auto column_of = [&](double th) {
     const double x = std::fmod(sigma * (th - thA[0]), 2 * CGAL_PI);
@@ -1030,7 +1096,6 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
     return double(n) - 1e-9;
   };
   // 3. lattice coordinates of the holes, walked, then placed
-  static const long step[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   out.ni = n;
   out.nj = m;
   out.nodes.assign(n * (m + 1), none);
@@ -1047,28 +1112,15 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
   }
   for(Index l = 0; l < S.loops.size(); ++l) {
     if(l == f0 || l == f1) continue;
-    const auto& L = S.loops[l];
     const std::string lname = name + ", loop " + std::to_string(l);
     std::vector<Mesh_node_index> ln;
     std::vector<IJ> lc;
-    long sum[4] = {0, 0, 0, 0};
-    IJ p = {{0, 0}};
-    for(std::size_t k = 0; k < L.uses.size(); ++k) {
-      const int d = sc.directions[l][k];
-      if(d < 0 || d > 3) return fail(lname + ": curve " + std::to_string(brep.curves[L.uses[k].curve].id) + " has no i/j direction");
-      const std::vector<Mesh_node_index> nn = cm.use_nodes(L.uses[k]);
-      sum[d] += long(nn.size()) - 1;
-      for(std::size_t t = 0; t + 1 < nn.size(); ++t) {
-        ln.push_back(nn[t]);
-        lc.push_back(p);
-        p[0] += step[d][0];
-        p[1] += step[d][1];
-      }
+    long sum[4];
+    {
+      const std::string why = internal::walk_lattice_loop(brep, S.loops[l], sc.directions[l], cm, lname, ln, lc, sum);
+      if(!why.empty()) return lattice.fail(why);
     }
-    if(sum[0] != sum[2] || sum[1] != sum[3])
-      return fail(lname + " does not close in (i, j) space: +i " + std::to_string(sum[0]) + ", -i " + std::to_string(sum[2]) +
-                  ", +j " + std::to_string(sum[1]) + ", -j " + std::to_string(sum[3]) + " intervals");
-    if(sum[0] >= long(n)) return fail(lname + ": the hole is as wide as the flat loops (" + std::to_string(sum[0]) + " intervals)");
+    if(sum[0] >= long(n)) return lattice.fail(lname + ": the hole is as wide as the flat loops (" + std::to_string(sum[0]) + " intervals)");
     // column offset: the circular mean of (column of the node's angle - walked i); row offset
     double cx = 0, cy = 0, row = 0;
     for(std::size_t k = 0; k < ln.size(); ++k) {
@@ -1086,11 +1138,11 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
       for(int d = 0; d < 2; ++d) { lo[d] = (std::min)(lo[d], c[d]); hi[d] = (std::max)(hi[d], c[d]); }
     }
     if(lo[1] < 1 || hi[1] > long(m) - 1)
-      return fail(lname + ": the hole spans rows " + std::to_string(lo[1]) + " .. " + std::to_string(hi[1]) +
+      return lattice.fail(lname + ": the hole spans rows " + std::to_string(lo[1]) + " .. " + std::to_string(hi[1]) +
                   ", not strictly between the flat loops (rows 0 and " + std::to_string(m) + ")");
     for(std::size_t k = 0; k < ln.size(); ++k) {
       const std::size_t v = id(lc[k][0], lc[k][1]);
-      if(out.nodes[v] != none) return fail(lname + ": it touches another loop at lattice point (" + std::to_string(lc[k][0]) + ", " + std::to_string(lc[k][1]) + ")");
+      if(out.nodes[v] != none) return lattice.fail(lname + ": it touches another loop at lattice point (" + std::to_string(lc[k][0]) + ", " + std::to_string(lc[k][1]) + ")");
       out.nodes[v] = ln[k];
       double u = column_of(angle(mesh.nodes[ln[k]]));
       const long col = ((lc[k][0] % long(n)) + long(n)) % long(n);
@@ -1101,36 +1153,23 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
     }
     // cells inside the hole: winding number -1 about it (a ray towards +i crosses its j steps)
     const std::size_t wi = std::size_t(hi[0] - lo[0]), wj = std::size_t(hi[1] - lo[1]);
-    std::vector<int> crossings((wi + 1) * wj, 0);
-    for(std::size_t k = 0; k < lc.size(); ++k) {
-      const IJ &a = lc[k], &b = lc[(k + 1) % lc.size()];
-      if(a[0] == b[0]) crossings[std::size_t((std::min)(a[1], b[1]) - lo[1]) * (wi + 1) + std::size_t(a[0] - lo[0])] += b[1] > a[1] ? 1 : -1;
-    }
-    for(std::size_t j = 0; j < wj; ++j) {
-      int acc = 0;
+    const std::vector<int> w = internal::lattice_windings({&lc}, lo[0], lo[1], wi, wj);
+    for(std::size_t j = 0; j < wj; ++j)
       for(std::size_t i = wi; i-- > 0;) {
-        acc += crossings[j * (wi + 1) + i + 1];
+        const int acc = w[j * wi + i];
         if(acc == 0) continue;
-        if(acc != -1) return fail(lname + ": the hole turns the wrong way in (i, j) space (its directions do not match the flat loops')");
+        if(acc != -1) return lattice.fail(lname + ": the hole turns the wrong way in (i, j) space (its directions do not match the flat loops')");
         char& cell = out.cells[std::size_t(lo[1]) * n + j * n + std::size_t((((lo[0] + long(i)) % long(n)) + long(n)) % long(n))];
-        if(!cell) return fail(lname + ": it overlaps another hole in (i, j) space");
+        if(!cell) return lattice.fail(lname + ": it overlaps another hole in (i, j) space");
         cell = 0;
       }
-    }
   }
   // 4. lattice points: loop nodes on a cell inside; interior points with all four cells inside
-  auto cell = [&](long i, long j) { return j >= 0 && j < long(m) && out.cells[std::size_t(j) * n + std::size_t(((i % long(n)) + long(n)) % long(n))] != 0; };
-  std::vector<IJ> inner;
-  for(long j = 0; j <= long(m); ++j)
-    for(long i = 0; i < long(n); ++i) {
-      const int around = int(cell(i - 1, j - 1)) + int(cell(i, j - 1)) + int(cell(i - 1, j)) + int(cell(i, j));
-      const bool boundary = out.nodes[id(i, j)] != none;
-      if(boundary && around == 0)
-        return fail(name + ": boundary lattice point (" + std::to_string(i) + ", " + std::to_string(j) + ") is on no cell inside the surface");
-      if(!boundary && around != 0 && around != 4)
-        return fail(name + ": lattice point (" + std::to_string(i) + ", " + std::to_string(j) + ") is on the border of a hole but on no loop");
-      if(!boundary && around == 4) inner.push_back({{i, j}});
-    }
+  std::vector<IJ> inner, reflex;
+  {
+    const std::string why = lattice.lattice_points("a hole", inner, reflex);
+    if(!why.empty()) return lattice.fail(why);
+  }
   // 5. placement: the discrete Laplace equation in (column, axial fraction), lifted, projected
   static const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   std::vector<long> unk(out.nodes.size(), -1);
@@ -1158,7 +1197,7 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
     Eigen::SparseMatrix<double> M(nu, nu);
     M.setFromTriplets(trip.begin(), trip.end());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
-    if(solver.info() != Eigen::Success) return fail(name + ": the lattice Laplacian could not be factorised");
+    if(solver.info() != Eigen::Success) return lattice.fail(name + ": the lattice Laplacian could not be factorised");
     const Eigen::MatrixXd x = solver.solve(rhs);
     double rA = 0, rB = 0;
     for(std::size_t c = 0; c < n; ++c) { rA += radius(mesh.nodes[A[c]]) / double(n); rB += radius(mesh.nodes[B[c]]) / double(n); }
@@ -1172,20 +1211,7 @@ inline bool mesh_periodic_surface_with_holes(const Faceted_brep& brep, Index s, 
       out.nodes[id(inner[k][0], inner[k][1])] = mesh.add_node(geo.project(q), Mesh_node_owner{2, S.id});
     }
   }
-  internal::Quad_normal_frame frame;
-  internal::grid_quads(mesh, out, geo, quads, frame);
-  std::vector<internal::Lattice_stencil> st;
-  for(const IJ& c : inner) {
-    internal::Lattice_stencil t;
-    t[0] = out.nodes[id(c[0], c[1])];
-    for(int k = 0; k < 4; ++k) t[std::size_t(k) + 1] = out.nodes[id(c[0] + nb[k][0], c[1] + nb[k][1])];
-    st.push_back(t);
-  }
-  internal::smooth_stencils(mesh, st, frame, geo, smoothing_iterations);
-  std::size_t folded = 0;
-  internal::grid_quality(mesh, frame, geo, &folded);
-  if(folded) return fail(name + ": " + std::to_string(folded) + " folded quad(s) after placing the lattice");
-  return true;
+  return lattice.finish(geo, inner, smoothing_iterations);
 }
 
 } // namespace Sweep
