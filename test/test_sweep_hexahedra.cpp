@@ -1121,11 +1121,54 @@ BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refu
   BOOST_TEST(!internal::is_height_field(f, f.surface_index(5), Faceted_brep::Vector_3(1, 0, 0), why));  // 90 degrees off
 }
 
-// What imprinting refuses, with the reason: imprints that cross.
+// Blind holes from both sides whose outlines cross, seen along the sweep (Cai & Tautges 2014,
+// Algorithm 4): blind_holes_crossing.geo (one hole from the top over one from the bottom: four faces
+// in the arrangement, outside, top hole only, bottom hole only, both) and three_holes_crossing.geo
+// (two holes from the top, each crossing one from the bottom: six faces). The interval assignment
+// puts a column of both walls at each crossing point (Interval_assignment::crossing_nodes: the
+// rim's and the floor's nodes of both walls there), the columns are one node of the arrangement
+// and every face is one piece; every cap is split.
+BOOST_AUTO_TEST_CASE(multisweeps_whose_hole_outlines_cross_are_meshed)
+{
+  struct Case { const char* file; int volume; std::size_t crossings, pieces; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
+  for(const Case& c : {Case{"geo/multisweep/blind_holes_crossing.msh", 4, 2, 4, {3, 5, 9, 10}, 3060, 0.45},
+                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3453, 0.42}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC);
+      const auto& ia = r->surfaces.intervals;
+      BOOST_REQUIRE(ia.feasible);
+      BOOST_REQUIRE_EQUAL(ia.crossing_nodes.size(), c.crossings);
+      const Sweep_mesh& m = r->surfaces.mesh;
+      for(const auto& cn : ia.crossing_nodes) {
+        BOOST_TEST(cn.size() == 4u);  // the rim and the floor of each wall
+        for(const auto& x : cn) {
+          const Sweep_mesh::Point_3& p = m.nodes[r->surfaces.curves.curve_nodes[x.first][x.second]];
+          const Sweep_mesh::Point_3& q = m.nodes[r->surfaces.curves.curve_nodes[cn[0].first][cn[0].second]];
+          BOOST_TEST(std::hypot(p.x() - q.x(), p.y() - q.y()) < 1e-3);  // one point seen along z
+        }
+      }
+      internal::Triangle_projector input;
+      const double diag = input_triangulation(r->brep, input);
+      const Volume_hexahedra* v = r->hex.volume(c.volume);
+      BOOST_REQUIRE(v != nullptr);
+      BOOST_TEST(v->reason == "");
+      BOOST_REQUIRE(v->meshed());
+      BOOST_TEST(v->pieces == c.pieces);
+      BOOST_TEST(v->imprinted_surfaces == c.imprinted);
+      BOOST_TEST(v->hexahedra == c.hexahedra);
+      BOOST_TEST(v->min_scaled_jacobian() >= c.min_quality);
+      check_volume(*r, *v, input, diag);
+    }
+}
+
+// What imprinting refuses, with the reason: imprints that cross where a wall is not along the
+// sweep (a tapered hole from the top over a straight one from the bottom: the crossing points of
+// the imprints move from layer to layer, no column can stand at them).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
-      {"geo/multisweep/blind_holes_crossing.msh", "cross each other"},
+      {"geo/multisweep/tapered_holes_crossing.msh", "cross each other"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

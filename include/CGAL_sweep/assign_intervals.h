@@ -53,6 +53,7 @@
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/internal/surface_measures.h>
 #include <CGAL_sweep/internal/union_find.h>
+#include <CGAL_sweep/internal/wall_crossings.h>
 
 #ifdef CGAL_USE_GLPK
 #include <glpk.h>
@@ -129,6 +130,15 @@ struct Interval_assignment
   /// intervals in the piece), the counts summing to curve_intervals: the curves along the sectors
   /// of a periodic surface with holes (Interval_options::hole_columns) are meshed sector by sector.
   std::vector<std::vector<std::pair<double, int>>> curve_pieces;
+  /// The points where the outlines of two walls of a multisweep cross, seen along the sweep
+  /// (internal::multisweep_wall_crossings(): periodic linking surfaces along the sweep on disjoint
+  /// levels, a blind hole from the top over one from the bottom). Each wall gets a lattice column
+  /// there (a sector break), and every arc of its loops between two successive crossing points has
+  /// an even count, so that every face of the imprinted arrangement has an even boundary (Shepherd
+  /// et al. 2000, §3.1.3). Per point: the curve nodes there, each (curve index, index of the node
+  /// in the curve's mesh: Curve_meshes::curve_nodes), on the loops of both walls; empty where the
+  /// sectors of a wall were dropped (its component had no solution with them).
+  std::vector<std::vector<std::pair<Index, std::size_t>>> crossing_nodes;
   /// When infeasible: an irreducible (or, after max_conflict_solves, a small) set of conflicting
   /// constraint groups: surfaces (their scheme), sweeps (volume id, linking or cap surface id) and
   /// hard counts (curve ids).
@@ -720,16 +730,21 @@ inline void improve_loop_parities(const Iv_program& P, std::size_t nc, const std
 // (the surface keeps the closing rows of its holes only) when a curve has no i/j direction, when
 // the two ends of a side along the axis are more than `tol` apart in angle, when an i curve
 // spans no sector or several times, or when its turn about the axis does not match its sectors.
+// `extra` are more points whose angles cut the surface (where the wall's imprint crosses another
+// wall's, internal::multisweep_wall_crossings()); `extra_breaks` gets the break of each.
 struct Periodic_sector_span
 {
   Index curve;
   std::vector<std::size_t> sectors;  // in the curve's node order
   std::vector<double> ends;          // arc-length fraction along the curve at the end of each sector
+  std::vector<std::size_t> breaks;   // the break at the start of each sector and at the curve's end
 };
 
 inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::vector<std::vector<int>>& directions,
                                   Index f0, Index f1, double tol, std::vector<double>& widths,
-                                  std::vector<Periodic_sector_span>& spans)
+                                  std::vector<Periodic_sector_span>& spans,
+                                  const std::vector<Faceted_brep::Point_3>& extra = {},
+                                  std::vector<std::size_t>* extra_breaks = nullptr)
 {
   typedef Faceted_brep::Vector_3 V3;
   const auto& S = brep.surfaces[s];
@@ -785,10 +800,11 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
     }
   if(!(e1.squared_length() > 0)) return false;
   const V3 e2 = CGAL::cross_product(ax, e1);
-  auto angle_of = [&](Node_index q) {
-    const V3 d = (brep.points[q] - CGAL::ORIGIN) - c0;
+  auto angle_at = [&](const Faceted_brep::Point_3& x) {
+    const V3 d = (x - CGAL::ORIGIN) - c0;
     return std::atan2(d * e2, d * e1);
   };
+  auto angle_of = [&](Node_index q) { return angle_at(brep.points[q]); };
   auto wrap = [](double x) { return x - 2 * CGAL_PI * std::floor((x + CGAL_PI) / (2 * CGAL_PI)); };  // to [-pi, pi)
   // the vertices, joined along the j curves
   std::map<Index, std::size_t> local;
@@ -796,7 +812,8 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
   for(const auto& L : S.loops)
     for(const auto& u : L.uses)
       if(local.emplace(u.start_vertex, verts.size()).second) verts.push_back(u.start_vertex);
-  Union_find uf(verts.size());
+  const std::size_t nv = verts.size(), nx = nv + extra.size();  // the extra points after the vertices
+  Union_find uf(nx);
   for(Index l = 0; l < S.loops.size(); ++l) {
     const auto& L = S.loops[l];
     if(directions[l].size() != L.uses.size()) return false;
@@ -807,11 +824,12 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
     }
   }
   // one angle per class (circular mean), classes within `tol` of each other merged
-  std::vector<double> vangle(verts.size());
-  for(std::size_t v = 0; v < verts.size(); ++v) vangle[v] = angle_of(brep.vertices[verts[v]].node);
+  std::vector<double> vangle(nx);
+  for(std::size_t v = 0; v < nv; ++v) vangle[v] = angle_of(brep.vertices[verts[v]].node);
+  for(std::size_t v = nv; v < nx; ++v) vangle[v] = angle_at(extra[v - nv]);
   auto class_angles = [&]() {  // (angle, class root), sorted
     std::map<std::size_t, std::pair<double, double>> sum;
-    for(std::size_t v = 0; v < verts.size(); ++v) {
+    for(std::size_t v = 0; v < nx; ++v) {
       auto& q = sum[uf.find(v)];
       q.first += std::cos(vangle[v]);
       q.second += std::sin(vangle[v]);
@@ -833,8 +851,12 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
   const std::size_t K = breaks.size();
   std::map<std::size_t, std::size_t> break_of;
   for(std::size_t b = 0; b < K; ++b) break_of[breaks[b].second] = b;
-  for(std::size_t v = 0; v < verts.size(); ++v)
+  for(std::size_t v = 0; v < nx; ++v)
     if(std::abs(wrap(vangle[v] - breaks[break_of[uf.find(v)]].first)) > tol) return false;  // a side that turns about the axis
+  if(extra_breaks) {
+    extra_breaks->clear();
+    for(std::size_t v = nv; v < nx; ++v) extra_breaks->push_back(break_of[uf.find(v)]);
+  }
   widths.assign(K, 0);
   for(std::size_t b = 0; b < K; ++b) {
     widths[b] = b + 1 < K ? breaks[b + 1].first - breaks[b].first : breaks[0].first + 2 * CGAL_PI - breaks[b].first;
@@ -869,9 +891,11 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
       sp.curve = u.curve;
       double covered = 0;
       std::vector<double> cum;  // angle from the start break to the end of each sector
+      sp.breaks.push_back(a);
       for(std::size_t t = 0; t < steps; ++t) {
         const std::size_t sec = sg > 0 ? (a + t) % K : (a + K - 1 - t) % K;
         sp.sectors.push_back(sec);
+        sp.breaks.push_back(sg > 0 ? (sec + 1) % K : sec);
         covered += widths[sec];
         cum.push_back(covered);
       }
@@ -898,6 +922,7 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
       if(!(sp.ends[0] > 0)) return false;
       if(u.reversed) {  // to the curve's node order
         std::reverse(sp.sectors.begin(), sp.sectors.end());
+        std::reverse(sp.breaks.begin(), sp.breaks.end());
         std::vector<double> e;
         for(std::size_t t = sp.ends.size() - 1; t-- > 0;) e.push_back(1.0 - sp.ends[t]);
         e.push_back(1.0);
@@ -979,6 +1004,15 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         const Index ls = brep.surface_index(id);
         if(ls != invalid_index) multisweep_linking[ls] = 1;
       }
+  // where the imprints of two walls of a multisweep cross: more sector breaks on both walls
+  const std::vector<internal::Wall_crossing> crossings = internal::multisweep_wall_crossings(brep, det, r.size);
+  std::vector<std::vector<Faceted_brep::Point_3>> crossing_points(ns);
+  std::vector<std::vector<std::size_t>> crossing_ids(ns), crossing_breaks(ns);
+  for(std::size_t x = 0; x < crossings.size(); ++x)
+    for(int w = 0; w < 2; ++w) {
+      crossing_points[crossings[x].wall[w]].push_back(crossings[x].point[w]);
+      crossing_ids[crossings[x].wall[w]].push_back(x);
+    }
   std::vector<std::size_t> periodic_var(ns, std::size_t(-1));
   auto loop_distance = [&](Index s) {
     // mean distance across the surface between its two loops: its area over the mean length of
@@ -1108,7 +1142,8 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       std::vector<double> widths;
       std::vector<internal::Periodic_sector_span> spans;
       if(opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) &&
-         internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans) &&
+         internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans,
+                                         crossing_points[s], &crossing_breaks[s]) &&
          widths.size() > 1 &&
          std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
         column_group[s] = P.add_group(P_t::SURFACE, S.id);
@@ -1123,7 +1158,22 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[s][sec], -1.0);
         }
         sector_spans[s] = spans;
-      }
+        // every arc between two successive crossing points even (the faces of the arrangement
+        // between the crossing walls are bounded by such arcs and by whole loops)
+        std::vector<std::size_t> cb = crossing_breaks[s];
+        std::sort(cb.begin(), cb.end());
+        cb.erase(std::unique(cb.begin(), cb.end()), cb.end());
+        if(cb.size() > 1)
+          for(std::size_t t = 0; t < cb.size(); ++t) {
+            const std::size_t half = P.add_var(0, 1e301, true);
+            hard_group_of_var.push_back(std::size_t(-1));
+            P_t::Row& R = P.add_row(0, 0, column_group[s]);
+            for(std::size_t sec = cb[t]; sec != cb[(t + 1) % cb.size()]; sec = (sec + 1) % widths.size())
+              R.terms.emplace_back(sector_vars[s][sec], 1.0);
+            R.terms.emplace_back(half, -2.0);
+          }
+      } else
+        crossing_breaks[s].clear();
     } else {  // paved
       for(const auto& L : S.loops) {
         if(opt.even_paved_curves)
@@ -1525,6 +1575,22 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(std::size_t t = 0; t < sp.sectors.size(); ++t) pc.emplace_back(sp.ends[t], int(std::lround(value[sector_vars[s][sp.sectors[t]]])));
         if(pc.size() < 2) pc.clear();  // one piece: even spacing
       }
+    }
+    r.crossing_nodes.assign(crossings.size(), std::vector<std::pair<Index, std::size_t>>());
+    for(Index s = 0; s < ns; ++s) {
+      if(crossing_breaks[s].empty() || column_group[s] == std::size_t(-1) || off[column_group[s]]) continue;
+      for(const auto& sp : sector_spans[s]) {
+        std::size_t at = 0;  // the node at the start of sector t
+        for(std::size_t t = 0; t < sp.breaks.size(); ++t) {
+          for(std::size_t k = 0; k < crossing_breaks[s].size(); ++k)
+            if(crossing_breaks[s][k] == sp.breaks[t]) r.crossing_nodes[crossing_ids[s][k]].emplace_back(sp.curve, at);
+          if(t < sp.sectors.size()) at += std::size_t(std::lround(value[sector_vars[s][sp.sectors[t]]]));
+        }
+      }
+    }
+    for(auto& cn : r.crossing_nodes) {
+      std::sort(cn.begin(), cn.end());
+      cn.erase(std::unique(cn.begin(), cn.end()), cn.end());
     }
     return r;
   }

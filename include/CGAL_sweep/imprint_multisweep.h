@@ -30,8 +30,12 @@
 ///  3. **Intersection processing** (Algorithm 4): the faces of the arrangement are the regions
 ///     between the projected loops (a constrained Delaunay triangulation of the columns with the
 ///     edges as constraints, flooded between constraints). Nested and disjoint loops and loops
-///     sharing edges are handled; loops whose projections cross are refused (the crossing points
-///     would need new curve nodes and a new interval assignment).
+///     sharing edges are handled. Loops whose projections cross are handled where they are the
+///     outlines of two periodic linking surfaces along the sweep on disjoint levels (blind holes
+///     from both sides): the interval assignment found the crossing points on the B-rep and put a
+///     lattice column of each wall there (Interval_assignment::crossing_nodes), and the two
+///     columns are one node of the arrangement (`same_columns`), so the loops meet at a node.
+///     Other crossings are refused: they would need new curve nodes.
 ///  4. **Surface matching** (Algorithm 5): a face of the arrangement is inside the material
 ///     between a cap facing up (the volume above it) and the next cap over it facing down; each
 ///     such stretch of layers is one one-to-one sweep, a *piece*. Caps must alternate along every
@@ -616,7 +620,8 @@ enum class Arrangement_frame
 /// periodic surface with holes, below and above a hole (mesh_periodic_surface_with_holes()): the
 /// rim under a window and the rim over it are one circle, so their columns are one node of the
 /// arrangement even where the faceted input puts their nodes a little apart (a column is merged
-/// only within a quarter of the shortest edge of the caps' loops).
+/// only within a quarter of the shortest edge of the caps' loops); also the nodes of two walls'
+/// loops where the walls' outlines cross (Interval_assignment::crossing_nodes).
 /// \throws Sweep_failure with the reason when the volume cannot be imprinted.
 /// `frame_choice` (and `frame_layer`): the layer whose frame the arrangement is in.
 inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
@@ -1074,7 +1079,9 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       why += "the linking surfaces are not parallel to the sweep (the columns move up to " + std::to_string(drift) +
              " across it; tapered or turning layers are not supported)";
     else
-      why += "imprints that cross need new curve nodes, not supported";
+      why += "imprints cross away from the columns that the interval assignment puts where the outlines of two periodic "
+             "linking surfaces along the sweep cross (internal::multisweep_wall_crossings()); other crossings need new curve "
+             "nodes, not supported";
     throw Sweep_failure(why);
   }
   // regions: triangles connected without crossing a constraint

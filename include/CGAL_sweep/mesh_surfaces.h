@@ -305,6 +305,10 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
           }
         }
       }
+      // the columns of two crossing walls at their crossing points (Interval_assignment::crossing_nodes)
+      for(const auto& cn : r.intervals.crossing_nodes)
+        for(std::size_t k = 1; k < cn.size(); ++k)
+          same_columns.emplace_back(r.curves.curve_nodes[cn[0].first][cn[0].second], r.curves.curve_nodes[cn[k].first][cn[k].second]);
       try {
         Imprinted_volume iv = internal::imprint_volume_checked(brep, vi, sw, r.curves, r.mesh, quads, opt.paving,
                                                                internal::Arrangement_frame::FINEST_CAP_LAYER, 0, same_columns);

@@ -1,0 +1,161 @@
+// Copyright (c) 2026 CGAL_sweep contributors. LGPL-3.0-or-later.
+#ifndef CGAL_SWEEP_INTERNAL_WALL_CROSSINGS_H
+#define CGAL_SWEEP_INTERNAL_WALL_CROSSINGS_H
+
+/// \file wall_crossings.h
+/// The points where the imprints of two walls of a multisweep cross (Cai & Tautges 2014,
+/// Algorithm 4, intersection processing): two periodic linking surfaces of one many-to-one or
+/// many-to-many volume that stand along the sweep on disjoint levels (a blind hole from the top
+/// and one from the bottom) whose outlines, seen along the sweep, cross. Each crossing point must
+/// be a node of both loops in the arrangement, so it is found on the B-rep's polylines before the
+/// interval assignment, which puts a lattice column of each wall there
+/// (internal::periodic_hole_sectors()).
+
+#include <CGAL_sweep/Faceted_brep.h>
+#include <CGAL_sweep/detect_sweep.h>
+#include <CGAL_sweep/internal/surface_measures.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep {
+namespace internal {
+
+/// One crossing point of two walls' outlines: the walls (surface indices) and the point on each
+/// wall's first flat loop (its polyline, in space) whose projection along the sweep is the crossing.
+struct Wall_crossing
+{
+  Index wall[2];
+  Faceted_brep::Point_3 point[2];
+};
+
+/// The polyline of loop `l` of surface `s`, closed implicitly (the first node is not repeated).
+inline std::vector<Node_index> loop_polyline(const Faceted_brep& brep, Index s, Index l)
+{
+  std::vector<Node_index> p;
+  for(const auto& u : brep.surfaces[s].loops[l].uses) {
+    std::vector<Node_index> nn = brep.curves[u.curve].nodes;
+    if(u.reversed) std::reverse(nn.begin(), nn.end());
+    for(std::size_t t = 0; t + 1 < nn.size(); ++t) p.push_back(nn[t]);
+  }
+  return p;
+}
+
+/// The crossings of the outlines of the walls of every multisweep volume of `det`: its periodic
+/// linking surfaces with two flat loops (all-i loops of the detection's directions) whose loops
+/// project onto each other along the sweep (every node of one within `0.1 size` of the other's
+/// projected polyline: a hole or a boss with walls parallel to the sweep, not a drafted or
+/// tapered one, whose imprints the slab maps of the imprinting move), taken in pairs on disjoint
+/// levels. A pair whose outlines meet an odd number of times (a tangency) gives none. The sweep
+/// direction is the first target's normal. Deterministic: volumes, walls and segments in order.
+inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
+{
+  typedef Faceted_brep::Vector_3 V3;
+  typedef std::pair<double, double> P2;
+  std::vector<Wall_crossing> out;
+  std::set<std::pair<Index, Index>> done;
+  for(const Volume_detection& vd : det.volumes) {
+    const Sweep_scheme& sw = vd.sweep;
+    if(!sw.has_sweep() || sw.variety == Sweep_variety::ONE_TO_ONE || sw.targets.empty()) continue;
+    const Index vi = brep.volume_index(sw.volume), ts = brep.surface_index(sw.targets[0]);
+    if(vi == invalid_index || ts == invalid_index) continue;
+    int o = 1;
+    for(const auto& vs : brep.volumes[vi].surfaces)
+      if(vs.surface == ts) o = vs.orientation;
+    const V3 up = mean_normal(brep, ts) * double(o);
+    if(!(up.squared_length() > 0)) continue;
+    const V3 t = std::abs(up.x()) < 0.6 ? V3(1, 0, 0) : V3(0, 1, 0);
+    V3 e1 = CGAL::cross_product(up, t);
+    e1 = e1 / std::sqrt(e1.squared_length());
+    const V3 e2 = CGAL::cross_product(up, e1);
+    auto project = [&](Node_index q) {
+      const V3 p = brep.points[q] - CGAL::ORIGIN;
+      return P2(p * e1, p * e2);
+    };
+    struct Wall { Index s; std::vector<Node_index> loop; std::vector<P2> uv; double lo, hi; };
+    std::vector<Wall> walls;
+    for(int id : sw.linking) {
+      const Index s = brep.surface_index(id);
+      if(s == invalid_index || det.surfaces[s].scheme != Surface_scheme::PERIODIC || brep.surfaces[s].loops.size() != 2) continue;
+      const auto& dirs = det.surfaces[s].directions;
+      if(dirs.size() != 2) continue;
+      bool flat = true;
+      for(const auto& d : dirs)
+        flat = flat && !d.empty() && (std::all_of(d.begin(), d.end(), [](int x) { return x == 0; }) ||
+                                      std::all_of(d.begin(), d.end(), [](int x) { return x == 2; }));
+      if(!flat) continue;
+      Wall w;
+      w.s = s;
+      w.loop = loop_polyline(brep, s, 0);
+      const std::vector<Node_index> other = loop_polyline(brep, s, 1);
+      if(w.loop.size() < 3 || other.size() < 3) continue;
+      for(Node_index q : w.loop) w.uv.push_back(project(q));
+      // along the sweep: every node of the other loop on the projected polyline of this one
+      const double tol2 = CGAL::square(0.1 * size);
+      bool along = true;
+      for(Node_index q : other) {
+        const P2 p = project(q);
+        double best = 1e300;
+        for(std::size_t i = 0; i < w.uv.size(); ++i) {
+          const P2 &a = w.uv[i], &b = w.uv[(i + 1) % w.uv.size()];
+          const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
+          double u = l2 > 0 ? ((p.first - a.first) * dx + (p.second - a.second) * dy) / l2 : 0;
+          u = (std::min)(1.0, (std::max)(0.0, u));
+          best = (std::min)(best, CGAL::square(a.first + u * dx - p.first) + CGAL::square(a.second + u * dy - p.second));
+        }
+        if(best > tol2) { along = false; break; }
+      }
+      if(!along) continue;
+      w.lo = 1e300;
+      w.hi = -1e300;
+      for(const auto& l : {w.loop, other})
+        for(Node_index q : l) {
+          const double h = (brep.points[q] - CGAL::ORIGIN) * up;
+          w.lo = (std::min)(w.lo, h);
+          w.hi = (std::max)(w.hi, h);
+        }
+      walls.push_back(w);
+    }
+    for(std::size_t i = 0; i < walls.size(); ++i)
+      for(std::size_t j = i + 1; j < walls.size(); ++j) {
+        const Wall &A = walls[i], &B = walls[j];
+        const double eps = 1e-6 * (std::max)(A.hi - A.lo, B.hi - B.lo);
+        if(!(A.hi <= B.lo + eps || B.hi <= A.lo + eps)) continue;  // overlapping levels: walls that meet in space
+        if(!done.insert(std::make_pair((std::min)(A.s, B.s), (std::max)(A.s, B.s))).second) continue;
+        std::vector<Wall_crossing> found;
+        const std::size_t na = A.uv.size(), nb = B.uv.size();
+        for(std::size_t a = 0; a < na; ++a) {
+          const P2 &p0 = A.uv[a], &p1 = A.uv[(a + 1) % na];
+          for(std::size_t b = 0; b < nb; ++b) {
+            const P2 &q0 = B.uv[b], &q1 = B.uv[(b + 1) % nb];
+            const double rx = p1.first - p0.first, ry = p1.second - p0.second, sx = q1.first - q0.first, sy = q1.second - q0.second;
+            const double den = rx * sy - ry * sx;
+            if(!(std::abs(den) > 0)) continue;
+            const double wx = q0.first - p0.first, wy = q0.second - p0.second;
+            const double s = (wx * sy - wy * sx) / den, u = (wx * ry - wy * rx) / den;
+            if(!(s >= 0 && s < 1 && u >= 0 && u < 1)) continue;  // half-open: a crossing at a node once
+            const Faceted_brep::Point_3 &x0 = brep.points[A.loop[a]], &x1 = brep.points[A.loop[(a + 1) % na]];
+            const Faceted_brep::Point_3 &y0 = brep.points[B.loop[b]], &y1 = brep.points[B.loop[(b + 1) % nb]];
+            Wall_crossing c;
+            c.wall[0] = A.s;
+            c.wall[1] = B.s;
+            c.point[0] = x0 + s * (x1 - x0);
+            c.point[1] = y0 + u * (y1 - y0);
+            found.push_back(c);
+          }
+        }
+        if(found.size() % 2 == 0) out.insert(out.end(), found.begin(), found.end());
+      }
+  }
+  return out;
+}
+
+} // namespace internal
+} // namespace Sweep
+} // namespace CGAL
+
+#endif
