@@ -30,7 +30,9 @@
 ///    axis of the loops' vertices cut a periodic surface into sectors, one integer count each, and
 ///    every curve along i is the sum of the sectors it spans (internal::periodic_hole_sectors(),
 ///    Interval_options::hole_columns; a group of its own, dropped where its component has no
-///    solution with it), so that the columns stand at the windows' vertices;
+///    solution with it), so that the columns stand at the windows' vertices; the points where the
+///    outlines of two walls of a multisweep cross, seen along the sweep, cut both walls too, and
+///    every arc of their loops between two such points is even (Interval_assignment::crossing_nodes);
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
