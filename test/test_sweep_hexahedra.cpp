@@ -1164,11 +1164,13 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_hole_outlines_cross_are_meshed)
 
 // What imprinting refuses, with the reason: imprints that cross where a wall is not along the
 // sweep (a tapered hole from the top over a straight one from the bottom: the crossing points of
-// the imprints move from layer to layer, no column can stand at them).
+// the imprints move from layer to layer, no column can stand at them), or where a crossed loop
+// bounds no periodic wall (a square pocket's map walls over a hole from the bottom).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
-      {"geo/multisweep/tapered_holes_crossing.msh", "cross each other"},
+      {"geo/multisweep/tapered_holes_crossing.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
+      {"geo/multisweep/pocket_hole_crossing.msh", "cross each other (2 crossing points): imprints cross away from the columns"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)
@@ -1176,7 +1178,7 @@ BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
       const auto r = run_model(c.first, Sweep_placement::HARMONIC);
       BOOST_TEST(r->surfaces.imprinted.empty());
       BOOST_REQUIRE(r->surfaces.skipped.size() == 1u);
-      BOOST_TEST(r->surfaces.skipped[0].reason.find(c.second) != std::string::npos);
+      BOOST_TEST(r->surfaces.skipped[0].reason.find(c.second) != std::string::npos, r->surfaces.skipped[0].reason);
       BOOST_TEST(r->surfaces.mesh.volumes.empty());
       BOOST_TEST(r->hex.volumes[0].status == Hex_status::MULTISWEEP);
     }

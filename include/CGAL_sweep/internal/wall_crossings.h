@@ -50,7 +50,8 @@ inline std::vector<Node_index> loop_polyline(const Faceted_brep& brep, Index s, 
 /// project onto each other along the sweep (every node of one within `0.1 size` of the other's
 /// projected polyline: a hole or a boss with walls parallel to the sweep, not a drafted or
 /// tapered one, whose imprints the slab maps of the imprinting move), taken in pairs on disjoint
-/// levels. A pair whose outlines meet an odd number of times (a tangency) gives none. The sweep
+/// levels. A pair whose outlines meet an odd number of times (a tangency) or at less than 10
+/// degrees (outlines that run together) gives none. The sweep
 /// direction is the first target's normal. Deterministic: volumes, walls and segments in order.
 inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
 {
@@ -127,6 +128,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         if(!(A.hi <= B.lo + eps || B.hi <= A.lo + eps)) continue;  // overlapping levels: walls that meet in space
         if(!done.insert(std::make_pair((std::min)(A.s, B.s), (std::max)(A.s, B.s))).second) continue;
         std::vector<Wall_crossing> found;
+        bool grazing = false;
         const std::size_t na = A.uv.size(), nb = B.uv.size();
         for(std::size_t a = 0; a < na; ++a) {
           const P2 &p0 = A.uv[a], &p1 = A.uv[(a + 1) % na];
@@ -138,6 +140,12 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
             const double wx = q0.first - p0.first, wy = q0.second - p0.second;
             const double s = (wx * sy - wy * sx) / den, u = (wx * ry - wy * rx) / den;
             if(!(s >= 0 && s < 1 && u >= 0 && u < 1)) continue;  // half-open: a crossing at a node once
+            // outlines that run together (the same circle on two levels, a groove) touch at grazing
+            // angles where their facets differ: no crossing of the pair is taken then
+            if(std::abs(den) < std::sin(10 * CGAL_PI / 180) * std::sqrt((rx * rx + ry * ry) * (sx * sx + sy * sy))) {
+              grazing = true;
+              continue;
+            }
             const Faceted_brep::Point_3 &x0 = brep.points[A.loop[a]], &x1 = brep.points[A.loop[(a + 1) % na]];
             const Faceted_brep::Point_3 &y0 = brep.points[B.loop[b]], &y1 = brep.points[B.loop[(b + 1) % nb]];
             Wall_crossing c;
@@ -148,7 +156,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
             found.push_back(c);
           }
         }
-        if(found.size() % 2 == 0) out.insert(out.end(), found.begin(), found.end());
+        if(!grazing && found.size() % 2 == 0) out.insert(out.end(), found.begin(), found.end());
       }
   }
   return out;
