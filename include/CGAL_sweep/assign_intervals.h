@@ -32,7 +32,8 @@
 ///    Interval_options::hole_columns; a group of its own, dropped where its component has no
 ///    solution with it), so that the columns stand at the windows' vertices; the points where the
 ///    outlines of two walls of a multisweep cross, seen along the sweep, cut both walls too, and
-///    every arc of their loops between two such points is even (Interval_assignment::crossing_nodes);
+///    every arc of their loops between two such points is even (Interval_assignment::crossing_nodes),
+///    and where two walls cross at two points every pair of their arcs has at least 6;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
@@ -733,7 +734,9 @@ inline void improve_loop_parities(const Iv_program& P, std::size_t nc, const std
 // the two ends of a side along the axis are more than `tol` apart in angle, when an i curve
 // spans no sector or several times, or when its turn about the axis does not match its sectors.
 // `extra` are more points whose angles cut the surface (where the wall's imprint crosses another
-// wall's, internal::multisweep_wall_crossings()); `extra_breaks` gets the break of each.
+// wall's, internal::multisweep_wall_crossings()); `extra_breaks` gets the break of each. An extra
+// point within `tol` of another break (a vertex, another extra point) returns false: the break
+// would not stand at it.
 struct Periodic_sector_span
 {
   Index curve;
@@ -856,6 +859,11 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
   for(std::size_t v = 0; v < nx; ++v)
     if(std::abs(wrap(vangle[v] - breaks[break_of[uf.find(v)]].first)) > tol) return false;  // a side that turns about the axis
   if(extra_breaks) {
+    // an extra point within `tol` of another break would move off its place: none is taken then
+    std::map<std::size_t, std::size_t> members;
+    for(std::size_t v = 0; v < nx; ++v) ++members[uf.find(v)];
+    for(std::size_t v = nv; v < nx; ++v)
+      if(members[uf.find(v)] > 1) return false;
     extra_breaks->clear();
     for(std::size_t v = nv; v < nx; ++v) extra_breaks->push_back(break_of[uf.find(v)]);
   }
@@ -1198,6 +1206,37 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(const auto& u : L.uses) lb.terms.emplace_back(u.curve, 1.0);
       }
     }
+  }
+  // two walls that cross at two points: the four faces around them (both, each only, neither) are
+  // each bounded by an arc of one wall and an arc of the other, at least 6 intervals for the
+  // all-quad mesher (a small lens would get 2 + 2)
+  for(std::size_t x = 0; x + 1 < crossings.size(); ++x) {
+    const Index A = crossings[x].wall[0], B = crossings[x].wall[1];
+    if((x > 0 && crossings[x - 1].wall[0] == A && crossings[x - 1].wall[1] == B) || crossings[x + 1].wall[0] != A ||
+       crossings[x + 1].wall[1] != B || (x + 2 < crossings.size() && crossings[x + 2].wall[0] == A && crossings[x + 2].wall[1] == B))
+      continue;  // not a pair that crosses exactly twice
+    if(crossing_breaks[A].empty() || crossing_breaks[B].empty()) continue;
+    // the two arcs of wall w between its breaks at crossings x and x + 1, as sector lists
+    auto arcs = [&](Index w, std::vector<std::vector<std::size_t>>& out) {
+      std::size_t b[2] = {0, 0};
+      for(std::size_t k = 0; k < crossing_ids[w].size(); ++k)
+        for(int e = 0; e < 2; ++e)
+          if(crossing_ids[w][k] == x + std::size_t(e)) b[e] = crossing_breaks[w][k];
+      if(b[0] == b[1]) return false;
+      const std::size_t K = sector_vars[w].size();
+      out.assign(2, {});
+      for(int e = 0; e < 2; ++e)
+        for(std::size_t sec = b[e]; sec != b[1 - e]; sec = (sec + 1) % K) out[std::size_t(e)].push_back(sector_vars[w][sec]);
+      return true;
+    };
+    std::vector<std::vector<std::size_t>> arcs_a, arcs_b;
+    if(!arcs(A, arcs_a) || !arcs(B, arcs_b)) continue;
+    for(const auto& ea : arcs_a)
+      for(const auto& eb : arcs_b) {
+        P_t::Row& R = P.add_row(6, 1e301, column_group[A]);
+        for(std::size_t v : ea) R.terms.emplace_back(v, 1.0);
+        for(std::size_t v : eb) R.terms.emplace_back(v, 1.0);
+      }
   }
   // soft: even sides between corners on the surfaces the all-quad mesher meshes
   if(opt.odd_side_cost > 0 && !opt.even_paved_curves)
