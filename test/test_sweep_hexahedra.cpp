@@ -926,7 +926,11 @@ BOOST_AUTO_TEST_CASE(an_arrangement_frame_that_inverts_hexahedra_falls_back_to_t
     BOOST_REQUIRE(sw.variety == Sweep_variety::MANY_TO_MANY);
     Sweep_mesh m0 = u->sm.mesh;
     auto q0 = u->quads;
-    const Imprinted_volume finest = internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m0, q0, paving);
+    // the rims under and over the window on one column, as mesh_surfaces() imprints it
+    const auto same = internal::same_arrangement_columns(u->sm, sw);
+    BOOST_TEST(!same.empty());
+    const Imprinted_volume finest = internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m0, q0, paving,
+                                                             internal::Arrangement_frame::FINEST_CAP_LAYER, 0, same);
     BOOST_TEST(finest.frame_layer == 0u);
     BOOST_TEST((finest.transitions == std::vector<std::size_t>{0, 4, 9, 12}));
     BOOST_TEST(internal::sweep_imprinted_volume(finest, m0, 0., false).meshed());

@@ -133,6 +133,40 @@ struct Surface_meshing
 
 namespace internal {
 
+// The pairs of nodes of a multisweep's linking meshes that stand on one column of its arrangement
+// (the `same_columns` of imprint_volume()): on a periodic linking surface with holes, the lattice
+// nodes under and over a hole on one lattice column; on two hole walls whose outlines cross, their
+// curve nodes at a crossing point (Interval_assignment::crossing_nodes). `r` holds the structured
+// meshes of the volume's linking surfaces.
+inline std::vector<std::pair<Mesh_node_index, Mesh_node_index>> same_arrangement_columns(const Surface_meshing& r, const Sweep_scheme& sw)
+{
+  std::vector<std::pair<Mesh_node_index, Mesh_node_index>> same_columns;
+  for(int id : sw.linking) {
+    const Structured_surface_mesh* gp = r.structured_mesh(id);
+    if(!gp || !gp->periodic || !gp->submap) continue;
+    const Structured_surface_mesh& g = *gp;
+    for(std::size_t i = 0; i < g.ni; ++i) {
+      Mesh_node_index below = Structured_surface_mesh::none;
+      bool gap = false;
+      for(std::size_t j = 0; j <= g.nj; ++j) {
+        const Mesh_node_index q = g.at(i, j);
+        if(q == Structured_surface_mesh::none) { gap = true; continue; }
+        if(gap && below != Structured_surface_mesh::none) same_columns.emplace_back(below, q);
+        below = q;
+        gap = false;
+      }
+    }
+  }
+  for(const auto& cn : r.intervals.crossing_nodes)
+    for(std::size_t k = 1; k < cn.size(); ++k)
+      same_columns.emplace_back(r.curves.curve_nodes[cn[0].first][cn[0].second], r.curves.curve_nodes[cn[k].first][cn[k].second]);
+  return same_columns;
+}
+
+} // namespace internal
+
+namespace internal {
+
 // The columns of a sweep through its linking quads (stacked and submapped linking surfaces
 // included): for every node of the source loops, the nodes above it layer by layer, walking the
 // quads away from the source (Cai & Tautges 2014, Algorithm 1, line 2), up to the target's
@@ -311,29 +345,7 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       for(int id : sw.targets) caps.push_back(brep.surface_index(id));
       std::vector<char> before(caps.size());
       for(std::size_t c = 0; c < caps.size(); ++c) before[c] = state[caps[c]] == 1;
-      // the lattice columns of its periodic linking surfaces with holes, across the holes
-      std::vector<std::pair<Mesh_node_index, Mesh_node_index>> same_columns;
-      for(int id : sw.linking) {
-        const Index s = brep.surface_index(id);
-        if(grid_of[s] < 0) continue;
-        const Structured_surface_mesh& g = r.structured[std::size_t(grid_of[s])];
-        if(!g.periodic || !g.submap) continue;
-        for(std::size_t i = 0; i < g.ni; ++i) {
-          Mesh_node_index below = Structured_surface_mesh::none;
-          bool gap = false;
-          for(std::size_t j = 0; j <= g.nj; ++j) {
-            const Mesh_node_index q = g.at(i, j);
-            if(q == Structured_surface_mesh::none) { gap = true; continue; }
-            if(gap && below != Structured_surface_mesh::none) same_columns.emplace_back(below, q);
-            below = q;
-            gap = false;
-          }
-        }
-      }
-      // the columns of two crossing walls at their crossing points (Interval_assignment::crossing_nodes)
-      for(const auto& cn : r.intervals.crossing_nodes)
-        for(std::size_t k = 1; k < cn.size(); ++k)
-          same_columns.emplace_back(r.curves.curve_nodes[cn[0].first][cn[0].second], r.curves.curve_nodes[cn[k].first][cn[k].second]);
+      const auto same_columns = internal::same_arrangement_columns(r, sw);
       try {
         Imprinted_volume iv = internal::imprint_volume_checked(brep, vi, sw, r.curves, r.mesh, quads, opt.paving,
                                                                internal::Arrangement_frame::FINEST_CAP_LAYER, 0, same_columns);
