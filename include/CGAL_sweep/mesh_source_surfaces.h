@@ -133,6 +133,28 @@ struct Chart_adjacency
     }
     return w;
   }
+  // Calls f(role, ux, uy, wx, wy) for every corner of the quads of v whose term moves with v, u =
+  // a - p and w = b - p being the edge vectors from the corner p to its next (a) and previous (b)
+  // corners: role 0 where v is p (u and w both move by -dv), 1 where v is a, 2 where v is b. The
+  // smoothers' gradients with respect to v follow by the chain rule.
+  template <class F>
+  void for_each_corner_moving_with(std::size_t v, const F& f) const
+  {
+    SPoint_2 x[4];
+    for(std::size_t q : vq[v]) {
+      int kv = 0;
+      for(int k = 0; k < 4; ++k) {
+        x[k] = m.uv[m.quads[q][k]];
+        if(m.quads[q][k] == v) kv = k;
+      }
+      for(int k = 0; k < 4; ++k) {
+        const int role = k == kv ? 0 : (k + 1) % 4 == kv ? 1 : (k + 3) % 4 == kv ? 2 : -1;
+        if(role < 0) continue;
+        const SPoint_2 &p = x[k], &a = x[(k + 1) % 4], &b = x[(k + 3) % 4];
+        f(role, a.x() - p.x(), a.y() - p.y(), b.x() - p.x(), b.y() - p.y());
+      }
+    }
+  }
 };
 
 // Guarded Laplacian smoothing of the free nodes: a node moves to the mean of its edge
@@ -192,27 +214,15 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
   // a = x_next - p, b = x_prev - p, the next corner of one and the previous corner of another
   auto gradient = [&](std::size_t v, double* g) {
     g[0] = g[1] = 0;
-    SPoint_2 x[4];
-    for(std::size_t q : vq[v]) {
-      int kv = 0;
-      for(int k = 0; k < 4; ++k) {
-        x[k] = m.uv[m.quads[q][k]];
-        if(m.quads[q][k] == v) kv = k;
-      }
-      for(int k = 0; k < 4; ++k) {
-        const int role = k == kv ? 0 : (k + 1) % 4 == kv ? 1 : (k + 3) % 4 == kv ? 2 : -1;
-        if(role < 0) continue;
-        const SPoint_2 &p = x[k], &a = x[(k + 1) % 4], &b = x[(k + 3) % 4];
-        const double ux = a.x() - p.x(), uy = a.y() - p.y(), wx = b.x() - p.x(), wy = b.y() - p.y();
-        const double en = ux * ux + uy * uy + wx * wx + wy * wy, det = ux * wy - uy * wx;
-        if(!(det > 0)) continue;
-        double dn[2], dd[2];
-        if(role == 0) { dn[0] = -2 * (ux + wx); dn[1] = -2 * (uy + wy); dd[0] = uy - wy; dd[1] = wx - ux; }
-        else if(role == 1) { dn[0] = 2 * ux; dn[1] = 2 * uy; dd[0] = wy; dd[1] = -wx; }
-        else { dn[0] = 2 * wx; dn[1] = 2 * wy; dd[0] = -uy; dd[1] = ux; }
-        for(int i = 0; i < 2; ++i) g[i] += dn[i] / (2 * det) - en * dd[i] / (2 * det * det);
-      }
-    }
+    adj.for_each_corner_moving_with(v, [&](int role, double ux, double uy, double wx, double wy) {
+      const double en = ux * ux + uy * uy + wx * wx + wy * wy, det = ux * wy - uy * wx;
+      if(!(det > 0)) return;
+      double dn[2], dd[2];
+      if(role == 0) { dn[0] = -2 * (ux + wx); dn[1] = -2 * (uy + wy); dd[0] = uy - wy; dd[1] = wx - ux; }
+      else if(role == 1) { dn[0] = 2 * ux; dn[1] = 2 * uy; dd[0] = wy; dd[1] = -wx; }
+      else { dn[0] = 2 * wx; dn[1] = 2 * wy; dd[0] = -uy; dd[1] = ux; }
+      for(int i = 0; i < 2; ++i) g[i] += dn[i] / (2 * det) - en * dd[i] / (2 * det * det);
+    });
   };
   std::fill(settled.begin(), settled.end(), 0);
   for(int it = 0; it < iterations; ++it) {
@@ -362,25 +372,14 @@ inline void lift_worst_spots(Chart_quad_mesh& m, int iterations)
     // corner p; v is p (both move by -dv), a or b of the corners of its quads
     auto soft_gradient = [&](std::size_t v, double* g) {
       g[0] = g[1] = 0;
-      for(std::size_t q : vq[v]) {
-        int kv = 0;
-        for(int k = 0; k < 4; ++k) {
-          x[k] = m.uv[m.quads[q][k]];
-          if(m.quads[q][k] == v) kv = k;
-        }
-        for(int i = 0; i < 4; ++i) {
-          const int role = i == kv ? 0 : (i + 1) % 4 == kv ? 1 : (i + 3) % 4 == kv ? 2 : -1;
-          if(role < 0) continue;
-          const SPoint_2 &p = x[i], &a = x[(i + 1) % 4], &b = x[(i + 3) % 4];
-          const double ux = a.x() - p.x(), uy = a.y() - p.y(), wx = b.x() - p.x(), wy = b.y() - p.y();
-          const double la2 = ux * ux + uy * uy, lb2 = wx * wx + wy * wy, l = std::sqrt(la2 * lb2);
-          if(!(l > 0)) continue;
-          const double sj = (ux * wy - uy * wx) / l, e = -beta * std::exp(-beta * (sj - qmin));
-          const double gu[2] = {wy / l - sj * ux / la2, -wx / l - sj * uy / la2};
-          const double gw[2] = {-uy / l - sj * wx / lb2, ux / l - sj * wy / lb2};
-          for(int c = 0; c < 2; ++c) g[c] += e * (role == 0 ? -(gu[c] + gw[c]) : role == 1 ? gu[c] : gw[c]);
-        }
-      }
+      adj.for_each_corner_moving_with(v, [&](int role, double ux, double uy, double wx, double wy) {
+        const double la2 = ux * ux + uy * uy, lb2 = wx * wx + wy * wy, l = std::sqrt(la2 * lb2);
+        if(!(l > 0)) return;
+        const double sj = (ux * wy - uy * wx) / l, e = -beta * std::exp(-beta * (sj - qmin));
+        const double gu[2] = {wy / l - sj * ux / la2, -wx / l - sj * uy / la2};
+        const double gw[2] = {-uy / l - sj * wx / lb2, ux / l - sj * wy / lb2};
+        for(int c = 0; c < 2; ++c) g[c] += e * (role == 0 ? -(gu[c] + gw[c]) : role == 1 ? gu[c] : gw[c]);
+      });
     };
     std::vector<SPoint_2> before(patch.size());
     for(std::size_t k = 0; k < patch.size(); ++k) before[k] = m.uv[patch[k]];
