@@ -154,6 +154,38 @@ BOOST_AUTO_TEST_CASE(meshing_models)
   check_model("geo/meshing/stacked_cylinders.msh", 2);
 }
 
+// A one-to-one volume whose caps' sharpest corners differ: the sharper cap is paved (its corner
+// of angle a caps any quad mesh at sin a, which the paver reaches) and its mesh is morphed onto the
+// blunter cap, whichever of them is the sweep's target.
+BOOST_AUTO_TEST_CASE(the_cap_with_the_sharper_corner_is_paved_and_the_other_morphed)
+{
+  struct Case
+  {
+    std::string file;
+    int sharp, blunt;       // surface ids
+    double corner_degrees;  // the sharp cap's sharpest corner
+  };
+  for(const Case& c : {Case{"geo/meshing/triangle_loft.msh", 5, 4, 20}, Case{"cad/hexme/msh/n04o_transition_prism.msh", 5, 3, 15}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      check_model(c.file, 1, 0.25);
+      const Meshed& M = meshed(c.file);
+      const SW::Sweep_scheme& sw = M.detection.detection.volumes.at(0).sweep;
+      BOOST_TEST(sw.targets.at(0) == c.sharp);  // the sweep still runs from the blunt cap
+      const SW::Surface_mesh_report* s = M.result.report(c.sharp);
+      const SW::Surface_mesh_report* b = M.result.report(c.blunt);
+      BOOST_REQUIRE(s != nullptr);
+      BOOST_REQUIRE(b != nullptr);
+      BOOST_TEST(std::string(SW::to_string(s->method)) == "pave");
+      BOOST_TEST(std::string(SW::to_string(b->method)) == "morph");
+      BOOST_TEST(s->quads == b->quads);
+      const double bound = std::sin(c.corner_degrees * CGAL_PI / 180);
+      BOOST_TEST(s->min_scaled_jacobian <= bound + 1e-3);
+      BOOST_TEST(s->min_scaled_jacobian > bound - 1e-3);
+      BOOST_TEST(b->min_scaled_jacobian > 0.29);  // 0.309 and 0.472 (paving the blunt cap left 0.305 and 0.258 on the sharp one)
+    }
+}
+
 BOOST_AUTO_TEST_CASE(cad_models)
 {
   check_model("cad/meshkit/msh/brick.msh", 1);

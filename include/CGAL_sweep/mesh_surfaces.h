@@ -14,7 +14,10 @@
 ///     meshed it already. A paved source needs only its curve meshes: with two threads or more it is
 ///     paved on a copy of the mesh while step 1 runs, and its new nodes are appended after those of
 ///     the linking surfaces, so the mesh is the serial one;
-///  3. its target gets the source mesh morphed by the harmonic cage (morph_source_mesh());
+///  3. its target gets the source mesh morphed by the harmonic cage (morph_source_mesh()). Where
+///     both caps are paved surfaces not meshed yet and the target has the sharper corner (a quad at
+///     a corner of angle a < 90 degrees scores at most sin a), the roles swap: the target is paved
+///     and its mesh is morphed onto the source, which has the room to take that topology;
 ///  4. the layers of the sweep are read off the linking quads (internal::linking_columns(), which
 ///     follows columns across submapped linking surfaces too): `Swept_volume_surfaces::layer_loops`
 ///     gives, for each layer k = 0 (source) .. L (target), the boundary loops of the layer, node m of
@@ -262,6 +265,13 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     reports[rep.surface] = rep;
     state[s] = ok ? 1 : -1;
   };
+  // the smallest interior angle (degrees) at the vertices of a surface's loops
+  auto sharpest_corner = [&](Index s) {
+    double a = 360;
+    for(const auto& L : brep.surfaces[s].loops)
+      for(const auto& u : L.uses) a = (std::min)(a, u.start_angle);
+    return a;
+  };
   // structured mesh of a map / submap / periodic surface
   auto mesh_structured = [&](Index s, int volume, std::string& why) {
     const Surface_classification& sc = det.surfaces[s];
@@ -313,17 +323,27 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       std::string why;
       bool done = false;
     };
+    // the cap that is paved: the source, or the target where both caps are paved surfaces not meshed
+    // yet and the target has the sharper corner (by more than 5 degrees): a quad at a corner of angle
+    // a < 90 degrees scores at most sin a, so the sharper cap is paved for itself and the morph
+    // carries its topology to the blunter one, which has the room to take it
+    bool pave_target = false;
+    if(sw.variety == Sweep_variety::ONE_TO_ONE && sw.sources.size() == 1 && sw.targets.size() == 1) {
+      const Index s0 = brep.surface_index(sw.sources[0]), t0 = brep.surface_index(sw.targets[0]);
+      pave_target = state[s0] == 0 && state[t0] == 0 && det.surfaces[s0].scheme == Surface_scheme::PAVE &&
+                    det.surfaces[t0].scheme == Surface_scheme::PAVE && sharpest_corner(t0) < sharpest_corner(s0) - 5;
+    }
     std::future<Paved_source> early;
     const std::size_t early_base = r.mesh.nodes.size();
-    if(threads > 1 && sw.variety == Sweep_variety::ONE_TO_ONE && sw.sources.size() == 1 &&
-       state[brep.surface_index(sw.sources[0])] == 0 && det.surfaces[brep.surface_index(sw.sources[0])].scheme == Surface_scheme::PAVE) {
-      const Index ss = brep.surface_index(sw.sources[0]);
-      early = std::async(std::launch::async, [&brep, &r, &opt, ss, base = r.mesh]() mutable {
-        Paved_source p;
-        p.mesh = std::move(base);
-        p.done = mesh_paved_surface(brep, ss, r.curves, p.mesh, p.quads, p.why, opt.paving);
-        return p;
-      });
+    if(threads > 1 && sw.variety == Sweep_variety::ONE_TO_ONE && sw.sources.size() == 1) {
+      const Index pc = brep.surface_index(pave_target ? sw.targets[0] : sw.sources[0]);
+      if(state[pc] == 0 && det.surfaces[pc].scheme == Surface_scheme::PAVE)
+        early = std::async(std::launch::async, [&brep, &r, &opt, pc, base = r.mesh]() mutable {
+          Paved_source p;
+          p.mesh = std::move(base);
+          p.done = mesh_paved_surface(brep, pc, r.curves, p.mesh, p.quads, p.why, opt.paving);
+          return p;
+        });
     }
     // 1. linking surfaces
     bool ok = true;
@@ -360,7 +380,9 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       continue;
     }
     const Index ss = brep.surface_index(sw.sources[0]), ts = brep.surface_index(sw.targets[0]);
-    // 2. source
+    const Index pc = pave_target ? ts : ss;
+    const int pc_id = pave_target ? sw.targets[0] : sw.sources[0];
+    // 2. source (or the target, pave_target)
     if(early.valid()) {
       Paved_source p = early.get();
       const Mesh_node_index shift = Mesh_node_index(r.mesh.nodes.size() - early_base);
@@ -370,9 +392,12 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       for(auto& q : p.quads)
         for(Mesh_node_index& n : q)
           if(n >= early_base) n += shift;
-      quads[ss] = std::move(p.quads);
-      record(ss, vid, Surface_mesh_method::PAVE, p.done, p.why);
+      quads[pc] = std::move(p.quads);
+      record(pc, vid, Surface_mesh_method::PAVE, p.done, p.why);
       why = p.why;
+    } else if(pave_target) {
+      bool done = mesh_paved_surface(brep, ts, r.curves, r.mesh, quads[ts], why, opt.paving);
+      record(ts, vid, Surface_mesh_method::PAVE, done, why);
     } else if(state[ss] == 0) {
       const Surface_scheme sch = det.surfaces[ss].scheme;
       if(sch == Surface_scheme::MAP || sch == Surface_scheme::PERIODIC) mesh_structured(ss, vid, why);
@@ -385,7 +410,10 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
         record(ss, vid, Surface_mesh_method::PAVE, done, why);
       }
     }
-    if(state[ss] != 1) { skip("source surface " + std::to_string(sw.sources[0]) + ": " + reports[sw.sources[0]].reason); continue; }
+    if(state[pc] != 1) {
+      skip(std::string(pave_target ? "target" : "source") + " surface " + std::to_string(pc_id) + ": " + reports[pc_id].reason);
+      continue;
+    }
     // 4 (first). layers from the linking meshes
     std::vector<std::vector<Mesh_node_index>> sloops;
     for(const auto& L : brep.surfaces[ss].loops) sloops.push_back(r.curves.loop_nodes(L));
@@ -413,8 +441,14 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     if(!ok) { skip(why); continue; }
     std::unordered_map<Mesh_node_index, Mesh_node_index> image;
     for(const auto& c : column) image[c.first] = c.second.back();
-    // 3. target
-    if(state[ts] == 0) {
+    // 3. target (or the source, pave_target)
+    if(pave_target) {
+      std::unordered_map<Mesh_node_index, Mesh_node_index> back;
+      for(const auto& c : column) back[c.second.back()] = c.first;
+      bool done = morph_source_mesh(brep, ts, ss, r.curves, r.mesh, quads[ts], back, quads[ss], why, opt.paving.smoothing_iterations);
+      record(ss, vid, Surface_mesh_method::MORPH, done, why);
+      if(state[ss] != 1) { skip("source surface " + std::to_string(sw.sources[0]) + ": " + reports[sw.sources[0]].reason); continue; }
+    } else if(state[ts] == 0) {
       bool done = morph_source_mesh(brep, ss, ts, r.curves, r.mesh, quads[ss], image, quads[ts], why, opt.paving.smoothing_iterations);
       record(ts, vid, Surface_mesh_method::MORPH, done, why);
     } else if(state[ts] == 1)
