@@ -168,7 +168,8 @@ BOOST_AUTO_TEST_CASE(the_cap_with_the_sharper_corner_is_paved_and_the_other_morp
   for(const Case& c : {Case{"geo/meshing/triangle_loft.msh", 5, 4, 20}, Case{"cad/hexme/msh/n04o_transition_prism.msh", 5, 3, 15}})
     BOOST_TEST_CONTEXT(c.file)
     {
-      check_model(c.file, 1, 0.25);
+      const double bound = std::sin(c.corner_degrees * CGAL_PI / 180);
+      check_model(c.file, 1, (std::min)(0.3, bound - 1e-3));  // 0.3 where the corners allow it
       const Meshed& M = meshed(c.file);
       const SW::Sweep_scheme& sw = M.detection.detection.volumes.at(0).sweep;
       BOOST_TEST(sw.targets.at(0) == c.sharp);  // the sweep still runs from the blunt cap
@@ -179,7 +180,6 @@ BOOST_AUTO_TEST_CASE(the_cap_with_the_sharper_corner_is_paved_and_the_other_morp
       BOOST_TEST(std::string(SW::to_string(s->method)) == "pave");
       BOOST_TEST(std::string(SW::to_string(b->method)) == "morph");
       BOOST_TEST(s->quads == b->quads);
-      const double bound = std::sin(c.corner_degrees * CGAL_PI / 180);
       BOOST_TEST(s->min_scaled_jacobian <= bound + 1e-3);
       BOOST_TEST(s->min_scaled_jacobian > bound - 1e-3);
       BOOST_TEST(b->min_scaled_jacobian > 0.29);  // 0.309 and 0.472 (paving the blunt cap left 0.305 and 0.258 on the sharp one)
@@ -197,9 +197,8 @@ BOOST_AUTO_TEST_CASE(cad_models)
   check_model("cad/hexme/msh/s01o_cube.msh", 1);
   check_model("cad/hexme/msh/s02o_prism.msh", 1);
   check_model("cad/hexme/msh/s03o_pentagon.msh", 1);
-  // a loft from an 80-degree to a 150-degree triangle corner: the corner quad of the morphed source
-  // mesh cannot reach 0.3 there (sin 150 = 0.5 at best at that corner, less at its others)
-  check_model("cad/hexme/msh/n04o_transition_prism.msh", 1, 0.2);
+  // n04o_transition_prism (a loft from a triangle with 50-degree to one with 15-degree corners):
+  // the_cap_with_the_sharper_corner_is_paved_and_the_other_morphed
 }
 
 // Sweeps along curved paths: the layer count across a periodic linking surface follows the length
