@@ -89,7 +89,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <thread>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -1311,7 +1310,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     for(std::size_t k = 0; k < by_size.size(); ++k) by_size[k] = k;
     std::stable_sort(by_size.begin(), by_size.end(),
                      [&](std::size_t x, std::size_t y) { return pavings[x].cq.uv.size() > pavings[y].cq.uv.size(); });
-    const unsigned threads = paving.number_of_threads ? paving.number_of_threads : (std::max)(1u, std::thread::hardware_concurrency());
+    const unsigned threads = internal::threads_or_all_cores(paving.number_of_threads);
     parallel_for(by_size.size(), threads, [&](std::size_t k) {
       Face_paving& fp = pavings[by_size[k]];
       try {

@@ -31,6 +31,7 @@
 #include <CGAL_sweep/assign_intervals.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/imprint_multisweep.h>
+#include <CGAL_sweep/internal/parallel.h>
 #include <CGAL_sweep/internal/sweep/sweep_layers.h>
 #include <CGAL_sweep/mesh_curves.h>
 #include <CGAL_sweep/mesh_mapped_surfaces.h>
@@ -42,7 +43,6 @@
 #include <map>
 #include <set>
 #include <string>
-#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -166,10 +166,6 @@ inline std::vector<std::pair<Mesh_node_index, Mesh_node_index>> same_arrangement
   return same_columns;
 }
 
-} // namespace internal
-
-namespace internal {
-
 // The columns of a sweep through its linking quads (stacked and submapped linking surfaces
 // included): for every node of the source loops, the nodes above it layer by layer, walking the
 // quads away from the source (Cai & Tautges 2014, Algorithm 1, line 2), up to the target's
@@ -244,8 +240,10 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     return r;
   }
   r.curves = mesh_curves(brep, r.intervals, r.mesh);
+  // the curve nodes come first; a paver reads no other node
+  const std::size_t curve_nodes = r.mesh.nodes.size();
   const std::size_t ns = brep.surfaces.size();
-  const unsigned threads = opt.paving.number_of_threads ? opt.paving.number_of_threads : (std::max)(1u, std::thread::hardware_concurrency());
+  const unsigned threads = internal::threads_or_all_cores(opt.paving.number_of_threads);
   std::vector<int> state(ns, 0);  // 0 not meshed, 1 meshed, -1 failed
   std::vector<std::vector<Sweep_mesh::Quad>> quads(ns);
   std::vector<int> grid_of(ns, -1);
@@ -315,7 +313,7 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     auto skip = [&](const std::string& why) { r.skipped.push_back(Skipped_volume{vid, why}); };
     if(!sw.has_sweep()) { skip("not sweepable" + (sw.reason.empty() ? std::string() : ": " + sw.reason)); continue; }
     std::string why;
-    // 2 (early). a paved source, on a copy of the mesh while the linking surfaces are meshed
+    // 2 (early). a paved source, on a copy of the curve nodes while the linking surfaces are meshed
     struct Paved_source
     {
       Sweep_mesh mesh;
@@ -334,13 +332,13 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
                     det.surfaces[t0].scheme == Surface_scheme::PAVE && sharpest_corner(t0) < sharpest_corner(s0) - 5;
     }
     std::future<Paved_source> early;
-    const std::size_t early_base = r.mesh.nodes.size();
     if(threads > 1 && sw.variety == Sweep_variety::ONE_TO_ONE && sw.sources.size() == 1) {
       const Index pc = brep.surface_index(pave_target ? sw.targets[0] : sw.sources[0]);
       if(state[pc] == 0 && det.surfaces[pc].scheme == Surface_scheme::PAVE)
-        early = std::async(std::launch::async, [&brep, &r, &opt, pc, base = r.mesh]() mutable {
+        early = std::async(std::launch::async, [&brep, &r, &opt, pc, curve_nodes]() {
           Paved_source p;
-          p.mesh = std::move(base);
+          p.mesh.nodes.assign(r.mesh.nodes.begin(), r.mesh.nodes.begin() + std::ptrdiff_t(curve_nodes));
+          p.mesh.node_owners.assign(r.mesh.node_owners.begin(), r.mesh.node_owners.begin() + std::ptrdiff_t(curve_nodes));
           p.done = mesh_paved_surface(brep, pc, r.curves, p.mesh, p.quads, p.why, opt.paving);
           return p;
         });
@@ -385,13 +383,13 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     // 2. source (or the target, pave_target)
     if(early.valid()) {
       Paved_source p = early.get();
-      const Mesh_node_index shift = Mesh_node_index(r.mesh.nodes.size() - early_base);
-      r.mesh.nodes.insert(r.mesh.nodes.end(), p.mesh.nodes.begin() + std::ptrdiff_t(early_base), p.mesh.nodes.end());
-      r.mesh.node_owners.insert(r.mesh.node_owners.end(), p.mesh.node_owners.begin() + std::ptrdiff_t(early_base),
+      const Mesh_node_index shift = Mesh_node_index(r.mesh.nodes.size() - curve_nodes);
+      r.mesh.nodes.insert(r.mesh.nodes.end(), p.mesh.nodes.begin() + std::ptrdiff_t(curve_nodes), p.mesh.nodes.end());
+      r.mesh.node_owners.insert(r.mesh.node_owners.end(), p.mesh.node_owners.begin() + std::ptrdiff_t(curve_nodes),
                                 p.mesh.node_owners.end());
       for(auto& q : p.quads)
         for(Mesh_node_index& n : q)
-          if(n >= early_base) n += shift;
+          if(n >= curve_nodes) n += shift;
       quads[pc] = std::move(p.quads);
       record(pc, vid, Surface_mesh_method::PAVE, p.done, p.why);
       why = p.why;
@@ -439,22 +437,24 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
       } catch(const internal::Sweep_failure& e) { ok = false; why = e.what(); }
     }
     if(!ok) { skip(why); continue; }
-    std::unordered_map<Mesh_node_index, Mesh_node_index> image;
-    for(const auto& c : column) image[c.first] = c.second.back();
-    // 3. target (or the source, pave_target)
-    if(pave_target) {
-      std::unordered_map<Mesh_node_index, Mesh_node_index> back;
-      for(const auto& c : column) back[c.second.back()] = c.first;
-      bool done = morph_source_mesh(brep, ts, ss, r.curves, r.mesh, quads[ts], back, quads[ss], why, opt.paving.smoothing_iterations);
-      record(ss, vid, Surface_mesh_method::MORPH, done, why);
-      if(state[ss] != 1) { skip("source surface " + std::to_string(sw.sources[0]) + ": " + reports[sw.sources[0]].reason); continue; }
-    } else if(state[ts] == 0) {
-      bool done = morph_source_mesh(brep, ss, ts, r.curves, r.mesh, quads[ss], image, quads[ts], why, opt.paving.smoothing_iterations);
-      record(ts, vid, Surface_mesh_method::MORPH, done, why);
-    } else if(state[ts] == 1)
+    // 3. target (or the source, pave_target): the paved cap's mesh morphed onto the other cap
+    const Index mc = pave_target ? ss : ts;
+    const int mc_id = pave_target ? sw.sources[0] : sw.targets[0];
+    std::unordered_map<Mesh_node_index, Mesh_node_index> image;  // paved cap's boundary -> the other's
+    for(const auto& c : column) {
+      if(pave_target) image[c.second.back()] = c.first;
+      else image[c.first] = c.second.back();
+    }
+    if(state[mc] == 0) {
+      bool done = morph_source_mesh(brep, pc, mc, r.curves, r.mesh, quads[pc], image, quads[mc], why, opt.paving.smoothing_iterations);
+      record(mc, vid, Surface_mesh_method::MORPH, done, why);
+    } else if(state[mc] == 1)
       r.warnings.push_back("volume " + std::to_string(vid) + ": target surface " + std::to_string(sw.targets[0]) +
                            " was meshed before (dependency cycle): the sweep must end on that mesh");
-    if(state[ts] != 1) { skip("target surface " + std::to_string(sw.targets[0]) + ": " + reports[sw.targets[0]].reason); continue; }
+    if(state[mc] != 1) {
+      skip(std::string(pave_target ? "source" : "target") + " surface " + std::to_string(mc_id) + ": " + reports[mc_id].reason);
+      continue;
+    }
     Swept_volume_surfaces sv;
     sv.volume = vid;
     sv.source = sw.sources[0];

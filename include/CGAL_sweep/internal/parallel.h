@@ -21,6 +21,13 @@ namespace CGAL {
 namespace Sweep {
 namespace internal {
 
+// `n` threads, or all cores for 0 (the default of every thread count of the package).
+inline unsigned threads_or_all_cores(unsigned n)
+{
+  const unsigned hw = std::thread::hardware_concurrency();
+  return n ? n : (hw == 0 ? 1u : hw);
+}
+
 // Runs f1(i) for i in [0, n1), then f2(j) for j in [0, n2), on `threads` threads started once
 // (dynamic distribution in chunks; every call writes only its own output slot). The second
 // phase starts when the first is complete. Exceptions are passed to the caller.
