@@ -5,10 +5,16 @@
 // two blind holes from below and a pocket; one many-to-many volume, eight caps on seven levels) is
 // triangulated once by gmsh (h = 0.3), then meshed at each mesh size:
 //  - "surfaces": mesh_surfaces() (interval assignment, curve meshes, linking meshes, imprinting);
-//  - "imprint": the imprinting alone (layers, arrangement, piece meshes, the caps' nodes), run
-//    again on the linking meshes of the first run;
+//  - "imprint": imprint_volume() alone, run again on the linking meshes of the first run, in its
+//    two parts (Imprint_timings): "imprinting" (the layers, the columns mapped through the slabs,
+//    the arrangement and its pieces: Cai & Tautges 2014, Algorithms 1, 3, 4 and 5) and "caps"
+//    (the all-quad meshes of the arrangement's faces and their nodes on every cap);
 //  - "sweep": multisweep_hexahedra() (the nodes inside the pieces, the check, the repair).
-// The target is imprint <= sweep. Times are the minimum of three runs.
+// The target is that imprinting costs at most the sweep of the same volume. The one-to-one
+// sweeper's time (bench_sweep_mesh) includes the meshes of the source and the target, so the
+// ratio is printed both ways: imprinting / (caps + sweep), the imprinting against the meshing of
+// the pieces it makes, and the stricter imprint / sweep, with the caps' meshes counted as
+// imprinting. Times are the minimum of three runs.
 #include <CGAL_sweep/IO/read_gmsh.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/mesh_surfaces.h>
@@ -66,12 +72,13 @@ int main(int argc, char** argv)
   const SW::Assembly_detection a = SW::detect_assembly(brep);
   std::cout << "# bench_multisweep: " << part << ", " << brep.number_of_triangles() << " triangles\n"
             << std::left << std::setw(8) << "size" << std::setw(11) << "hexahedra" << std::setw(8) << "pieces" << std::setw(8)
-            << "layers" << std::setw(12) << "surfaces s" << std::setw(11) << "imprint s" << std::setw(10) << "sweep s"
+            << "layers" << std::setw(12) << "surfaces s" << std::setw(11) << "imprint s" << std::setw(14) << "imprinting s"
+            << std::setw(8) << "caps s" << std::setw(10) << "sweep s" << std::setw(24) << "imprinting/(caps+sweep)"
             << std::setw(16) << "imprint/sweep" << "min SJ\n";
   for(double h : sizes) {
     SW::Surface_meshing_options opt;
     opt.intervals.size = h;
-    double t_surf = 1e300, t_imp = 1e300, t_sweep = 1e300;
+    double t_surf = 1e300, t_imp = 1e300, t_sweep = 1e300, t_imprinting = 1e300, t_caps = 1e300;
     SW::Sweep_hexahedra_result hex;
     SW::Surface_meshing m;
     for(int rep = 0; rep < 3; ++rep) {
@@ -92,8 +99,12 @@ int main(int argc, char** argv)
       for(int id : sw.targets) quads[brep.surface_index(id)].clear();
       SW::Sweep_mesh copy = m.mesh;
       t0 = Clock::now();
-      SW::internal::imprint_volume(brep, vi, sw, m.curves, copy, quads, opt.paving);
+      SW::internal::Imprint_timings parts;
+      SW::internal::imprint_volume(brep, vi, sw, m.curves, copy, quads, opt.paving, SW::internal::Arrangement_frame::FINEST_CAP_LAYER,
+                                   0, {}, &parts);
       t_imp = (std::min)(t_imp, since(t0));
+      t_imprinting = (std::min)(t_imprinting, parts.imprinting);
+      t_caps = (std::min)(t_caps, parts.cap_meshes);
       hex = SW::Sweep_hexahedra_result();
       t0 = Clock::now();
       SW::multisweep_hexahedra(std::vector<SW::Imprinted_volume>(1, iv), m.mesh, hex);
@@ -101,7 +112,8 @@ int main(int argc, char** argv)
     }
     const SW::Volume_hexahedra& v = hex.volumes.at(0);
     std::cout << std::setw(8) << h << std::setw(11) << v.hexahedra << std::setw(8) << v.pieces << std::setw(8) << v.layers
-              << std::setw(12) << std::setprecision(3) << t_surf << std::setw(11) << t_imp << std::setw(10) << t_sweep
+              << std::setw(12) << std::setprecision(3) << t_surf << std::setw(11) << t_imp << std::setw(14) << t_imprinting
+              << std::setw(8) << t_caps << std::setw(10) << t_sweep << std::setw(24) << t_imprinting / (t_caps + t_sweep)
               << std::setw(16) << t_imp / t_sweep << (v.meshed() ? std::to_string(v.min_scaled_jacobian()) : SW::to_string(v.status))
               << std::endl;
   }

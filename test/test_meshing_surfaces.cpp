@@ -715,13 +715,15 @@ BOOST_AUTO_TEST_CASE(facing_sides_of_notches_stay_apart)
   check_submap("geo/meshing/meander.msh", 1, 0.33, true);
   check_model("geo/meshing/u_deep_notch.msh", 1);
   check_model("geo/meshing/meander.msh", 1);
-  // i15o_s8: surface 2 (the notched side, linking) is a 5 x 4 lattice box less its 1 x 2 notch
+  // i15o_s8: surface 2 (the notched side, linking) is a lattice box less its notch: 13 quads, min
+  // 0.728 measured (18 quads, 0.886, before every loop of a multisweep's caps had at least 6
+  // intervals: the volume's caps have loops of 4, and the solution moved)
   const Meshed& H = meshed("cad/hexme/msh/i15o_s8.msh");
   BOOST_CHECK_GE(count_of(H, {5}) - count_of(H, {7}), 1);  // side height, notch wall
-  check_submap("cad/hexme/msh/i15o_s8.msh", 2, 0.85);
+  check_submap("cad/hexme/msh/i15o_s8.msh", 2, 0.7);
   const SW::Sweep_mesh::Surface_patch* p = H.result.mesh.surface(2);
   BOOST_REQUIRE(p != nullptr);
-  BOOST_CHECK_EQUAL(p->quads.size(), 18u);
+  BOOST_CHECK_EQUAL(p->quads.size(), 13u);
 }
 
 // Hard counts that make a notch as deep as its profile: the conflict names the submapped source (its
@@ -989,6 +991,20 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
       area += 0.5 * (a.x() * b.y() - a.y() * b.x());
     }
   BOOST_CHECK_CLOSE(area, 3., 1e-9);
+  // a loop of at most 10 nodes is cut along chords into quads without inner nodes where the worst
+  // quad is better so (best_small_quadrangulation()): the L is three unit squares, and a 2 x 1
+  // rectangle of 6 nodes (a pocket's floor) two, where the general meshers put an inner node
+  BOOST_CHECK_EQUAL(cq.quads.size(), 3u);
+  BOOST_CHECK_EQUAL(cq.uv.size(), L.size());
+  BOOST_CHECK_CLOSE(I::min_chart_quality(cq), 1., 1e-9);
+  BOOST_REQUIRE(run({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}}, cq, why));
+  BOOST_CHECK_EQUAL(cq.quads.size(), 2u);
+  BOOST_CHECK_EQUAL(cq.uv.size(), 6u);
+  BOOST_CHECK_CLOSE(I::min_chart_quality(cq), 1., 1e-9);
+  // the same rectangle walked clockwise: the quads are still counter-clockwise in the chart
+  BOOST_REQUIRE(run({{0, 0}, {0, 1}, {1, 1}, {2, 1}, {2, 0}, {1, 0}}, cq, why));
+  BOOST_CHECK_EQUAL(cq.quads.size(), 2u);
+  BOOST_CHECK_CLOSE(I::min_chart_quality(cq), 1., 1e-9);
   // an odd loop has no all-quad mesh: refused by both, with both reasons
   BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
   BOOST_CHECK(why.find("by triangle pairs") != std::string::npos);

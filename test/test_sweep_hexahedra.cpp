@@ -811,6 +811,9 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/assembly/four_blocks.msh", 1, 2, {5}, 0.95},
       // submapped linking surfaces (stairs flush on one side)
       {"geo/stairs/stair4_holes.msh", 8, 5, {3}, 0.5},
+      // a pocket of 1 x 1 intervals in a tread: every loop of a cap gets at least 6 intervals
+      // (its imprint is a hole of the bottom's arrangement), its floor is two quads; 0.342 measured
+      {"geo/stairs/stair4_sides.msh", 8, 5, {3}, 0.3},
       // a corner of a face on a skipped node: meshed by the triangle-pair fallback
       {"geo/stairs/stair3_inverted.msh", 7, 4, {5}, 0.32},
       {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.4},  // 0.41 (0.47 before the fold check measured quads against the normals at their corners)
@@ -1132,7 +1135,7 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_hole_outlines_cross_are_meshed)
 {
   struct Case { const char* file; int volume; std::size_t crossings, pieces; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
   for(const Case& c : {Case{"geo/multisweep/blind_holes_crossing.msh", 4, 2, 4, {3, 5, 9, 10}, 3060, 0.45},
-                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3453, 0.42}})
+                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3428, 0.42}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);

@@ -36,6 +36,11 @@
 ///    and where two walls cross at two points every pair of their arcs has at least 6;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
+///  - the caps of a multisweep, whatever their scheme: every loop at least 6 (its loops are
+///    imprinted onto the other caps, where a small one, a pocket's 1 x 1 floor, becomes a hole of a
+///    face of the arrangement that the all-quad mesher meets; a hole of 4 nodes folds its quads);
+///    a group of its own per cap, enabled only where the solution without it has a loop below 6, and
+///    dropped (before the sector columns) where its component has no solution with it;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
 ///    sweep-direction curves climb from the source side to the target side, so every linking chain
 ///    between a source and a target has the same count;
@@ -1238,6 +1243,26 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(std::size_t v : eb) R.terms.emplace_back(v, 1.0);
       }
   }
+  // the loops of a multisweep's caps: at least 6 each (the arrangement's faces meet them all)
+  std::vector<std::size_t> cap_loop_groups;
+  {
+    std::vector<char> done(ns, 0);
+    for(const Volume_detection& vd : det.volumes) {
+      if(!vd.sweep.has_sweep() || vd.sweep.variety == Sweep_variety::ONE_TO_ONE) continue;
+      for(const std::vector<int>* caps : {&vd.sweep.sources, &vd.sweep.targets})
+        for(int id : *caps) {
+          const Index s = brep.surface_index(id);
+          if(s == invalid_index || done[s]) continue;
+          done[s] = 1;
+          const std::size_t g = P.add_group(P_t::SURFACE, id);
+          cap_loop_groups.push_back(g);
+          for(const auto& L : brep.surfaces[s].loops) {
+            P_t::Row& lb = P.add_row(6, 1e301, g);
+            for(const auto& u : L.uses) lb.terms.emplace_back(u.curve, 1.0);
+          }
+        }
+    }
+  }
   // soft: even sides between corners on the surfaces the all-quad mesher meshes
   if(opt.odd_side_cost > 0 && !opt.even_paved_curves)
     for(Index s = 0; s < ns; ++s) {
@@ -1434,6 +1459,10 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   std::vector<char> off(P.groups.size(), 0);
   for(Index s = 0; s < ns; ++s)
     if(simple_group[s] != std::size_t(-1)) off[simple_group[s]] = 1;
+  // the lower bounds of the caps' loops too: enabled only where the solution without them gives a
+  // loop fewer than 6 (solutions that meet them already do not change)
+  std::vector<char> cap_group_dropped(P.groups.size(), 0);
+  for(std::size_t g : cap_loop_groups) off[g] = 1;
   // the submapped surfaces of each component, for the check that their loops are simple
   std::vector<std::vector<Index>> comp_submaps(comp_vars.size());
   for(Index s = 0; s < ns; ++s)
@@ -1538,14 +1567,28 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         bool added = false;
         for(Index s : comp_submaps[k])
           if(off[simple_group[s]] && !simple_loops(s)) { off[simple_group[s]] = 0; added = true; }
+        for(std::size_t rr : comp_rows[k]) {
+          const std::size_t g = P.rows[rr].group;
+          if(!off[g] || cap_group_dropped[g] || !std::binary_search(cap_loop_groups.begin(), cap_loop_groups.end(), g)) continue;
+          double sum = 0;
+          for(const auto& q : P.rows[rr].terms) sum += q.second * value[q.first];
+          if(sum < P.rows[rr].lo - 0.5) { off[g] = 0; added = true; }
+        }
         if(!added) break;
       }
       if(solved || timed_out) break;
+      // first the caps' lower bounds, then the sector columns
       bool dropped = false;
-      for(std::size_t rr : comp_rows[k]) {
-        const std::size_t g = P.rows[rr].group;
-        if(!off[g] && std::find(column_group.begin(), column_group.end(), g) != column_group.end()) { off[g] = 1; dropped = true; }
-      }
+      for(int stage = 0; stage < 2 && !dropped; ++stage)
+        for(std::size_t rr : comp_rows[k]) {
+          const std::size_t g = P.rows[rr].group;
+          if(!off[g] && (stage == 0 ? std::binary_search(cap_loop_groups.begin(), cap_loop_groups.end(), g)
+                                    : std::find(column_group.begin(), column_group.end(), g) != column_group.end())) {
+            off[g] = 1;
+            cap_group_dropped[g] = stage == 0;
+            dropped = true;
+          }
+        }
       if(!dropped) break;
     }
     if(solved) {

@@ -82,6 +82,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -614,6 +615,17 @@ enum class Arrangement_frame
   GIVEN_LAYER        ///< the cap layer `frame_layer` of imprint_volume()
 };
 
+/// Seconds spent by imprint_volume() in its two parts (a diagnostic for benchmarks): the
+/// imprinting proper (steps 1-4 of the file comment: the layers, the columns mapped through the
+/// slabs, the arrangement and its pieces; Cai & Tautges 2014, Algorithms 1, 3, 4 and 5) and the
+/// quad meshes of the pieces' caps (step 5: the all-quad meshes of the arrangement's faces and
+/// their nodes on every cap, the counterpart of a one-to-one sweep's source and target meshes).
+struct Imprint_timings
+{
+  double imprinting = 0;
+  double cap_meshes = 0;
+};
+
 /// Builds the imprinted partition of volume `vi` (steps 1-5 of the file comment) from the quads
 /// of its linking surfaces (`surface_quads`, by surface index) and the curve meshes of its caps.
 /// Caps with quads already (`surface_quads` not empty) keep them. On success the new cap nodes
@@ -625,13 +637,16 @@ enum class Arrangement_frame
 /// only within a quarter of the shortest edge of the caps' loops); also the nodes of two walls'
 /// loops where the walls' outlines cross (Interval_assignment::crossing_nodes).
 /// \throws Sweep_failure with the reason when the volume cannot be imprinted.
-/// `frame_choice` (and `frame_layer`): the layer whose frame the arrangement is in.
+/// `frame_choice` (and `frame_layer`): the layer whose frame the arrangement is in. `timings`,
+/// where given, gets the seconds of the two parts (Imprint_timings).
 inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
                                        Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
                                        const Paving_options& paving, Arrangement_frame frame_choice = Arrangement_frame::FINEST_CAP_LAYER,
                                        std::size_t frame_layer = 0,
-                                       const std::vector<std::pair<Mesh_node_index, Mesh_node_index>>& same_columns = {})
+                                       const std::vector<std::pair<Mesh_node_index, Mesh_node_index>>& same_columns = {},
+                                       Imprint_timings* timings = nullptr)
 {
+  const auto start = std::chrono::steady_clock::now();
   typedef Faceted_brep::Vector_3 Vector_3;
   typedef std::uint32_t U;
   const Mesh_node_index NONE = Imprinted_volume::invalid;
@@ -1236,6 +1251,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     }
   }
 
+  const auto imprinted = std::chrono::steady_clock::now();
   // 5. meshes of the faces with material: a cap meshed before keeps its mesh when it covers one face
   std::vector<int> face_done(nf, 0);
   std::vector<std::pair<U, Mesh_node_index>> premeshed;  // (arrangement node, mesh node at its cap's layer)
@@ -1367,30 +1383,58 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       auto& fs = node_faces[a];
       if(std::find(fs.begin(), fs.end(), std::size_t(iv.quad_face[q])) == fs.end()) fs.push_back(std::size_t(iv.quad_face[q]));
     }
+  // The parts are independent: their cages are solved on several threads (the largest first),
+  // then taken in their order.
+  struct Cap_part
+  {
+    std::size_t t;
+    int side;
+    Slab_component comp;
+    std::vector<std::vector<SPoint_3>> pos;
+    std::exception_ptr error;
+  };
+  std::vector<Cap_part> parts;
   for(std::size_t t : iv.transitions)
     for(int side : {1, -1})
-      for(const Slab_component& comp : transition_components(iv, t, side)) {
+      for(Slab_component& comp : transition_components(iv, t, side)) {
         // Several caps side by side on a layer (a flat top and a chamfer) are one part: each
         // node is placed along the sweep onto the cap over its own face.
         if(std::none_of(comp.movable.begin(), comp.movable.end(), [&](U a) { return iv.node(a, t) == NONE; })) continue;
-        auto cap_over = [&](std::size_t f) {
-          for(std::size_t c = 0; c < caps.size(); ++c)
-            if(std::size_t(cap_layer[c]) == t && cap_faces_up[c] == -side && std::count(cap_faces[c].begin(), cap_faces[c].end(), f))
-              return c;
-          throw Sweep_failure("internal: no cap over face " + std::to_string(f) + " on layer " + std::to_string(t));
-        };
-        const auto pos = morph_slab_component(iv, comp, mesh, std::vector<std::size_t>(1, t));
-        for(std::size_t j = 0; j < comp.movable.size(); ++j)
-          if(iv.node(comp.movable[j], t) == NONE) {
-            std::size_t f = comp.faces[0];
-            for(std::size_t g : node_faces[comp.movable[j]])
-              if(std::binary_search(comp.faces.begin(), comp.faces.end(), g)) { f = g; break; }
-            const std::size_t c = cap_over(f);
-            if(!geo[c]) geo[c].reset(new Cap_along_sweep(brep, caps[c], iv.up));
-            new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, (*geo[c])(pos[0][j]));
-            new_owner.push_back(brep.surfaces[caps[c]].id);
-          }
+        parts.push_back(Cap_part{t, side, std::move(comp), {}, nullptr});
       }
+  {
+    std::vector<std::size_t> by_size(parts.size());
+    for(std::size_t k = 0; k < by_size.size(); ++k) by_size[k] = k;
+    std::stable_sort(by_size.begin(), by_size.end(),
+                     [&](std::size_t x, std::size_t y) { return parts[x].comp.movable.size() > parts[y].comp.movable.size(); });
+    parallel_for(by_size.size(), internal::threads_or_all_cores(paving.number_of_threads), [&](std::size_t k) {
+      Cap_part& cp = parts[by_size[k]];
+      try {
+        cp.pos = morph_slab_component(iv, cp.comp, mesh, std::vector<std::size_t>(1, cp.t));
+      } catch(...) { cp.error = std::current_exception(); }
+    });
+  }
+  for(const Cap_part& cp : parts) {
+    if(cp.error) std::rethrow_exception(cp.error);
+    const std::size_t t = cp.t;
+    const Slab_component& comp = cp.comp;
+    auto cap_over = [&](std::size_t f) {
+      for(std::size_t c = 0; c < caps.size(); ++c)
+        if(std::size_t(cap_layer[c]) == t && cap_faces_up[c] == -cp.side && std::count(cap_faces[c].begin(), cap_faces[c].end(), f))
+          return c;
+      throw Sweep_failure("internal: no cap over face " + std::to_string(f) + " on layer " + std::to_string(t));
+    };
+    for(std::size_t j = 0; j < comp.movable.size(); ++j)
+      if(iv.node(comp.movable[j], t) == NONE) {
+        std::size_t f = comp.faces[0];
+        for(std::size_t g : node_faces[comp.movable[j]])
+          if(std::binary_search(comp.faces.begin(), comp.faces.end(), g)) { f = g; break; }
+        const std::size_t c = cap_over(f);
+        if(!geo[c]) geo[c].reset(new Cap_along_sweep(brep, caps[c], iv.up));
+        new_nodes.emplace_back(comp.movable[j] * (K + 1) + t, (*geo[c])(cp.pos[0][j]));
+        new_owner.push_back(brep.surfaces[caps[c]].id);
+      }
+  }
   // join: new nodes, then the caps' quads (oriented like the caps' triangles)
   for(std::size_t i = 0; i < new_nodes.size(); ++i)
     iv.node_at[new_nodes[i].first] = mesh.add_node(new_nodes[i].second, Mesh_node_owner{2, new_owner[i]});
@@ -1406,6 +1450,11 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         if(!faces_up) std::swap(Q[1], Q[3]);
         surface_quads[s].push_back(Q);
       }
+  }
+  if(timings) {
+    const auto end = std::chrono::steady_clock::now();
+    timings->imprinting = std::chrono::duration<double>(imprinted - start).count();
+    timings->cap_meshes = std::chrono::duration<double>(end - imprinted).count();
   }
   return iv;
 }

@@ -1020,6 +1020,52 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
   return true;
 }
 
+// The best quadrangulation of a small polygon without inner nodes: every way of cutting it into
+// quads along chords between its nodes, the one whose worst quad has the largest scaled Jacobian
+// (a 6-node loop, a 2 x 1 rectangle of a pocket's floor, is two quads; the general meshers put an
+// inner node in it and leave a quad nearly flat). `poly`: the polygon's nodes, counter-clockwise,
+// an even count; at most 10 (the cuts are enumerated). Returns the worst quad's scaled Jacobian (-2
+// where there is no cut) and the quads in `out`.
+inline double best_small_quadrangulation(const std::vector<SPoint_2>& uv, const std::vector<std::size_t>& poly,
+                                         std::vector<std::array<std::size_t, 4>>& out)
+{
+  const std::size_t n = poly.size();
+  out.clear();
+  if(n == 2) return 1;
+  if(n < 4 || n % 2) return -2;
+  if(n == 4) {
+    const SPoint_2 x[4] = {uv[poly[0]], uv[poly[1]], uv[poly[2]], uv[poly[3]]};
+    out.push_back({poly[0], poly[1], poly[2], poly[3]});
+    return quad_sj_2(x);
+  }
+  // the quad on the edge (poly[0], poly[1]) is (poly[0], poly[1], poly[i], poly[j]); the pieces
+  // poly[1..i], poly[i..j] and poly[j..n-1, 0] are each an edge or an even polygon
+  double best = -2;
+  std::vector<std::array<std::size_t, 4>> qa, qb, qc;
+  for(std::size_t i = 2; i + 1 < n; i += 2)
+    for(std::size_t j = i + 1; j < n; j += 2) {
+      const SPoint_2 x[4] = {uv[poly[0]], uv[poly[1]], uv[poly[i]], uv[poly[j]]};
+      double q = quad_sj_2(x, best);
+      if(q <= best) continue;
+      const std::vector<std::size_t> a(poly.begin() + 1, poly.begin() + std::ptrdiff_t(i) + 1),
+          b(poly.begin() + std::ptrdiff_t(i), poly.begin() + std::ptrdiff_t(j) + 1);
+      std::vector<std::size_t> c(poly.begin() + std::ptrdiff_t(j), poly.end());
+      c.push_back(poly[0]);
+      q = (std::min)(q, best_small_quadrangulation(uv, a, qa));
+      if(q <= best) continue;
+      q = (std::min)(q, best_small_quadrangulation(uv, b, qb));
+      if(q <= best) continue;
+      q = (std::min)(q, best_small_quadrangulation(uv, c, qc));
+      if(q <= best) continue;
+      best = q;
+      out.assign(1, {poly[0], poly[1], poly[i], poly[j]});
+      out.insert(out.end(), qa.begin(), qa.end());
+      out.insert(out.end(), qb.begin(), qb.end());
+      out.insert(out.end(), qc.begin(), qc.end());
+    }
+  return best;
+}
+
 /// All-quad mesh of a planar domain (see the file comment): the split of the coarse boundary
 /// triangulation (pave_chart_by_split()); where it fails or folds, the triangle pairs of a perfect
 /// matching (pave_chart_by_matching()); where that fails too or leaves a nearly degenerate quad
@@ -1031,8 +1077,8 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
 /// faces between imprinted loops of a multisweep), leaves the coarse triangles along its fine part
 /// too stretched for the split at the default size. Same arguments; `cq` keeps its boundary nodes
 /// either way.
-inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
-                       const Paving_options& opt, std::string& reason)
+inline bool pave_chart_general(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
+                               const Paving_options& opt, std::string& reason)
 {
   const double poor = 0.05;  // below: a nearly degenerate quad, the finer splits are tried too
   const Chart_quad_mesh boundary = cq;
@@ -1086,6 +1132,34 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
   cq = boundary;
   reason = first + "; by triangle pairs: " + second + "; by finer splits: a quad folds at every size and parity";
   return false;
+}
+
+/// All-quad mesh of a planar domain: pave_chart_general(); a domain of one loop of at most 10
+/// nodes takes the best cut of its polygon into quads (best_small_quadrangulation()) instead
+/// where that one's worst quad is better. Same arguments; `cq` keeps its boundary nodes either way.
+inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
+                       const Paving_options& opt, std::string& reason)
+{
+  if(loops.size() != 1 || loops[0].size() < 6 || loops[0].size() > 10 || loops[0].size() % 2)
+    return pave_chart_general(cq, loops, orientation, opt, reason);
+  std::vector<std::size_t> poly = loops[0];
+  double area = 0;
+  for(std::size_t k = 0; k < poly.size(); ++k) {
+    const SPoint_2 &a = cq.uv[poly[k]], &b = cq.uv[poly[(k + 1) % poly.size()]];
+    area += a.x() * b.y() - a.y() * b.x();
+  }
+  if(area < 0) std::reverse(poly.begin(), poly.end());
+  std::vector<std::array<std::size_t, 4>> cut;
+  const double cut_q = best_small_quadrangulation(cq.uv, poly, cut);
+  const Chart_quad_mesh boundary = cq;
+  const bool general = pave_chart_general(cq, loops, orientation, opt, reason);
+  if(cut_q > 0 && (!general || cut_q > min_chart_quality(cq))) {
+    cq = boundary;
+    cq.quads = cut;
+    reason.clear();
+    return true;
+  }
+  return general;
 }
 
 } // namespace internal
