@@ -867,18 +867,22 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
 // surface with holes (mesh_periodic_surface_with_holes()) whose columns stand at the angles of the
 // windows' vertices (Interval_options::hole_columns), so a rim under a window and the rim over it
 // are one loop of the arrangement and the windows' arcs lie on the rims' columns. Valid,
-// conformal (measured min scaled Jacobians 0.465, 0.017, 0.623; before the sector columns the
-// first was 0.050 and the other two were refused: their imprints crossed).
+// conformal (measured min scaled Jacobians 0.753, 0.663, 0.623; 0.465 and 0.017 for the first two
+// before a sharp corner on a node the all-quad split skips got a quad of its own: the corner of a
+// window's imprint on the bottom's circle, cut by the coarse polygon, left a quad of 168 degrees
+// next to it in every layer; before the sector columns the first was 0.050 and the other two
+// were refused: their imprints crossed).
 // HexMe i01o_m1 (MAMBO M1): the face of the arrangement between two imprinted loops whose spacing
-// differs sharply (graded_ring.geo in data/geo/meshing is that face) is meshed by the finer split
-// of the all-quad mesher; three pieces, valid (0.18 measured).
+// differs sharply (graded_ring.geo in data/geo/meshing is that face) is meshed by the split with
+// sizes graded from the boundary's fine edges; three pieces, valid (0.264 measured; 0.179 with the
+// finer uniform splits).
 BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_valid)
 {
   const std::vector<Expected_multisweep> models = {
-      {"geo/multisweep/cylinder_window.msh", 1, 3, {9, 11}, 0.4},
-      {"geo/multisweep/cylinder_two_windows.msh", 1, 5, {15, 17}, 0.01},
+      {"geo/multisweep/cylinder_window.msh", 1, 3, {9, 11}, 0.7},
+      {"geo/multisweep/cylinder_two_windows.msh", 1, 5, {15, 17}, 0.6},
       {"geo/multisweep/cylinder_t_window.msh", 1, 7, {8, 9, 13}, 0.5},
-      {"cad/hexme/msh/i01o_m1.msh", 1, 3, {3}, 0.15},
+      {"cad/hexme/msh/i01o_m1.msh", 1, 3, {3}, 0.25},
   };
   for(const Expected_multisweep& em : models)
     BOOST_TEST_CONTEXT(em.file)
@@ -895,7 +899,8 @@ BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_vali
 // is valid, and a layer that is no cap layer is refused. gmsh's t20 volume 4: the finest cap layer
 // is the top (layer 10), whose frame inverts hexahedra next to the cone; imprint_volume_checked()
 // imprints again in the frame of the bottom layer, which sweeps validly, and the mesh keeps the
-// nodes and quads of that imprint only (those of a direct imprint in that frame).
+// nodes and quads of that imprint only (those of a direct imprint in that frame, with the faces'
+// meshes of the split it kept, Paving_options::adaptive_split).
 BOOST_AUTO_TEST_CASE(an_arrangement_frame_that_inverts_hexahedra_falls_back_to_the_bottom_layer)
 {
   struct Setup
@@ -955,13 +960,15 @@ BOOST_AUTO_TEST_CASE(an_arrangement_frame_that_inverts_hexahedra_falls_back_to_t
     BOOST_TEST(top.frame_layer == 10u);
     const Volume_hexahedra h0 = internal::sweep_imprinted_volume(top, m0, 0., false);
     BOOST_TEST(h0.status == Hex_status::INVERTED);
-    Sweep_mesh m1 = u->sm.mesh;
-    auto q1 = u->quads;
-    const Imprinted_volume bottom =
-        internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m1, q1, paving, internal::Arrangement_frame::LOWEST_LAYER);
     Sweep_mesh m2 = u->sm.mesh;
     auto q2 = u->quads;
     const Imprinted_volume checked = internal::imprint_volume_checked(u->brep, u->vi, sw, u->sm.curves, m2, q2, paving);
+    Paving_options kept = paving;
+    kept.adaptive_split = checked.adapted_paving;
+    Sweep_mesh m1 = u->sm.mesh;
+    auto q1 = u->quads;
+    const Imprinted_volume bottom =
+        internal::imprint_volume(u->brep, u->vi, sw, u->sm.curves, m1, q1, kept, internal::Arrangement_frame::LOWEST_LAYER);
     BOOST_TEST(checked.frame_layer == 0u);
     BOOST_TEST(m2.nodes.size() == m1.nodes.size());
     BOOST_TEST(m2.node_owners.size() == m2.nodes.size());
@@ -1080,7 +1087,7 @@ BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
         BOOST_REQUIRE(v != nullptr);
         BOOST_TEST(v->reason == "");
         BOOST_REQUIRE(v->meshed());
-        BOOST_TEST(v->hexahedra == 300u);
+        BOOST_TEST(v->hexahedra == 320u);  // 300 before the sharp corners on skipped nodes got quads of their own
         BOOST_TEST(v->min_scaled_jacobian() > 0.02);  // 0.029 measured: a quad of a sliver cap's 3-degree corner
         check_volume(*r, *v, input, diag);
       }
@@ -1091,7 +1098,7 @@ BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
   BOOST_REQUIRE(v != nullptr);
   BOOST_TEST(v->meshed(), v->reason);
   BOOST_TEST(v->pieces == 2u);
-  BOOST_TEST(v->min_scaled_jacobian() >= 0.35);
+  BOOST_TEST(v->min_scaled_jacobian() >= 0.4);  // 0.436 measured
   internal::Triangle_projector input;
   const double diag = input_triangulation(c->brep, input);
   check_volume(*c, *v, input, diag);
@@ -1131,8 +1138,8 @@ BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refu
 BOOST_AUTO_TEST_CASE(multisweeps_whose_hole_outlines_cross_are_meshed)
 {
   struct Case { const char* file; int volume; std::size_t crossings, pieces; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
-  for(const Case& c : {Case{"geo/multisweep/blind_holes_crossing.msh", 4, 2, 4, {3, 5, 9, 10}, 3060, 0.45},
-                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3453, 0.42}})
+  for(const Case& c : {Case{"geo/multisweep/blind_holes_crossing.msh", 4, 2, 4, {3, 5, 9, 10}, 3070, 0.6},
+                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3493, 0.42}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);

@@ -129,6 +129,9 @@ struct Imprinted_volume
   std::vector<std::size_t> transitions;     ///< node layers of the caps, increasing (0 and `layers` included)
   /// The node layer whose frame the arrangement is in (the other layers are mapped into it).
   std::size_t frame_layer = 0;
+  /// Whether a face's mesh may differ from the plain split's (Paving_options::adaptive_split: a
+  /// corner quad, or a first split below 0.3 whose alternatives were tried).
+  bool adapted_paving = false;
   /// Mesh node of arrangement node a on node layer k, `invalid` where the sweep places one.
   std::vector<Mesh_node_index> node_at;
   static constexpr Mesh_node_index invalid = Mesh_node_index(-1);
@@ -1283,7 +1286,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     std::vector<U> global;
     std::vector<std::vector<std::size_t>> loops;
     std::string why;
-    bool done = false;
+    bool done = false, adapted = false;
     std::exception_ptr error;
   };
   std::vector<Face_paving> pavings;
@@ -1314,12 +1317,13 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     parallel_for(by_size.size(), threads, [&](std::size_t k) {
       Face_paving& fp = pavings[by_size[k]];
       try {
-        fp.done = pave_chart(fp.cq, fp.loops, 1., paving, fp.why);
+        fp.done = pave_chart(fp.cq, fp.loops, 1., paving, fp.why, &fp.adapted);
       } catch(...) { fp.error = std::current_exception(); }
     });
   }
   for(Face_paving& fp : pavings) {
     const std::size_t f = fp.face;
+    iv.adapted_paving = iv.adapted_paving || fp.adapted;
     if(fp.error) std::rethrow_exception(fp.error);
     Chart_quad_mesh& cq = fp.cq;
     std::vector<U>& global = fp.global;

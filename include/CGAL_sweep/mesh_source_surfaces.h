@@ -26,6 +26,11 @@
 /// descent of a soft minimum of the corner scaled Jacobians (where the pattern search stops
 /// because lifting the worst quad needs two nodes to move together); the nodes are then mapped
 /// onto the triangulation (barycentric in the chart).
+/// A sharp corner (below 120 degrees) that falls on a skipped node (the loop's parity cannot put
+/// every corner on the coarse polygon) is cut by its coarse edge: its two quads would share its
+/// angle (at most sin(t / 2)) and the coarse vertex next to it would keep a quad of nearly 180
+/// degrees; the corner gets a quad of its own instead, whose fourth node takes the corner's place
+/// on the coarse edge.
 /// Compared with matching triangle pairs (Blossom-quad, gmsh's recombination), the split needs no
 /// matching and cannot leave a triangle; its quads are smaller (3 per triangle), so the triangles
 /// are made twice as large. Where the split fails (a loop of fewer than 6 nodes, or a corner on a
@@ -51,6 +56,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/max_cardinality_matching.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <list>
@@ -71,6 +77,12 @@ struct Paving_options
   /// Shape bound of the Delaunay refinement (0.125: angles >= 20.7 degrees).
   double shape_bound = 0.125;
   int smoothing_iterations = 12;
+  /// The split adapted to its boundary: a sharp corner (below 120 degrees) on a node the coarse
+  /// polygon skips gets a quad of its own; where the first split leaves a quad at or below 0.3,
+  /// the split with the corners cut, a split with sizes graded from the boundary's fine edges,
+  /// the triangle pairs and finer splits are tried too and the best kept. False: the split as
+  /// before, its corners cut, kept from 0.05 on.
+  bool adaptive_split = true;
   /// Threads for paving several domains at once (0: all cores): the paved source of a one-to-one
   /// volume while its linking surfaces are meshed (mesh_surfaces()), the faces of a multisweep's
   /// arrangement (imprint_multisweep.h). The meshes do not depend on it.
@@ -453,6 +465,72 @@ struct Chart_triangulation
   typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
   typedef CGAL::Constrained_Delaunay_triangulation_2<SK, Tds, CGAL::Exact_predicates_tag> CDT;
   typedef CGAL::Delaunay_mesh_size_criteria_2<CDT> Criteria;
+};
+
+// Delaunay refinement criteria with a graded size bound (the shape bound as in
+// CGAL::Delaunay_mesh_size_criteria_2): a triangle is too large where its longest edge exceeds
+// size(centroid) = min(bound, min_i (h_i + grading |p - x_i|)) over the boundary nodes x_i with
+// their local sizes h_i. Near a finely spaced part of the boundary the triangles stay as small as
+// its edges and grow away from it, instead of one size for the whole domain.
+template <class CDT>
+class Graded_size_criteria_2
+{
+public:
+  typedef typename CDT::Geom_traits Geom_traits;
+  typedef typename CDT::Face_handle Face_handle;
+  typedef typename CGAL::Delaunay_mesh_size_criteria_2<CDT>::Quality Quality;
+  struct Size_field
+  {
+    std::vector<SPoint_2> x;
+    std::vector<double> h;
+    double bound = 0, grading = 0.5;
+    double operator()(const SPoint_2& p) const
+    {
+      double s = bound;
+      for(std::size_t i = 0; i < x.size(); ++i) {
+        const double dx = p.x() - x[i].x(), dy = p.y() - x[i].y();
+        const double near = h[i] + grading * std::sqrt(dx * dx + dy * dy);
+        if(near < s) s = near;
+      }
+      return s;
+    }
+  };
+
+  Graded_size_criteria_2(double shape_bound, const Size_field& field) : m_shape(shape_bound), m_field(&field) {}
+
+  class Is_bad
+  {
+    double m_shape;
+    const Size_field* m_field;
+
+  public:
+    Is_bad(double shape, const Size_field* field) : m_shape(shape), m_field(field) {}
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const
+    {
+      if(q.size() > 1) return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      return q.sine() < m_shape ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+    CGAL::Mesh_2::Face_badness operator()(const Face_handle& fh, Quality& q) const
+    {
+      const SPoint_2 &pa = fh->vertex(0)->point(), &pb = fh->vertex(1)->point(), &pc = fh->vertex(2)->point();
+      double l[3] = {CGAL::squared_distance(pb, pc), CGAL::squared_distance(pc, pa), CGAL::squared_distance(pa, pb)};
+      std::sort(l, l + 3);
+      const double h = (*m_field)(CGAL::centroid(pa, pb, pc));
+      q.second = l[2] / (h * h);
+      if(q.size() > 1) {
+        q.first = 1;
+        return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      }
+      const double area = 2 * CGAL::area(pa, pb, pc);
+      q.first = (area * area) / (l[2] * l[1]);
+      return q.sine() < m_shape ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+  };
+  Is_bad is_bad_object() const { return Is_bad(m_shape, m_field); }
+
+private:
+  double m_shape;
+  const Size_field* m_field;
 };
 
 // Marks the faces of a constrained triangulation inside the domain: those at an odd nesting level
@@ -898,7 +976,8 @@ inline void relieve_crowded_nodes(Chart_quad_mesh& m, const std::vector<double>&
 /// 1, -1 for the default) forces which nodes of a loop are the coarse polygon's corners. Returns
 /// false with `reason`.
 inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
-                                const Paving_options& opt, std::string& reason, const std::vector<int>* parities = nullptr)
+                                const Paving_options& opt, std::string& reason, const std::vector<int>* parities = nullptr,
+                                bool cut_corners = false, double grading = 0, bool* corner_quads_made = nullptr)
 {
   typedef Chart_triangulation::CDT CDT;
   typedef Chart_triangulation::Criteria Criteria;
@@ -913,6 +992,10 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
   CDT cdt;
   std::vector<double> node_angle(cq.uv.size(), 2 * CGAL_PI);  // the domain's angle at each node
   std::unordered_map<std::uint64_t, std::size_t> fine_mid;  // coarse pair (local ids) -> skipped node
+  // A skipped node of a domain angle t shares it between the two quads of its coarse triangle
+  // (scaled Jacobian at most sin(t / 2)); a quad of its own scores up to sin t, better below 120 degrees.
+  const double max_cut_corner = (cut_corners || !opt.adaptive_split) ? -1. : 2 * CGAL_PI / 3;
+  std::vector<std::array<std::size_t, 4>> corner_quads;
   auto key = [](std::size_t a, std::size_t b) {
     if(a > b) std::swap(a, b);
     return (std::uint64_t(a) << 32) | std::uint64_t(b);
@@ -945,7 +1028,20 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
     }
     for(std::size_t k = 0; k < vh.size(); ++k) {
       std::size_t a = par + 2 * k, b = (a + 2) % n;
-      fine_mid[key((L[a]), (L[b]))] = (L[(a + 1) % n]);
+      const std::size_t c = L[(a + 1) % n];
+      if(node_angle[c] < max_cut_corner) {
+        // A sharp corner on a skipped node: the coarse edge cuts it, and the corner gets a quad
+        // of its own, (a, c, b, x), whose fourth node x takes the corner's place on that edge.
+        const SPoint_2 m = CGAL::midpoint(cq.uv[L[a]], cq.uv[L[b]]);
+        const std::size_t x = cq.uv.size();
+        cq.uv.push_back(m + 0.15 * (m - cq.uv[c]));
+        cq.fixed.push_back(0);
+        node_angle.push_back(2 * CGAL_PI);
+        fine_mid[key(L[a], L[b])] = x;
+        corner_quads.push_back(orientation > 0 ? std::array<std::size_t, 4>{L[a], c, L[b], x}
+                                               : std::array<std::size_t, 4>{L[a], x, L[b], c});
+      } else
+        fine_mid[key((L[a]), (L[b]))] = c;
       cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
     }
     for(std::size_t k = 0; k < n; ++k) {
@@ -957,9 +1053,30 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if(v->info() >= cq.uv.size()) { reason = "coincident boundary nodes in the chart"; return false; }
   mark_domain_by_nesting(cdt);
-  {
-    Criteria crit(opt.shape_bound, opt.triangle_size_factor * mean_edge);
+  // With `grading` (> 0), the triangles are graded from the boundary's edges (their size at a
+  // point: the local boundary spacing plus `grading` times the distance): where the spacing
+  // changes sharply (the faces between imprinted loops of a multisweep: a coarse loop round a fine
+  // one), one size for the whole domain leaves the triangles along the fine part long and thin
+  // against its edges, and so are their quads.
+  typename Graded_size_criteria_2<CDT>::Size_field field;
+  field.bound = opt.triangle_size_factor * mean_edge;
+  field.grading = grading;
+  if(grading > 0)
+    for(const auto& L : loops)
+      for(std::size_t k = 0; k < L.size(); ++k) {
+        const double e = std::sqrt(CGAL::squared_distance(cq.uv[L[k]], cq.uv[L[(k + 1) % L.size()]]));
+        const double f = std::sqrt(CGAL::squared_distance(cq.uv[L[k]], cq.uv[L[(k + L.size() - 1) % L.size()]]));
+        field.x.push_back(cq.uv[L[k]]);
+        field.h.push_back(opt.triangle_size_factor * 0.5 * (e + f));
+      }
+  if(field.x.empty()) {
+    Criteria crit(opt.shape_bound, field.bound);
     CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria> mesher(cdt, crit);
+    mesher.init(true);
+    mesher.refine_mesh();
+  } else {
+    Graded_size_criteria_2<CDT> crit(opt.shape_bound, field);
+    CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Graded_size_criteria_2<CDT>> mesher(cdt, crit);
     mesher.init(true);
     mesher.refine_mesh();
   }
@@ -1006,6 +1123,8 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
     cq.quads.push_back({v[1], m12, g, m01});
     cq.quads.push_back({v[2], m20, g, m12});
   }
+  cq.quads.insert(cq.quads.end(), corner_quads.begin(), corner_quads.end());
+  if(corner_quads_made) *corner_quads_made = !corner_quads.empty();
   node_angle.resize(cq.uv.size(), 2 * CGAL_PI);
   relieve_crowded_nodes(cq, node_angle);
   smooth_chart_mesh(cq, opt.smoothing_iterations);
@@ -1021,35 +1140,80 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
 }
 
 /// All-quad mesh of a planar domain (see the file comment): the split of the coarse boundary
-/// triangulation (pave_chart_by_split()); where it fails or folds, the triangle pairs of a perfect
-/// matching (pave_chart_by_matching()); where that fails too or leaves a nearly degenerate quad
-/// (scaled Jacobian below 0.05), the split again on finer coarse triangulations (the refinement's
-/// size bound halved, then quartered), each with every choice of the loops' parities (which nodes
-/// are the coarse polygon's corners: every combination up to three loops, each loop's two alone
-/// beyond), the best mesh without a fold kept. A
-/// boundary whose spacing changes sharply along a loop, or between two loops close together (the
-/// faces between imprinted loops of a multisweep), leaves the coarse triangles along its fine part
-/// too stretched for the split at the default size. Same arguments; `cq` keeps its boundary nodes
+/// triangulation (pave_chart_by_split()), or, where it made corner quads and the same split with
+/// those corners cut is better, that one, kept when its worst quad scores at least 0.3. Below,
+/// the best mesh without a fold of these is kept: the split with its sharp corners cut (no corner
+/// quads); where the boundary's spacing changes sharply (its longest edge over 4 times its
+/// shortest), the split with triangle sizes graded from the boundary's edges (growing by 0.7,
+/// 0.5, 0.35 and 0.25 times the distance); the triangle pairs of a perfect matching
+/// (pave_chart_by_matching()); and, while none reaches 0.3, the split on finer coarse
+/// triangulations (the size bound halved, then quartered), each with every choice of the loops'
+/// parities (which nodes are the coarse polygon's corners: every combination up to three loops,
+/// each loop's two alone beyond). A boundary whose spacing changes sharply along a loop, or
+/// between two loops close together (the faces between imprinted loops of a multisweep), leaves
+/// the coarse triangles along its fine part too stretched for the split at one size. With
+/// `Paving_options::adaptive_split` false, the split without corner quads, kept from 0.05 on,
+/// then the matching and the finer splits, as before. `adapted` (optional): false where the kept
+/// mesh is the one the plain split would give. Same arguments; `cq` keeps its boundary nodes
 /// either way.
 inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
-                       const Paving_options& opt, std::string& reason)
+                       const Paving_options& opt, std::string& reason, bool* adapted = nullptr)
 {
-  const double poor = 0.05;  // below: a nearly degenerate quad, the finer splits are tried too
+  const double poor = 0.05;  // below: a nearly degenerate quad
+  // at or above: the first split is kept; below, the other meshes are tried too
+  const double good = opt.adaptive_split ? 0.3 : poor;
   const Chart_quad_mesh boundary = cq;
   Chart_quad_mesh best;
   double best_q = 0;
-  if(pave_chart_by_split(cq, loops, orientation, opt, reason)) {
-    best_q = min_chart_quality(cq);
-    if(best_q >= poor) { lift_worst_spots(cq, opt.smoothing_iterations); return true; }
-    if(best_q > 0) best = cq;
+  auto consider = [&]() {
+    const double q = min_chart_quality(cq);
+    if(q > best_q) { best_q = q; best = cq; }
+    return q;
+  };
+  bool corners = false;
+  if(adapted) *adapted = opt.adaptive_split;
+  if(pave_chart_by_split(cq, loops, orientation, opt, reason, nullptr, false, 0, &corners)) consider();
+  const bool cut_tried = corners;
+  if(corners) {
+    // the same split with its sharp corners cut, kept where it is better
+    Chart_quad_mesh cut = boundary;
+    std::string why;
+    if(pave_chart_by_split(cut, loops, orientation, opt, why, nullptr, true)) {
+      const double q = min_chart_quality(cut);
+      if(q > best_q) {
+        best_q = q;
+        best = cut;
+        corners = false;
+      }
+    }
+  }
+  if(best_q >= good) {
+    cq = best;
+    if(adapted) *adapted = corners;  // else the plain split is this one
+    lift_worst_spots(cq, opt.smoothing_iterations);
+    return true;
   }
   const std::string first = reason.empty() ? "a quad folds" : reason;
-  cq = boundary;
-  if(pave_chart_by_matching(cq, loops, opt, reason)) {
-    const double q = min_chart_quality(cq);
-    if(q >= poor) { lift_worst_spots(cq, opt.smoothing_iterations); return true; }
-    if(q > best_q) { best_q = q; best = cq; }
+  if(opt.adaptive_split) {
+    std::string why;
+    cq = boundary;
+    if(!cut_tried && pave_chart_by_split(cq, loops, orientation, opt, why, nullptr, true)) consider();
+    double shortest = std::numeric_limits<double>::max(), longest = 0;
+    for(const auto& L : loops)
+      for(std::size_t k = 0; k < L.size(); ++k) {
+        const double e = std::sqrt(CGAL::squared_distance(boundary.uv[L[k]], boundary.uv[L[(k + 1) % L.size()]]));
+        shortest = (std::min)(shortest, e);
+        longest = (std::max)(longest, e);
+      }
+    // a spacing that changes sharply (longest boundary edge over 4 times the shortest): graded sizes
+    if(longest > 4 * shortest)
+      for(double grading : {0.7, 0.5, 0.35, 0.25}) {
+        cq = boundary;
+        if(pave_chart_by_split(cq, loops, orientation, opt, why, nullptr, false, grading)) consider();
+      }
   }
+  cq = boundary;
+  if(pave_chart_by_matching(cq, loops, opt, reason)) consider();
   const std::string second = reason.empty() ? "a quad is nearly degenerate" : reason;
   // finer coarse triangulations, every parity choice
   std::vector<std::vector<int>> choices(1, std::vector<int>(loops.size(), -1));
@@ -1067,16 +1231,15 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
         choices.push_back(p);
       }
   for(double scale : {0.5, 0.25}) {
+    if(best_q >= good) break;
     Paving_options o = opt;
     o.triangle_size_factor = opt.triangle_size_factor * scale;
     for(const auto& p : choices) {
       cq = boundary;
       std::string why;
       if(!pave_chart_by_split(cq, loops, orientation, o, why, &p)) continue;
-      const double q = min_chart_quality(cq);
-      if(q > best_q) { best_q = q; best = cq; }
+      consider();
     }
-    if(best_q >= poor) break;
   }
   if(best_q > 0) {
     cq = best;

@@ -238,7 +238,10 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
 /// an inverted hexahedron (or cannot place a node), again in the frame of the bottom layer, every
 /// column mapped from the slab below it first (the placement before the frame choice). The first
 /// of the two whose sweep is valid is kept; where neither is, the first (its hexahedra are then
-/// refused, with the reason, by multisweep_hexahedra()). \throws Sweep_failure as imprint_volume()
+/// refused, with the reason, by multisweep_hexahedra()). Where the faces' meshes used the adaptive
+/// split (`paving.adaptive_split`: a corner quad, or a graded or other retried split), the volume
+/// is imprinted with the plain split too and the imprint whose trial sweep has the higher minimum
+/// scaled Jacobian is kept (the adaptive one on a tie). \throws Sweep_failure as imprint_volume()
 /// (the first frame's reason when both fail). `same_columns` as for imprint_volume().
 inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index vi, const Sweep_scheme& sw, const Curve_meshes& cm,
                                                Sweep_mesh& mesh, std::vector<std::vector<Sweep_mesh::Quad>>& surface_quads,
@@ -281,19 +284,53 @@ inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index v
     const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
     return h.status != Hex_status::INVERTED && h.status != Hex_status::PLACEMENT_FAILED;
   };
+  auto in_frames = [&](const Paving_options& pv) {
+    Imprinted_volume a;
+    std::exception_ptr why;
+    try {
+      a = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, pv, first, first_layer, same_columns);
+      if(a.frame_layer == 0 || valid(a)) return a;
+    } catch(const std::exception&) {
+      why = std::current_exception();
+    }
+    Added kept;
+    if(!why) kept = take_back();
+    try {
+      Imprinted_volume b = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, pv, Arrangement_frame::LOWEST_LAYER, 0, same_columns);
+      if(why || valid(b)) return b;
+      take_back();
+    } catch(const std::exception&) {
+      if(why) std::rethrow_exception(why);
+    }
+    put_back(kept);
+    return a;
+  };
+  if(!paving.adaptive_split) return in_frames(paving);
+  // The faces' meshes of the adaptive split and of the plain one (Paving_options::adaptive_split)
+  // are both swept, and the one whose hexahedra are the better kept: the quality of a face's
+  // quads in the plane does not tell how its hexahedra fare where the layers move across the
+  // sweep (curved or leaning linking surfaces).
+  auto score = [&](const Imprinted_volume& iv) {
+    const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
+    return h.status == Hex_status::MESHED ? h.min_scaled_jacobian() : -2.;
+  };
   Imprinted_volume a;
   std::exception_ptr why;
+  double qa = -3;
   try {
-    a = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, first, first_layer, same_columns);
-    if(a.frame_layer == 0 || valid(a)) return a;
+    a = in_frames(paving);
+    if(!a.adapted_paving) return a;  // the plain split's meshes
+    qa = score(a);
   } catch(const std::exception&) {
     why = std::current_exception();
   }
   Added kept;
   if(!why) kept = take_back();
+  Paving_options plain = paving;
+  plain.adaptive_split = false;
   try {
-    Imprinted_volume b = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, paving, Arrangement_frame::LOWEST_LAYER, 0, same_columns);
-    if(why || valid(b)) return b;
+    Imprinted_volume b = in_frames(plain);
+    if(why || score(b) > qa) return b;
     take_back();
   } catch(const std::exception&) {
     if(why) std::rethrow_exception(why);
