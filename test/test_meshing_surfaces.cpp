@@ -715,15 +715,15 @@ BOOST_AUTO_TEST_CASE(facing_sides_of_notches_stay_apart)
   check_submap("geo/meshing/meander.msh", 1, 0.33, true);
   check_model("geo/meshing/u_deep_notch.msh", 1);
   check_model("geo/meshing/meander.msh", 1);
-  // i15o_s8: surface 2 (the notched side, linking) is a lattice box less its notch: 13 quads, min
-  // 0.728 measured (18 quads, 0.886, before every loop of a multisweep's caps had at least 6
+  // i15o_s8: surface 2 (the notched side, linking) is a lattice box less its notch: 14 quads, min
+  // 0.999 measured (18 quads, 0.886, before every loop of a multisweep's caps had at least 6
   // intervals: the volume's caps have loops of 4, and the solution moved)
   const Meshed& H = meshed("cad/hexme/msh/i15o_s8.msh");
   BOOST_CHECK_GE(count_of(H, {5}) - count_of(H, {7}), 1);  // side height, notch wall
-  check_submap("cad/hexme/msh/i15o_s8.msh", 2, 0.7);
+  check_submap("cad/hexme/msh/i15o_s8.msh", 2, 0.85);
   const SW::Sweep_mesh::Surface_patch* p = H.result.mesh.surface(2);
   BOOST_REQUIRE(p != nullptr);
-  BOOST_CHECK_EQUAL(p->quads.size(), 13u);
+  BOOST_CHECK_EQUAL(p->quads.size(), 14u);
 }
 
 // Hard counts that make a notch as deep as its profile: the conflict names the submapped source (its
