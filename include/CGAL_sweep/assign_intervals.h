@@ -34,6 +34,10 @@
 ///    outlines of two walls of a multisweep cross, seen along the sweep, cut both walls too, and
 ///    every arc of their loops between two such points is even (Interval_assignment::crossing_nodes),
 ///    and where two walls cross at two points every pair of their arcs has at least 6;
+///  - mapped walls of a multisweep whose outline crosses another wall's (a side of a pocket over a
+///    hole from the other side): their two flat sides are cut at the crossing points into sectors
+///    with one count each (internal::mapped_wall_sectors()), and every arc of a cap's loop between
+///    two successive such points, across the curves of several walls, is even;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - the caps of a multisweep, whatever their scheme: every loop at least 6 (its loops are
@@ -136,11 +140,13 @@ struct Interval_assignment
   /// by curve index: empty where the curve's nodes are spaced evenly by arc length; else its
   /// pieces in the curve's node order, each (arc-length fraction of the curve at the piece's end,
   /// intervals in the piece), the counts summing to curve_intervals: the curves along the sectors
-  /// of a periodic surface with holes (Interval_options::hole_columns) are meshed sector by sector.
+  /// of a periodic surface with holes (Interval_options::hole_columns), and the flat sides of a
+  /// mapped wall cut at crossing points, are meshed sector by sector.
   std::vector<std::vector<std::pair<double, int>>> curve_pieces;
   /// The points where the outlines of two walls of a multisweep cross, seen along the sweep
-  /// (internal::multisweep_wall_crossings(): periodic linking surfaces along the sweep on disjoint
-  /// levels, a blind hole from the top over one from the bottom). Each wall gets a lattice column
+  /// (internal::multisweep_wall_crossings(): periodic or mapped linking surfaces along the sweep on
+  /// disjoint levels, a blind hole from the top over one from the bottom, a pocket's side over a
+  /// hole). Each wall gets a lattice column
   /// there (a sector break), and every arc of its loops between two successive crossing points has
   /// an even count, so that every face of the imprinted arrangement has an even boundary (Shepherd
   /// et al. 2000, §3.1.3). Per point: the curve nodes there, each (curve index, index of the node
@@ -949,6 +955,103 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
   return true;
 }
 
+// The sectors of a mapped wall cut at the points `extra` (where its imprint crosses another
+// wall's, internal::multisweep_wall_crossings()), which lie within `tol` of one of its two opposite
+// sides of one curve each (internal::mapped_wall_sides(): the first; the second is the side
+// opposite). In the node order of the first side's curve, break 0 is its first node, break K its
+// last, and sector k runs from break k to break k + 1; a point of `extra` is the break after the
+// sectors before it. Both sides span every sector, each in its own node order (the second is cut
+// where the points are nearest to it), as Periodic_sector_span; `fractions` gets each sector's
+// share of the first side's length and `extra_breaks` the break of each point. Returns false
+// where two cuts, or a cut and an end of a side, are less than `tol` (a length) apart, or where
+// the cuts come in another order along the second side.
+inline bool mapped_wall_sectors(const Faceted_brep& brep, const Detection_result& det, Index s,
+                                const std::vector<Faceted_brep::Point_3>& extra, double tol, std::vector<double>& fractions,
+                                std::vector<Periodic_sector_span>& spans, std::vector<std::size_t>& extra_breaks)
+{
+  typedef Faceted_brep::Vector_3 V3;
+  fractions.clear();
+  spans.clear();
+  extra_breaks.clear();
+  const auto& S = brep.surfaces[s];
+  if(extra.empty()) return false;
+  // the length along the polyline `nn` to its point closest to x (at the distance `dist`), and
+  // the polyline's length
+  auto locate = [&](const std::vector<Node_index>& nn, const Faceted_brep::Point_3& x, double& total, double* dist = nullptr) {
+    double best = 1e300, at = 0;
+    total = 0;
+    for(std::size_t t = 0; t + 1 < nn.size(); ++t) {
+      const Faceted_brep::Point_3 &a = brep.points[nn[t]], &b = brep.points[nn[t + 1]];
+      const V3 ab = b - a;
+      const double l2 = ab.squared_length(), l = std::sqrt(l2);
+      const double u = l2 > 0 ? (std::min)(1.0, (std::max)(0.0, ((x - a) * ab) / l2)) : 0.0;
+      const double d2 = CGAL::squared_distance(a + u * ab, x);
+      if(d2 < best) { best = d2; at = total + u * l; }
+      total += l;
+    }
+    if(dist) *dist = std::sqrt(best);
+    return at;
+  };
+  // the pair of sides the points lie on (the first of mapped_wall_sides())
+  Index side_curve[2] = {invalid_index, invalid_index};
+  double nearest = 1e300;
+  for(int p : {0, 1}) {
+    std::vector<Node_index> first, second;
+    if(!mapped_wall_sides(brep, det, s, p, first, second)) continue;
+    double far = 0, len = 0, dist = 0;
+    for(const auto& x : extra) {
+      locate(first, x, len, &dist);
+      far = (std::max)(far, dist);
+    }
+    if(far < nearest) {
+      nearest = far;
+      const auto& d = det.surfaces[s].directions[0];
+      for(int k = 0; k < 2; ++k)
+        side_curve[k] = S.loops[0].uses[std::size_t(std::find(d.begin(), d.end(), p + 2 * k) - d.begin())].curve;
+    }
+  }
+  if(side_curve[0] == invalid_index || !(nearest <= tol)) return false;
+  const std::size_t m = extra.size(), K = m + 1;
+  std::vector<double> at[2], total(2, 0);
+  for(int k = 0; k < 2; ++k)
+    for(const auto& x : extra) at[k].push_back(locate(brep.curves[side_curve[k]].nodes, x, total[std::size_t(k)]));
+  if(!(total[0] > 0) || !(total[1] > 0)) return false;
+  std::vector<std::size_t> order(m);
+  for(std::size_t k = 0; k < m; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return at[0][a] < at[0][b]; });
+  // the second side runs the same way as the first where the first's first node is nearer its start
+  double t2 = 0;
+  const bool same = locate(brep.curves[side_curve[1]].nodes, brep.points[brep.curves[side_curve[0]].nodes.front()], t2) < 0.5 * t2;
+  for(int k = 0; k < 2; ++k) {
+    std::vector<double> p(1, 0.0);  // the cuts along side k in the order of the first side's node order
+    for(std::size_t r = 0; r < m; ++r) p.push_back(at[k][order[r]]);
+    p.push_back(total[std::size_t(k)]);
+    if(k == 1 && !same)
+      for(std::size_t r = 1; r <= m; ++r) p[r] = total[1] - p[r];
+    for(std::size_t r = 0; r <= m; ++r)
+      if(!(p[r + 1] - p[r] >= tol)) return false;
+    if(k == 0)
+      for(std::size_t r = 0; r < K; ++r) fractions.push_back((p[r + 1] - p[r]) / total[0]);
+    Periodic_sector_span sp;
+    sp.curve = side_curve[k];
+    for(std::size_t r = 0; r < K; ++r) sp.sectors.push_back(r);
+    for(std::size_t r = 0; r <= K; ++r) sp.breaks.push_back(r);
+    for(std::size_t r = 1; r <= K; ++r) sp.ends.push_back(p[r] / total[std::size_t(k)]);
+    if(k == 1 && !same) {  // to the second side's node order
+      std::reverse(sp.sectors.begin(), sp.sectors.end());
+      std::reverse(sp.breaks.begin(), sp.breaks.end());
+      std::vector<double> e;
+      for(std::size_t r = sp.ends.size() - 1; r-- > 0;) e.push_back(1.0 - sp.ends[r]);
+      e.push_back(1.0);
+      sp.ends = e;
+    }
+    spans.push_back(sp);
+  }
+  extra_breaks.assign(m, 0);
+  for(std::size_t r = 0; r < m; ++r) extra_breaks[order[r]] = r + 1;
+  return true;
+}
+
 } // namespace internal
 
 /// Assigns the number of intervals of every curve of `brep` (see the file comment for the integer
@@ -1012,13 +1115,23 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   std::vector<std::vector<std::size_t>> sector_vars(ns);
   std::vector<std::vector<internal::Periodic_sector_span>> sector_spans(ns);
   std::vector<char> spanned_curve(nc, 0);
-  std::vector<char> multisweep_linking(ns, 0);
+  // the linking surfaces of the many-to-one and many-to-many volumes, and their caps (once each)
+  std::vector<char> multisweep_linking(ns, 0), is_multisweep_cap(ns, 0);
+  std::vector<Index> multisweep_caps;
   for(const Volume_detection& vd : det.volumes)
-    if(vd.sweep.has_sweep() && vd.sweep.variety != Sweep_variety::ONE_TO_ONE)
+    if(vd.sweep.has_sweep() && vd.sweep.variety != Sweep_variety::ONE_TO_ONE) {
       for(int id : vd.sweep.linking) {
         const Index ls = brep.surface_index(id);
         if(ls != invalid_index) multisweep_linking[ls] = 1;
       }
+      for(const std::vector<int>* caps : {&vd.sweep.sources, &vd.sweep.targets})
+        for(int id : *caps) {
+          const Index s = brep.surface_index(id);
+          if(s == invalid_index || is_multisweep_cap[s]) continue;
+          is_multisweep_cap[s] = 1;
+          multisweep_caps.push_back(s);
+        }
+    }
   // where the imprints of two walls of a multisweep cross: more sector breaks on both walls
   const std::vector<internal::Wall_crossing> crossings = internal::multisweep_wall_crossings(brep, det, r.size);
   std::vector<std::vector<Faceted_brep::Point_3>> crossing_points(ns);
@@ -1068,6 +1181,32 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           }
           if(row.terms.empty()) P.rows.pop_back();
         }
+      // a mapped wall whose imprint crosses another wall's (a pocket's side over a hole from the
+      // other side): a column at each crossing point, its flat sides cut there into sectors with
+      // one count each (internal::mapped_wall_sectors()); a group of its own like the sectors of
+      // the periodic walls below
+      if(!crossing_points[s].empty()) {
+        std::vector<double> fractions;
+        std::vector<internal::Periodic_sector_span> spans;
+        if(opt.hole_columns && multisweep_linking[s] &&
+           internal::mapped_wall_sectors(brep, det, s, crossing_points[s], 0.25 * r.size, fractions, spans, crossing_breaks[s]) &&
+           std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
+          column_group[s] = P.add_group(P_t::SURFACE, S.id);
+          const double len = r.curve_lengths[spans[0].curve];
+          for(double f : fractions) {
+            sector_vars[s].push_back(P.add_var(1, 1e301, true, (std::max)(1.0, f * len / r.size)));
+            hard_group_of_var.push_back(std::size_t(-1));
+          }
+          for(const auto& sp : spans) {
+            spanned_curve[sp.curve] = 1;
+            P_t::Row& R = P.add_row(0, 0, column_group[s]);
+            R.terms.emplace_back(sp.curve, 1.0);
+            for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[s][sec], -1.0);
+          }
+          sector_spans[s] = spans;
+        } else
+          crossing_breaks[s].clear();
+      }
       // submap: every loop a simple lattice polygon (facing_lattice_sides()); a map's four sides
       // are simple with any counts >= 1. These rows form a group of their own, enabled only
       // where the solution without them leaves a loop that touches itself (see below)
@@ -1221,6 +1360,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
        crossings[x + 1].wall[1] != B || (x + 2 < crossings.size() && crossings[x + 2].wall[0] == A && crossings[x + 2].wall[1] == B))
       continue;  // not a pair that crosses exactly twice
     if(crossing_breaks[A].empty() || crossing_breaks[B].empty()) continue;
+    if(det.surfaces[A].scheme != Surface_scheme::PERIODIC || det.surfaces[B].scheme != Surface_scheme::PERIODIC) continue;
     // the two arcs of wall w between its breaks at crossings x and x + 1, as sector lists
     auto arcs = [&](Index w, std::vector<std::vector<std::size_t>>& out) {
       std::size_t b[2] = {0, 0};
@@ -1243,24 +1383,64 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(std::size_t v : eb) R.terms.emplace_back(v, 1.0);
       }
   }
-  // the loops of a multisweep's caps: at least 6 each (the arrangement's faces meet them all)
-  std::vector<std::size_t> cap_loop_groups;
+  // the outlines made of mapped walls with crossing points (a pocket's loop, of several walls):
+  // every arc of a multisweep cap's loop between two successive crossing points even, as the arcs
+  // of a periodic wall between its crossing breaks above (the arrangement's faces between the
+  // crossing walls are bounded by such arcs)
   {
-    std::vector<char> done(ns, 0);
-    for(const Volume_detection& vd : det.volumes) {
-      if(!vd.sweep.has_sweep() || vd.sweep.variety == Sweep_variety::ONE_TO_ONE) continue;
-      for(const std::vector<int>* caps : {&vd.sweep.sources, &vd.sweep.targets})
-        for(int id : *caps) {
-          const Index s = brep.surface_index(id);
-          if(s == invalid_index || done[s]) continue;
-          done[s] = 1;
-          const std::size_t g = P.add_group(P_t::SURFACE, id);
-          cap_loop_groups.push_back(g);
-          for(const auto& L : brep.surfaces[s].loops) {
-            P_t::Row& lb = P.add_row(6, 1e301, g);
-            for(const auto& u : L.uses) lb.terms.emplace_back(u.curve, 1.0);
+    std::vector<Index> cut_wall(nc, invalid_index);  // the mapped wall whose sectors cut a curve
+    std::vector<std::size_t> cut_span(nc, 0);
+    for(Index s = 0; s < ns; ++s)
+      if(column_group[s] != std::size_t(-1) && det.surfaces[s].scheme == Surface_scheme::MAP && !crossing_breaks[s].empty())
+        for(std::size_t k = 0; k < sector_spans[s].size(); ++k) {
+          cut_wall[sector_spans[s][k].curve] = s;
+          cut_span[sector_spans[s][k].curve] = k;
+        }
+    for(Index cs : multisweep_caps)
+      for(const auto& L : brep.surfaces[cs].loops) {
+        // the loop's counts in its order, with the crossing points between them (NONE, their wall)
+        const std::size_t NONE = std::size_t(-1);
+        std::vector<std::pair<std::size_t, Index>> seq;
+        std::size_t marks = 0;
+        for(const auto& u : L.uses) {
+          const Index w = cut_wall[u.curve];
+          if(w == invalid_index) {
+            seq.emplace_back(u.curve, invalid_index);
+            continue;
+          }
+          const internal::Periodic_sector_span& sp = sector_spans[w][cut_span[u.curve]];
+          const std::size_t n = sp.sectors.size();
+          for(std::size_t t = 0; t < n; ++t) {
+            const std::size_t k = u.reversed ? n - 1 - t : t;
+            const std::size_t before = u.reversed ? sp.breaks[k + 1] : sp.breaks[k];
+            if(t > 0 && std::find(crossing_breaks[w].begin(), crossing_breaks[w].end(), before) != crossing_breaks[w].end()) {
+              seq.emplace_back(NONE, w);
+              ++marks;
+            }
+            seq.emplace_back(sector_vars[w][sp.sectors[k]], invalid_index);
           }
         }
+        if(marks < 2) continue;
+        std::size_t first = 0;
+        while(seq[first].first != NONE) ++first;
+        for(std::size_t t = first; t < first + seq.size();) {
+          const Index w = seq[t % seq.size()].second;
+          const std::size_t half = P.add_var(0, 1e301, true);
+          hard_group_of_var.push_back(std::size_t(-1));
+          P_t::Row& R = P.add_row(0, 0, column_group[w]);
+          for(++t; seq[t % seq.size()].first != NONE; ++t) R.terms.emplace_back(seq[t % seq.size()].first, 1.0);
+          R.terms.emplace_back(half, -2.0);
+        }
+      }
+  }
+  // the loops of a multisweep's caps: at least 6 each (the arrangement's faces meet them all)
+  std::vector<std::size_t> cap_loop_groups;
+  for(Index s : multisweep_caps) {
+    const std::size_t g = P.add_group(P_t::SURFACE, brep.surfaces[s].id);
+    cap_loop_groups.push_back(g);
+    for(const auto& L : brep.surfaces[s].loops) {
+      P_t::Row& lb = P.add_row(6, 1e301, g);
+      for(const auto& u : L.uses) lb.terms.emplace_back(u.curve, 1.0);
     }
   }
   // soft: even sides between corners on the surfaces the all-quad mesher meshes
@@ -1461,8 +1641,9 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     if(simple_group[s] != std::size_t(-1)) off[simple_group[s]] = 1;
   // the lower bounds of the caps' loops too: enabled only where the solution without them gives a
   // loop fewer than 6 (solutions that meet them already do not change)
-  std::vector<char> cap_group_dropped(P.groups.size(), 0);
-  for(std::size_t g : cap_loop_groups) off[g] = 1;
+  // 1: the group of a cap's lower bounds, 2: one dropped (its component has no solution with it)
+  std::vector<char> cap_group(P.groups.size(), 0);
+  for(std::size_t g : cap_loop_groups) cap_group[g] = off[g] = 1;
   // the submapped surfaces of each component, for the check that their loops are simple
   std::vector<std::vector<Index>> comp_submaps(comp_vars.size());
   for(Index s = 0; s < ns; ++s)
@@ -1569,7 +1750,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           if(off[simple_group[s]] && !simple_loops(s)) { off[simple_group[s]] = 0; added = true; }
         for(std::size_t rr : comp_rows[k]) {
           const std::size_t g = P.rows[rr].group;
-          if(!off[g] || cap_group_dropped[g] || !std::binary_search(cap_loop_groups.begin(), cap_loop_groups.end(), g)) continue;
+          if(!off[g] || cap_group[g] != 1) continue;
           double sum = 0;
           for(const auto& q : P.rows[rr].terms) sum += q.second * value[q.first];
           if(sum < P.rows[rr].lo - 0.5) { off[g] = 0; added = true; }
@@ -1582,10 +1763,9 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       for(int stage = 0; stage < 2 && !dropped; ++stage)
         for(std::size_t rr : comp_rows[k]) {
           const std::size_t g = P.rows[rr].group;
-          if(!off[g] && (stage == 0 ? std::binary_search(cap_loop_groups.begin(), cap_loop_groups.end(), g)
-                                    : std::find(column_group.begin(), column_group.end(), g) != column_group.end())) {
+          if(!off[g] && (stage == 0 ? cap_group[g] != 0 : std::find(column_group.begin(), column_group.end(), g) != column_group.end())) {
             off[g] = 1;
-            cap_group_dropped[g] = stage == 0;
+            if(stage == 0) cap_group[g] = 2;
             dropped = true;
           }
         }

@@ -35,7 +35,9 @@
 ///     from both sides): the interval assignment found the crossing points on the B-rep and put a
 ///     lattice column of each wall there (Interval_assignment::crossing_nodes), and the two
 ///     columns are one node of the arrangement (`same_columns`), so the loops meet at a node.
-///     Other crossings are refused: they would need new curve nodes.
+///     The same holds for a mapped wall whose two sides across the sweep are one curve each (a side
+///     of a pocket or a slot over a hole from the other side): its sides are cut at the crossing
+///     points. Other crossings are refused: they would need new curve nodes.
 ///  4. **Surface matching** (Algorithm 5): a face of the arrangement is inside the material
 ///     between a cap facing up (the volume above it) and the next cap over it facing down; each
 ///     such stretch of layers is one one-to-one sweep, a *piece*. Caps must alternate along every
@@ -1099,9 +1101,10 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       why += "the linking surfaces are not parallel to the sweep (the columns move up to " + std::to_string(drift) +
              " across it; tapered or turning layers are not supported)";
     else
-      why += "imprints cross away from the columns that the interval assignment puts where the outlines of two periodic "
-             "linking surfaces along the sweep cross (internal::multisweep_wall_crossings()); other crossings need new curve "
-             "nodes, not supported";
+      why += "imprints cross away from the columns that the interval assignment puts where the outlines of two walls "
+             "along the sweep cross (internal::multisweep_wall_crossings(): periodic linking surfaces, or mapped ones whose "
+             "sides across the sweep are one curve each, on disjoint levels; none is put within a quarter of the mesh size "
+             "of a wall's vertex or of another crossing); other crossings need new curve nodes, not supported";
     throw Sweep_failure(why);
   }
   // regions: triangles connected without crossing a constraint

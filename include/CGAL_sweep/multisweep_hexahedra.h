@@ -24,6 +24,7 @@
 #include <CGAL_sweep/sweep_hexahedra.h>
 
 #include <exception>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -280,24 +281,28 @@ inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index v
     for(std::size_t c = 0; c < caps.size(); ++c)
       if(empty[c]) std::swap(a.quads[c], surface_quads[caps[c]]);
   };
-  auto valid = [&](const Imprinted_volume& iv) {
-    const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
-    return h.status != Hex_status::INVERTED && h.status != Hex_status::PLACEMENT_FAILED;
-  };
-  auto in_frames = [&](const Paving_options& pv) {
+  // Runs `first`, rated by `rate(iv, true)` while its additions are in the mesh; keeps it where
+  // the rating is infinite. Otherwise its additions are taken back, `second` is run and kept where
+  // the first threw or `rate(iv, false)` rates it higher; else the first is put back. Where both
+  // throw, the first's exception is rethrown.
+  auto first_or_second = [&](auto&& first, auto&& second, auto&& rate) {
     Imprinted_volume a;
     std::exception_ptr why;
+    double qa = 0;
     try {
-      a = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, pv, first, first_layer, same_columns);
-      if(a.frame_layer == 0 || valid(a)) return a;
+      a = first();
     } catch(const std::exception&) {
       why = std::current_exception();
     }
     Added kept;
-    if(!why) kept = take_back();
+    if(!why) {
+      qa = rate(a, true);
+      if(qa == std::numeric_limits<double>::infinity()) return a;
+      kept = take_back();
+    }
     try {
-      Imprinted_volume b = imprint_volume(brep, vi, sw, cm, mesh, surface_quads, pv, Arrangement_frame::LOWEST_LAYER, 0, same_columns);
-      if(why || valid(b)) return b;
+      Imprinted_volume b = second();
+      if(why || rate(b, false) > qa) return b;
       take_back();
     } catch(const std::exception&) {
       if(why) std::rethrow_exception(why);
@@ -305,38 +310,34 @@ inline Imprinted_volume imprint_volume_checked(const Faceted_brep& brep, Index v
     put_back(kept);
     return a;
   };
+  const double keep = std::numeric_limits<double>::infinity();
+  // the first frame (kept where it is the bottom layer or its sweep is valid), else the bottom layer's
+  auto in_frames = [&](const Paving_options& pv) {
+    return first_or_second([&]() { return imprint_volume(brep, vi, sw, cm, mesh, surface_quads, pv, first, first_layer, same_columns); },
+                           [&]() {
+                             return imprint_volume(brep, vi, sw, cm, mesh, surface_quads, pv, Arrangement_frame::LOWEST_LAYER, 0,
+                                                   same_columns);
+                           },
+                           [&](const Imprinted_volume& iv, bool is_first) {
+                             if(is_first && iv.frame_layer == 0) return keep;
+                             const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
+                             const bool valid = h.status != Hex_status::INVERTED && h.status != Hex_status::PLACEMENT_FAILED;
+                             return valid ? (is_first ? keep : 1.) : 0.;
+                           });
+  };
   if(!paving.adaptive_split) return in_frames(paving);
   // The faces' meshes of the adaptive split and of the plain one (Paving_options::adaptive_split)
   // are both swept, and the one whose hexahedra are the better kept: the quality of a face's
   // quads in the plane does not tell how its hexahedra fare where the layers move across the
   // sweep (curved or leaning linking surfaces).
-  auto score = [&](const Imprinted_volume& iv) {
-    const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
-    return h.status == Hex_status::MESHED ? h.min_scaled_jacobian() : -2.;
-  };
-  Imprinted_volume a;
-  std::exception_ptr why;
-  double qa = -3;
-  try {
-    a = in_frames(paving);
-    if(!a.adapted_paving) return a;  // the plain split's meshes
-    qa = score(a);
-  } catch(const std::exception&) {
-    why = std::current_exception();
-  }
-  Added kept;
-  if(!why) kept = take_back();
   Paving_options plain = paving;
   plain.adaptive_split = false;
-  try {
-    Imprinted_volume b = in_frames(plain);
-    if(why || score(b) > qa) return b;
-    take_back();
-  } catch(const std::exception&) {
-    if(why) std::rethrow_exception(why);
-  }
-  put_back(kept);
-  return a;
+  return first_or_second([&]() { return in_frames(paving); }, [&]() { return in_frames(plain); },
+                         [&](const Imprinted_volume& iv, bool is_first) {
+                           if(is_first && !iv.adapted_paving) return keep;  // the plain split's meshes
+                           const Volume_hexahedra h = sweep_imprinted_volume(iv, mesh, 0., false);
+                           return h.status == Hex_status::MESHED ? h.min_scaled_jacobian() : -2.;
+                         });
 }
 
 } // namespace internal

@@ -4,12 +4,14 @@
 
 /// \file wall_crossings.h
 /// The points where the imprints of two walls of a multisweep cross (Cai & Tautges 2014,
-/// Algorithm 4, intersection processing): two periodic linking surfaces of one many-to-one or
-/// many-to-many volume that stand along the sweep on disjoint levels (a blind hole from the top
-/// and one from the bottom) whose outlines, seen along the sweep, cross. Each crossing point must
-/// be a node of both loops in the arrangement, so it is found on the B-rep's polylines before the
-/// interval assignment, which puts a lattice column of each wall there
-/// (internal::periodic_hole_sectors()).
+/// Algorithm 4, intersection processing): two linking surfaces of one many-to-one or many-to-many
+/// volume that stand along the sweep on disjoint levels (a blind hole from the top and one from
+/// the bottom; a pocket from the top and a hole from the bottom) whose outlines, seen along the
+/// sweep, cross. A wall is a periodic surface (its outline a closed loop) or a mapped one with its
+/// two flat sides one curve each (its outline that curve: a side of a pocket or a slot). Each
+/// crossing point must be a node of both loops in the arrangement, so it is found on the B-rep's
+/// polylines before the interval assignment, which puts a lattice column of each wall there
+/// (internal::periodic_hole_sectors(), internal::mapped_wall_sectors()).
 
 #include <CGAL_sweep/Faceted_brep.h>
 #include <CGAL_sweep/detect_sweep.h>
@@ -45,14 +47,40 @@ inline std::vector<Node_index> loop_polyline(const Faceted_brep& brep, Index s, 
   return p;
 }
 
+/// The two sides of a mapped surface across one of its parameters: surface `s` is mapped
+/// (Surface_scheme::MAP), of one loop whose sides of directions `p` and `p + 2` (p = 0: the i
+/// sides, 1: the j sides) are one curve each; `first` gets the nodes of the side of direction `p`
+/// and `second` those of direction `p + 2`, both in the loop's order. False otherwise.
+inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& det, Index s, int p, std::vector<Node_index>& first,
+                              std::vector<Node_index>& second)
+{
+  const auto& S = brep.surfaces[s];
+  if(det.surfaces[s].scheme != Surface_scheme::MAP || S.loops.size() != 1 || det.surfaces[s].directions.size() != 1) return false;
+  const auto& d = det.surfaces[s].directions[0];
+  if(d.size() != S.loops[0].uses.size() || std::count(d.begin(), d.end(), p) != 1 || std::count(d.begin(), d.end(), p + 2) != 1)
+    return false;
+  for(int side : {p, p + 2}) {
+    const auto& u = S.loops[0].uses[std::size_t(std::find(d.begin(), d.end(), side) - d.begin())];
+    std::vector<Node_index> nn = brep.curves[u.curve].nodes;
+    if(u.reversed) std::reverse(nn.begin(), nn.end());
+    if(nn.size() < 2) return false;
+    (side == p ? first : second) = nn;
+  }
+  return true;
+}
+
 /// The crossings of the outlines of the walls of every multisweep volume of `det`: its periodic
-/// linking surfaces with two flat loops (all-i loops of the detection's directions) whose loops
-/// project onto each other along the sweep (every node of one within `0.1 size` of the other's
-/// projected polyline: a hole or a boss with walls parallel to the sweep, not a drafted or
-/// tapered one, whose imprints the slab maps of the imprinting move), taken in pairs on disjoint
-/// levels. A pair whose outlines meet an odd number of times (a tangency) or at less than 10
-/// degrees (outlines that run together) gives none. The sweep
-/// direction is the first target's normal. Deterministic: volumes, walls and segments in order.
+/// linking surfaces with two flat loops (all-i loops of the detection's directions) and its mapped
+/// linking surfaces of one loop whose two sides across the sweep are one curve each, whose
+/// flat loops or sides project onto each other along the sweep (every node of one within
+/// `0.1 size` of the other's projected polyline: a hole, a boss or a pocket with walls parallel to
+/// the sweep, not a drafted or tapered one, whose imprints the slab maps of the imprinting move),
+/// taken in pairs on disjoint levels. A periodic wall's outline is its first flat loop, closed; a
+/// mapped wall's the first of its two sides across the sweep (mapped_wall_sides()), open. A pair gives none where its outlines meet at less
+/// than 10 degrees (outlines that run together), where two closed outlines meet an odd number of
+/// times (a tangency), or where a crossing is within `0.25 size` of an end of an open outline (it
+/// would be a vertex of the wall, not a column inside it). The sweep direction is the first
+/// target's normal. Deterministic: volumes, walls and segments in order.
 inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
 {
   typedef Faceted_brep::Vector_3 V3;
@@ -77,23 +105,49 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       const V3 p = brep.points[q] - CGAL::ORIGIN;
       return P2(p * e1, p * e2);
     };
-    struct Wall { Index s; std::vector<Node_index> loop; std::vector<P2> uv; double lo, hi; };
+    struct Wall { Index s; std::vector<Node_index> loop; std::vector<P2> uv; double lo, hi; bool closed; };
     std::vector<Wall> walls;
     for(int id : sw.linking) {
       const Index s = brep.surface_index(id);
-      if(s == invalid_index || det.surfaces[s].scheme != Surface_scheme::PERIODIC || brep.surfaces[s].loops.size() != 2) continue;
-      const auto& dirs = det.surfaces[s].directions;
-      if(dirs.size() != 2) continue;
-      bool flat = true;
-      for(const auto& d : dirs)
-        flat = flat && !d.empty() && (std::all_of(d.begin(), d.end(), [](int x) { return x == 0; }) ||
-                                      std::all_of(d.begin(), d.end(), [](int x) { return x == 2; }));
-      if(!flat) continue;
+      if(s == invalid_index) continue;
       Wall w;
       w.s = s;
-      w.loop = loop_polyline(brep, s, 0);
-      const std::vector<Node_index> other = loop_polyline(brep, s, 1);
-      if(w.loop.size() < 3 || other.size() < 3) continue;
+      std::vector<Node_index> other;
+      // a mapped wall's flat sides: the pair of opposite sides whose first one keeps its height
+      // along the sweep best (the detection's i and j are either way round on a linking surface)
+      bool mapped = false;
+      double flattest = 1e300;
+      for(int p : {0, 1}) {
+        std::vector<Node_index> a, b;
+        if(!mapped_wall_sides(brep, det, s, p, a, b)) continue;
+        double lo = 1e300, hi = -1e300;
+        for(Node_index q : a) {
+          const double h = (brep.points[q] - CGAL::ORIGIN) * up;
+          lo = (std::min)(lo, h);
+          hi = (std::max)(hi, h);
+        }
+        if(hi - lo < flattest) {
+          flattest = hi - lo;
+          w.loop = a;
+          other = b;
+          mapped = true;
+        }
+      }
+      if(mapped && !(flattest <= 0.1 * size * std::sqrt(up.squared_length()))) continue;  // no side across the sweep
+      if(!mapped) {
+        if(det.surfaces[s].scheme != Surface_scheme::PERIODIC || brep.surfaces[s].loops.size() != 2) continue;
+        const auto& dirs = det.surfaces[s].directions;
+        if(dirs.size() != 2) continue;
+        bool flat = true;
+        for(const auto& d : dirs)
+          flat = flat && !d.empty() && (std::all_of(d.begin(), d.end(), [](int x) { return x == 0; }) ||
+                                        std::all_of(d.begin(), d.end(), [](int x) { return x == 2; }));
+        if(!flat) continue;
+        w.loop = loop_polyline(brep, s, 0);
+        other = loop_polyline(brep, s, 1);
+        if(w.loop.size() < 3 || other.size() < 3) continue;
+      }
+      w.closed = det.surfaces[s].scheme == Surface_scheme::PERIODIC;
       for(Node_index q : w.loop) w.uv.push_back(project(q));
       // along the sweep: every node of the other loop on the projected polyline of this one
       const double tol2 = CGAL::square(0.1 * size);
@@ -101,7 +155,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       for(Node_index q : other) {
         const P2 p = project(q);
         double best = 1e300;
-        for(std::size_t i = 0; i < w.uv.size(); ++i) {
+        for(std::size_t i = 0; i + (w.closed ? 0 : 1) < w.uv.size(); ++i) {
           const P2 &a = w.uv[i], &b = w.uv[(i + 1) % w.uv.size()];
           const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
           double u = l2 > 0 ? ((p.first - a.first) * dx + (p.second - a.second) * dy) / l2 : 0;
@@ -130,9 +184,21 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         std::vector<Wall_crossing> found;
         bool grazing = false;
         const std::size_t na = A.uv.size(), nb = B.uv.size();
-        for(std::size_t a = 0; a < na; ++a) {
+        // how far along an open outline a crossing is, from either end
+        auto near_end = [&](const Wall& W, std::size_t seg, double t) {
+          if(W.closed) return false;
+          double before = 0, total = 0;
+          for(std::size_t i = 0; i + 1 < W.uv.size(); ++i) {
+            const double l = std::hypot(W.uv[i + 1].first - W.uv[i].first, W.uv[i + 1].second - W.uv[i].second);
+            if(i < seg) before += l;
+            if(i == seg) before += t * l;
+            total += l;
+          }
+          return (std::min)(before, total - before) < 0.25 * size;
+        };
+        for(std::size_t a = 0; a + (A.closed ? 0 : 1) < na; ++a) {
           const P2 &p0 = A.uv[a], &p1 = A.uv[(a + 1) % na];
-          for(std::size_t b = 0; b < nb; ++b) {
+          for(std::size_t b = 0; b + (B.closed ? 0 : 1) < nb; ++b) {
             const P2 &q0 = B.uv[b], &q1 = B.uv[(b + 1) % nb];
             const double rx = p1.first - p0.first, ry = p1.second - p0.second, sx = q1.first - q0.first, sy = q1.second - q0.second;
             const double den = rx * sy - ry * sx;
@@ -146,6 +212,10 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
               grazing = true;
               continue;
             }
+            if(near_end(A, a, s) || near_end(B, b, u)) {  // at a vertex of a mapped wall, or too close to one
+              grazing = true;
+              continue;
+            }
             const Faceted_brep::Point_3 &x0 = brep.points[A.loop[a]], &x1 = brep.points[A.loop[(a + 1) % na]];
             const Faceted_brep::Point_3 &y0 = brep.points[B.loop[b]], &y1 = brep.points[B.loop[(b + 1) % nb]];
             Wall_crossing c;
@@ -156,7 +226,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
             found.push_back(c);
           }
         }
-        if(!grazing && found.size() % 2 == 0) out.insert(out.end(), found.begin(), found.end());
+        if(!grazing && (found.size() % 2 == 0 || !A.closed || !B.closed)) out.insert(out.end(), found.begin(), found.end());
       }
   }
   return out;
