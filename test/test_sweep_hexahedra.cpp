@@ -1131,18 +1131,27 @@ BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refu
   BOOST_TEST(!internal::is_height_field(f, f.surface_index(5), Faceted_brep::Vector_3(1, 0, 0), why));  // 90 degrees off
 }
 
-// Blind holes from both sides whose outlines cross, seen along the sweep (Cai & Tautges 2014,
+// Walls from both sides whose outlines cross, seen along the sweep (Cai & Tautges 2014,
 // Algorithm 4): blind_holes_crossing.geo (one hole from the top over one from the bottom: four faces
 // in the arrangement, outside, top hole only, bottom hole only, both) and three_holes_crossing.geo
-// (two holes from the top, each crossing one from the bottom: six faces). The interval assignment
-// puts a column of both walls at each crossing point (Interval_assignment::crossing_nodes: the
-// rim's and the floor's nodes of both walls there), the columns are one node of the arrangement
-// and every face is one piece; every cap is split.
-BOOST_AUTO_TEST_CASE(multisweeps_whose_hole_outlines_cross_are_meshed)
+// (two holes from the top, each crossing one from the bottom: six faces); pockets, whose sides are
+// mapped walls: a square pocket over a hole crossing two of its sides (pocket_hole_crossing.geo,
+// and turned off the axes, pocket_hole_rotated.geo), a hole crossing one side twice
+// (hole_under_pocket_side.geo), two pockets (pocket_pocket_crossing.geo: mapped walls on both
+// sides), a slot over two holes (slot_over_two_holes.geo: six faces). The interval assignment puts
+// a column of both walls at each crossing point (Interval_assignment::crossing_nodes: the rim's and
+// the floor's nodes of both walls there), the columns are one node of the arrangement and every
+// face is one piece; every cap is split.
+BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
 {
   struct Case { const char* file; int volume; std::size_t crossings, pieces; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
   for(const Case& c : {Case{"geo/multisweep/blind_holes_crossing.msh", 4, 2, 4, {3, 5, 9, 10}, 3070, 0.6},
-                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3493, 0.42}})
+                       Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3493, 0.42},
+                       Case{"geo/multisweep/pocket_hole_crossing.msh", 4, 2, 4, {3, 5, 12, 13}, 3140, 0.2},
+                       Case{"geo/multisweep/pocket_hole_rotated.msh", 4, 2, 4, {3, 5, 12, 13}, 3498, 0.6},
+                       Case{"geo/multisweep/hole_under_pocket_side.msh", 4, 2, 4, {3, 5, 12, 13}, 2892, 0.6},
+                       Case{"geo/multisweep/pocket_pocket_crossing.msh", 4, 2, 4, {3, 5, 15, 16}, 3538, 0.6},
+                       Case{"geo/multisweep/slot_over_two_holes.msh", 5, 4, 6, {3, 5, 13, 14, 15}, 1648, 0.5}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
@@ -1174,13 +1183,13 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_hole_outlines_cross_are_meshed)
 
 // What imprinting refuses, with the reason: imprints that cross where a wall is not along the
 // sweep (a tapered hole from the top over a straight one from the bottom: the crossing points of
-// the imprints move from layer to layer, no column can stand at them), or where a crossed loop
-// bounds no periodic wall (a square pocket's map walls over a hole from the bottom).
+// the imprints move from layer to layer, no column can stand at them), or within a quarter of the
+// mesh size of a wall's vertex (a hole from the bottom that cuts off a pocket's corner).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
       {"geo/multisweep/tapered_holes_crossing.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
-      {"geo/multisweep/pocket_hole_crossing.msh", "cross each other (2 crossing points): imprints cross away from the columns"},
+      {"geo/multisweep/hole_near_pocket_corner.msh", "cross each other (2 crossing points): imprints cross away from the columns"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

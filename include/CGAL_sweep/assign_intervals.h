@@ -1398,7 +1398,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         }
     for(Index cs : multisweep_caps)
       for(const auto& L : brep.surfaces[cs].loops) {
-        // the loop's counts in its order, with the crossing points between them (NONE, their wall)
+        // the loop's counts in its order, with the crossing points between them (NONE, the crossing)
         const std::size_t NONE = std::size_t(-1);
         std::vector<std::pair<std::size_t, Index>> seq;
         std::size_t marks = 0;
@@ -1413,10 +1413,11 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           for(std::size_t t = 0; t < n; ++t) {
             const std::size_t k = u.reversed ? n - 1 - t : t;
             const std::size_t before = u.reversed ? sp.breaks[k + 1] : sp.breaks[k];
-            if(t > 0 && std::find(crossing_breaks[w].begin(), crossing_breaks[w].end(), before) != crossing_breaks[w].end()) {
-              seq.emplace_back(NONE, w);
-              ++marks;
-            }
+            for(std::size_t q = 0; q < crossing_breaks[w].size(); ++q)
+              if(t > 0 && crossing_breaks[w][q] == before) {
+                seq.emplace_back(NONE, crossing_ids[w][q]);
+                ++marks;
+              }
             seq.emplace_back(sector_vars[w][sp.sectors[k]], invalid_index);
           }
         }
@@ -1424,12 +1425,38 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         std::size_t first = 0;
         while(seq[first].first != NONE) ++first;
         for(std::size_t t = first; t < first + seq.size();) {
-          const Index w = seq[t % seq.size()].second;
+          const std::size_t x = seq[t % seq.size()].second;
+          std::vector<std::size_t> arc;
+          for(++t; seq[t % seq.size()].first != NONE; ++t) arc.push_back(seq[t % seq.size()].first);
+          const std::size_t y = seq[t % seq.size()].second;
+          const Index mw = det.surfaces[crossings[x].wall[0]].scheme == Surface_scheme::MAP ? crossings[x].wall[0] : crossings[x].wall[1];
           const std::size_t half = P.add_var(0, 1e301, true);
           hard_group_of_var.push_back(std::size_t(-1));
-          P_t::Row& R = P.add_row(0, 0, column_group[w]);
-          for(++t; seq[t % seq.size()].first != NONE; ++t) R.terms.emplace_back(seq[t % seq.size()].first, 1.0);
+          P_t::Row& R = P.add_row(0, 0, column_group[mw]);
+          for(std::size_t v : arc) R.terms.emplace_back(v, 1.0);
           R.terms.emplace_back(half, -2.0);
+          // the arc between two successive crossings with one periodic wall (its two points on a
+          // circle): with either arc of that wall between them it bounds a face of the
+          // arrangement, at least 6 for the all-quad mesher (a small lens would get 2 + 2)
+          auto other = [&](std::size_t c) {
+            const Index a = crossings[c].wall[0], b = crossings[c].wall[1];
+            return det.surfaces[a].scheme == Surface_scheme::PERIODIC ? a : b;
+          };
+          const Index B = other(x);
+          if(x == y || other(y) != B || det.surfaces[B].scheme != Surface_scheme::PERIODIC || crossing_breaks[B].empty()) continue;
+          std::size_t bx = 0, by = 0;
+          bool fx = false, fy = false;
+          for(std::size_t q = 0; q < crossing_ids[B].size(); ++q) {
+            if(crossing_ids[B][q] == x) { bx = crossing_breaks[B][q]; fx = true; }
+            if(crossing_ids[B][q] == y) { by = crossing_breaks[B][q]; fy = true; }
+          }
+          if(!fx || !fy || bx == by) continue;
+          const std::size_t K = sector_vars[B].size();
+          for(int e = 0; e < 2; ++e) {
+            P_t::Row& R6 = P.add_row(6, 1e301, column_group[B]);
+            for(std::size_t v : arc) R6.terms.emplace_back(v, 1.0);
+            for(std::size_t sec = e ? by : bx; sec != (e ? bx : by); sec = (sec + 1) % K) R6.terms.emplace_back(sector_vars[B][sec], 1.0);
+          }
         }
       }
   }
