@@ -334,14 +334,17 @@ inline Surface_meshing mesh_surfaces(const Faceted_brep& brep, const Assembly_de
     std::future<Paved_source> early;
     if(threads > 1 && sw.variety == Sweep_variety::ONE_TO_ONE && sw.sources.size() == 1) {
       const Index pc = brep.surface_index(pave_target ? sw.targets[0] : sw.sources[0]);
-      if(state[pc] == 0 && det.surfaces[pc].scheme == Surface_scheme::PAVE)
-        early = std::async(std::launch::async, [&brep, &r, &opt, pc, curve_nodes]() {
-          Paved_source p;
-          p.mesh.nodes.assign(r.mesh.nodes.begin(), r.mesh.nodes.begin() + std::ptrdiff_t(curve_nodes));
-          p.mesh.node_owners.assign(r.mesh.node_owners.begin(), r.mesh.node_owners.begin() + std::ptrdiff_t(curve_nodes));
+      if(state[pc] == 0 && det.surfaces[pc].scheme == Surface_scheme::PAVE) {
+        // the curve nodes are copied here, before the linking surfaces' meshes below add nodes to
+        // r.mesh (which may move its storage while the paving thread would still be reading it)
+        Paved_source init;
+        init.mesh.nodes.assign(r.mesh.nodes.begin(), r.mesh.nodes.begin() + std::ptrdiff_t(curve_nodes));
+        init.mesh.node_owners.assign(r.mesh.node_owners.begin(), r.mesh.node_owners.begin() + std::ptrdiff_t(curve_nodes));
+        early = std::async(std::launch::async, [&brep, &r, &opt, pc, p = std::move(init)]() mutable {
           p.done = mesh_paved_surface(brep, pc, r.curves, p.mesh, p.quads, p.why, opt.paving);
-          return p;
+          return std::move(p);
         });
+      }
     }
     // 1. linking surfaces
     bool ok = true;
