@@ -754,6 +754,16 @@ struct Periodic_sector_span
   std::vector<std::size_t> sectors;  // in the curve's node order
   std::vector<double> ends;          // arc-length fraction along the curve at the end of each sector
   std::vector<std::size_t> breaks;   // the break at the start of each sector and at the curve's end
+  // to the other node order of the curve
+  void reverse()
+  {
+    std::reverse(sectors.begin(), sectors.end());
+    std::reverse(breaks.begin(), breaks.end());
+    std::vector<double> e;
+    for(std::size_t t = ends.size() - 1; t-- > 0;) e.push_back(1.0 - ends[t]);
+    e.push_back(1.0);
+    ends = e;
+  }
 };
 
 inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::vector<std::vector<int>>& directions,
@@ -941,14 +951,7 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
       for(std::size_t t = 1; t < sp.ends.size(); ++t)
         if(!(sp.ends[t] > sp.ends[t - 1])) return false;
       if(!(sp.ends[0] > 0)) return false;
-      if(u.reversed) {  // to the curve's node order
-        std::reverse(sp.sectors.begin(), sp.sectors.end());
-        std::reverse(sp.breaks.begin(), sp.breaks.end());
-        std::vector<double> e;
-        for(std::size_t t = sp.ends.size() - 1; t-- > 0;) e.push_back(1.0 - sp.ends[t]);
-        e.push_back(1.0);
-        sp.ends = e;
-      }
+      if(u.reversed) sp.reverse();  // to the curve's node order
       spans.push_back(sp);
     }
   }
@@ -1037,14 +1040,7 @@ inline bool mapped_wall_sectors(const Faceted_brep& brep, const Detection_result
     for(std::size_t r = 0; r < K; ++r) sp.sectors.push_back(r);
     for(std::size_t r = 0; r <= K; ++r) sp.breaks.push_back(r);
     for(std::size_t r = 1; r <= K; ++r) sp.ends.push_back(p[r] / total[std::size_t(k)]);
-    if(k == 1 && !same) {  // to the second side's node order
-      std::reverse(sp.sectors.begin(), sp.sectors.end());
-      std::reverse(sp.breaks.begin(), sp.breaks.end());
-      std::vector<double> e;
-      for(std::size_t r = sp.ends.size() - 1; r-- > 0;) e.push_back(1.0 - sp.ends[r]);
-      e.push_back(1.0);
-      sp.ends = e;
-    }
+    if(k == 1 && !same) sp.reverse();  // to the second side's node order
     spans.push_back(sp);
   }
   extra_breaks.assign(m, 0);
@@ -1162,6 +1158,23 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       d = (std::max)(d, std::sqrt((loop_centre(s, b) - loop_centre(s, a)).squared_length()));
     return d;
   };
+  // the sector columns of surface s (periodic walls, mapped walls cut at crossing points): a group
+  // of its own, one count per sector (with the goals `goals`), every curve the sum of the sectors
+  // it spans
+  auto add_sectors = [&](Index s, const std::vector<double>& goals, const std::vector<internal::Periodic_sector_span>& spans) {
+    column_group[s] = P.add_group(P_t::SURFACE, brep.surfaces[s].id);
+    for(double goal : goals) {
+      sector_vars[s].push_back(P.add_var(1, 1e301, true, goal));
+      hard_group_of_var.push_back(std::size_t(-1));
+    }
+    for(const auto& sp : spans) {
+      spanned_curve[sp.curve] = 1;
+      P_t::Row& R = P.add_row(0, 0, column_group[s]);
+      R.terms.emplace_back(sp.curve, 1.0);
+      for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[s][sec], -1.0);
+    }
+    sector_spans[s] = spans;
+  };
   // surface constraints
   std::vector<std::size_t> surface_group(ns, 0), simple_group(ns, std::size_t(-1));
   for(Index s = 0; s < ns; ++s) {
@@ -1191,19 +1204,9 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         if(opt.hole_columns && multisweep_linking[s] &&
            internal::mapped_wall_sectors(brep, det, s, crossing_points[s], 0.25 * r.size, fractions, spans, crossing_breaks[s]) &&
            std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
-          column_group[s] = P.add_group(P_t::SURFACE, S.id);
-          const double len = r.curve_lengths[spans[0].curve];
-          for(double f : fractions) {
-            sector_vars[s].push_back(P.add_var(1, 1e301, true, (std::max)(1.0, f * len / r.size)));
-            hard_group_of_var.push_back(std::size_t(-1));
-          }
-          for(const auto& sp : spans) {
-            spanned_curve[sp.curve] = 1;
-            P_t::Row& R = P.add_row(0, 0, column_group[s]);
-            R.terms.emplace_back(sp.curve, 1.0);
-            for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[s][sec], -1.0);
-          }
-          sector_spans[s] = spans;
+          std::vector<double> goals;
+          for(double f : fractions) goals.push_back((std::max)(1.0, f * r.curve_lengths[spans[0].curve] / r.size));
+          add_sectors(s, goals, spans);
         } else
           crossing_breaks[s].clear();
       }
@@ -1300,18 +1303,9 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
                                          crossing_points[s], &crossing_breaks[s]) &&
          widths.size() > 1 &&
          std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
-        column_group[s] = P.add_group(P_t::SURFACE, S.id);
-        for(double w : widths) {
-          sector_vars[s].push_back(P.add_var(1, 1e301, true, (std::max)(1.0, w / (2 * CGAL_PI) * rim / r.size)));
-          hard_group_of_var.push_back(std::size_t(-1));
-        }
-        for(const auto& sp : spans) {
-          spanned_curve[sp.curve] = 1;
-          P_t::Row& R = P.add_row(0, 0, column_group[s]);
-          R.terms.emplace_back(sp.curve, 1.0);
-          for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[s][sec], -1.0);
-        }
-        sector_spans[s] = spans;
+        std::vector<double> goals;
+        for(double w : widths) goals.push_back((std::max)(1.0, w / (2 * CGAL_PI) * rim / r.size));
+        add_sectors(s, goals, spans);
         // every arc between two successive crossing points even (the faces of the arrangement
         // between the crossing walls are bounded by such arcs and by whole loops)
         std::vector<std::size_t> cb = crossing_breaks[s];
