@@ -1138,7 +1138,10 @@ BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refu
 // mapped walls: a square pocket over a hole crossing two of its sides (pocket_hole_crossing.geo,
 // and turned off the axes, pocket_hole_rotated.geo), a hole crossing one side twice
 // (hole_under_pocket_side.geo), two pockets (pocket_pocket_crossing.geo: mapped walls on both
-// sides), a slot over two holes (slot_over_two_holes.geo: six faces). The interval assignment puts
+// sides), a slot over two holes (slot_over_two_holes.geo: six faces), a hole that cuts off a pocket's
+// corner a tenth of an interval from it (hole_near_pocket_corner.geo), a hole across a pocket's
+// rounded corners (rounded_pocket_hole.geo: quarter cylinders, mapped), a slot across a disc over two
+// holes, one crossing 10 degrees from its circle's seam vertex (keyway_holes.geo). The interval assignment puts
 // a column of both walls at each crossing point (Interval_assignment::crossing_nodes: the rim's and
 // the floor's nodes of both walls there), the columns are one node of the arrangement and every
 // face is one piece; every cap is split.
@@ -1151,7 +1154,10 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
                        Case{"geo/multisweep/pocket_hole_rotated.msh", 4, 2, 4, {3, 5, 12, 13}, 3498, 0.6},
                        Case{"geo/multisweep/hole_under_pocket_side.msh", 4, 2, 4, {3, 5, 12, 13}, 2892, 0.6},
                        Case{"geo/multisweep/pocket_pocket_crossing.msh", 4, 2, 4, {3, 5, 15, 16}, 3538, 0.6},
-                       Case{"geo/multisweep/slot_over_two_holes.msh", 5, 4, 6, {3, 5, 13, 14, 15}, 1648, 0.5}})
+                       Case{"geo/multisweep/slot_over_two_holes.msh", 5, 4, 6, {3, 5, 13, 14, 15}, 1648, 0.5},
+                       Case{"geo/multisweep/hole_near_pocket_corner.msh", 4, 2, 4, {3, 5, 12, 13}, 3293, 0.3},
+                       Case{"geo/multisweep/rounded_pocket_hole.msh", 4, 2, 4, {3, 5, 16, 17}, 3298, 0.5},
+                       Case{"geo/multisweep/keyway_holes.msh", 5, 4, 6, {2, 3, 10, 11, 12}, 2506, 0.35}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
@@ -1183,13 +1189,14 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
 
 // What imprinting refuses, with the reason: imprints that cross where a wall is not along the
 // sweep (a tapered hole from the top over a straight one from the bottom: the crossing points of
-// the imprints move from layer to layer, no column can stand at them), or within a quarter of the
-// mesh size of a wall's vertex (a hole from the bottom that cuts off a pocket's corner).
+// the imprints move from layer to layer, no column can stand at them), or so close to a wall's
+// vertex that a face of the arrangement is a sliver (a hole from the bottom that grazes a pocket's
+// corner).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
       {"geo/multisweep/tapered_holes_crossing.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
-      {"geo/multisweep/hole_near_pocket_corner.msh", "cross each other (2 crossing points): imprints cross away from the columns"},
+      {"geo/multisweep/hole_grazing_pocket_corner.msh", "of the arrangement (between 3 imprinted loops): a quad folds"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

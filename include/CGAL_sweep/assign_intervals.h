@@ -746,8 +746,8 @@ inline void improve_loop_parities(const Iv_program& P, std::size_t nc, const std
 // spans no sector or several times, or when its turn about the axis does not match its sectors.
 // `extra` are more points whose angles cut the surface (where the wall's imprint crosses another
 // wall's, internal::multisweep_wall_crossings()); `extra_breaks` gets the break of each. An extra
-// point within `tol` of another break (a vertex, another extra point) returns false: the break
-// would not stand at it.
+// point within `tol / 4` of another break (a vertex, another extra point) returns false: the break
+// would not stand at it (farther, it gets a break of its own, however short its sector).
 struct Periodic_sector_span
 {
   Index curve;
@@ -870,7 +870,10 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
     for(std::size_t t = 0; t + 1 < cls.size() + (cls.size() > 2 ? 1 : 0); ++t) {
       const auto& a = cls[t];
       const auto& b = cls[(t + 1) % cls.size()];
-      if(std::abs(wrap(b.first - a.first)) < tol) uf.unite(a.second, b.second);
+      // an extra point only within a quarter of `tol` (a crossing point near a window's corner or
+      // a circle's seam vertex keeps a column of its own, with a short sector)
+      const bool x = a.second >= nv || b.second >= nv;
+      if(std::abs(wrap(b.first - a.first)) < (x ? 0.25 * tol : tol)) uf.unite(a.second, b.second);
     }
   }
   const std::vector<std::pair<double, std::size_t>> breaks = class_angles();
@@ -1202,7 +1205,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         std::vector<double> fractions;
         std::vector<internal::Periodic_sector_span> spans;
         if(opt.hole_columns && multisweep_linking[s] &&
-           internal::mapped_wall_sectors(brep, det, s, crossing_points[s], 0.25 * r.size, fractions, spans, crossing_breaks[s]) &&
+           internal::mapped_wall_sectors(brep, det, s, crossing_points[s], 0.0625 * r.size, fractions, spans, crossing_breaks[s]) &&
            std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
           std::vector<double> goals;
           for(double f : fractions) goals.push_back((std::max)(1.0, f * r.curve_lengths[spans[0].curve] / r.size));

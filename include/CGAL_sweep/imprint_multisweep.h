@@ -1103,7 +1103,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     else
       why += "imprints cross away from the columns that the interval assignment puts where the outlines of two walls "
              "along the sweep cross (internal::multisweep_wall_crossings(): periodic linking surfaces, or mapped ones whose "
-             "sides across the sweep are one curve each, on disjoint levels; none is put within a quarter of the mesh size "
+             "sides across the sweep are one curve each, on disjoint levels; none is put within a sixteenth of an interval "
              "of a wall's vertex or of another crossing); other crossings need new curve nodes, not supported";
     throw Sweep_failure(why);
   }

@@ -1,8 +1,7 @@
 // Box 6 x 4 x 3 with a square pocket from the top ([1.8,3.2] x [1.3,2.7], depth 1) and a blind hole
 // from the bottom (centre (3.9, 1), r 0.8, depth 1): seen along z the circle cuts off the pocket's
-// corner (3.2, 1.3), crossing its two sides 0.087 and 0.042 from it. Sweep z, many_to_many; refused
-// by the imprinting at the default size (0.39): a column that close to the wall's vertex would
-// leave an interval a tenth of the others (see doc/multisweep.md).
+// corner (3.2, 1.3), crossing its two sides 0.087 and 0.042 from it (a tenth of an interval at the
+// default size, 0.39). Sweep z, many_to_many; four pieces, with short sectors at the corner.
 // Regenerate: gmsh hole_near_pocket_corner.geo -2 -format msh41 -save_all -clscale 1 -o hole_near_pocket_corner.msh
 SetFactory("OpenCASCADE");
 Mesh.MeshSizeMax = 0.3;

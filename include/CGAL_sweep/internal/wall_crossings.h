@@ -78,7 +78,7 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 /// taken in pairs on disjoint levels. A periodic wall's outline is its first flat loop, closed; a
 /// mapped wall's the first of its two sides across the sweep (mapped_wall_sides()), open. A pair gives none where its outlines meet at less
 /// than 10 degrees (outlines that run together), where two closed outlines meet an odd number of
-/// times (a tangency), or where a crossing is within `0.25 size` of an end of an open outline (it
+/// times (a tangency), or where a crossing is within `size / 16` of an end of an open outline (it
 /// would be a vertex of the wall, not a column inside it). The sweep direction is the first
 /// target's normal. Deterministic: volumes, walls and segments in order.
 inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
@@ -194,7 +194,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
             if(i == seg) before += t * l;
             total += l;
           }
-          return (std::min)(before, total - before) < 0.25 * size;
+          return (std::min)(before, total - before) < 0.0625 * size;
         };
         for(std::size_t a = 0; a + (A.closed ? 0 : 1) < na; ++a) {
           const P2 &p0 = A.uv[a], &p1 = A.uv[(a + 1) % na];
