@@ -1005,6 +1005,29 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
   BOOST_REQUIRE(run({{0, 0}, {0, 1}, {1, 1}, {2, 1}, {2, 0}, {1, 0}}, cq, why));
   BOOST_CHECK_EQUAL(cq.quads.size(), 2u);
   BOOST_CHECK_CLOSE(I::min_chart_quality(cq), 1., 1e-9);
+  // the split with two quads at a reflex corner on a skipped node (the last resort of
+  // pave_chart_general(), for reflex corners an odd number of edges apart): the L with its reflex
+  // corner (1, 1) skipped (parity 1) has no fold, its area, and its boundary nodes unchanged
+  {
+    std::vector<std::vector<std::size_t>> loops(1);
+    cq = I::Chart_quad_mesh();
+    for(const auto& p : L) {
+      loops[0].push_back(cq.uv.size());
+      cq.uv.push_back(p);
+      cq.fixed.push_back(1);
+    }
+    const std::vector<int> parity = {1};
+    BOOST_REQUIRE(I::pave_chart_by_split(cq, loops, 1., SW::Paving_options(), why, &parity, false, 0, nullptr, true));
+    BOOST_CHECK_GT(I::min_chart_quality(cq), 0.3);
+    for(std::size_t k = 0; k < L.size(); ++k) BOOST_CHECK(cq.uv[k] == L[k]);
+    double a = 0;
+    for(const auto& q : cq.quads)
+      for(int k = 0; k < 4; ++k) {
+        const auto &u = cq.uv[q[std::size_t(k)]], &w = cq.uv[q[std::size_t((k + 1) % 4)]];
+        a += 0.5 * (u.x() * w.y() - u.y() * w.x());
+      }
+    BOOST_CHECK_CLOSE(a, 3., 1e-9);
+  }
   // an odd loop has no all-quad mesh: refused by both, with both reasons
   BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
   BOOST_CHECK(why.find("by triangle pairs") != std::string::npos);

@@ -1141,7 +1141,9 @@ BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refu
 // sides), a slot over two holes (slot_over_two_holes.geo: six faces), a hole that cuts off a pocket's
 // corner a tenth of an interval from it (hole_near_pocket_corner.geo), a hole across a pocket's
 // rounded corners (rounded_pocket_hole.geo: quarter cylinders, mapped), a slot across a disc over two
-// holes, one crossing 10 degrees from its circle's seam vertex (keyway_holes.geo). The interval assignment puts
+// holes, one crossing 10 degrees from its circle's seam vertex (keyway_holes.geo), two slots from
+// both sides crossing at four points, whose outside face needs the split's quads at reflex corners
+// (cross_slots.geo). The interval assignment puts
 // a column of both walls at each crossing point (Interval_assignment::crossing_nodes: the rim's and
 // the floor's nodes of both walls there), the columns are one node of the arrangement and every
 // face is one piece; every cap is split.
@@ -1157,7 +1159,8 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
                        Case{"geo/multisweep/slot_over_two_holes.msh", 5, 4, 6, {3, 5, 13, 14, 15}, 1648, 0.5},
                        Case{"geo/multisweep/hole_near_pocket_corner.msh", 4, 2, 4, {3, 5, 12, 13}, 3293, 0.3},
                        Case{"geo/multisweep/rounded_pocket_hole.msh", 4, 2, 4, {3, 5, 16, 17}, 3298, 0.5},
-                       Case{"geo/multisweep/keyway_holes.msh", 5, 4, 6, {2, 3, 10, 11, 12}, 2506, 0.35}})
+                       Case{"geo/multisweep/keyway_holes.msh", 5, 4, 6, {2, 3, 10, 11, 12}, 2506, 0.35},
+                       Case{"geo/multisweep/cross_slots.msh", 4, 4, 6, {3, 5, 15, 16}, 2880, 0.45}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);

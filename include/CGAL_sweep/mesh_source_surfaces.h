@@ -973,11 +973,14 @@ inline void relieve_crowded_nodes(Chart_quad_mesh& m, const std::vector<double>&
 /// `orientation` is +1 when they run counter-clockwise around the domain (outer loop
 /// counter-clockwise, holes clockwise), -1 for the reverse. The new nodes are appended to `cq`
 /// (not fixed), the quads run counter-clockwise in the chart. `parities` (optional, per loop: 0 or
-/// 1, -1 for the default) forces which nodes of a loop are the coarse polygon's corners. Returns
-/// false with `reason`.
+/// 1, -1 for the default) forces which nodes of a loop are the coarse polygon's corners. With
+/// `reflex_quads`, a skipped node at a reflex corner (over 240 degrees), whose coarse edge would
+/// pass outside the domain, gets two quads of its own and an inner coarse vertex on its bisector.
+/// Returns false with `reason`.
 inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
                                 const Paving_options& opt, std::string& reason, const std::vector<int>* parities = nullptr,
-                                bool cut_corners = false, double grading = 0, bool* corner_quads_made = nullptr)
+                                bool cut_corners = false, double grading = 0, bool* corner_quads_made = nullptr,
+                                bool reflex_quads = false)
 {
   typedef Chart_triangulation::CDT CDT;
   typedef Chart_triangulation::Criteria Criteria;
@@ -1040,6 +1043,33 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
         fine_mid[key(L[a], L[b])] = x;
         corner_quads.push_back(orientation > 0 ? std::array<std::size_t, 4>{L[a], c, L[b], x}
                                                : std::array<std::size_t, 4>{L[a], x, L[b], c});
+      } else if(reflex_quads && node_angle[c] > 4 * CGAL_PI / 3) {
+        // A reflex corner on a skipped node: the coarse edge would pass outside the domain. The
+        // corner gets two quads, (a, c, y, x1) and (c, b, x2, y), y on its bisector inside the
+        // domain; the coarse polygon runs a, y, b with x1 and x2 the midpoints of its two edges.
+        const SPoint_2 &pa = cq.uv[L[a]], &pb = cq.uv[L[b]], &pc = cq.uv[c];
+        const double la = std::sqrt(CGAL::squared_distance(pa, pc)), lb = std::sqrt(CGAL::squared_distance(pb, pc));
+        if(!(la > 0) || !(lb > 0)) { reason = "coincident boundary nodes in the chart"; return false; }
+        SK::Vector_2 bis = -((pa - pc) / la + (pb - pc) / lb);
+        if(!(bis.squared_length() > 0)) { reason = "a reflex corner of 360 degrees"; return false; }
+        bis = bis / std::sqrt(bis.squared_length()) * (0.25 * (la + lb));
+        const std::size_t y = cq.uv.size(), x1 = y + 1, x2 = y + 2;
+        cq.uv.push_back(pc + bis);
+        cq.uv.push_back(pa + bis);
+        cq.uv.push_back(pb + bis);
+        for(int t = 0; t < 3; ++t) {
+          cq.fixed.push_back(0);
+          node_angle.push_back(2 * CGAL_PI);
+        }
+        CDT::Vertex_handle hy = cdt.insert(cq.uv[y]);
+        hy->info() = y;
+        fine_mid[key(L[a], y)] = x1;
+        fine_mid[key(y, L[b])] = x2;
+        corner_quads.push_back(orientation > 0 ? std::array<std::size_t, 4>{L[a], c, y, x1} : std::array<std::size_t, 4>{L[a], x1, y, c});
+        corner_quads.push_back(orientation > 0 ? std::array<std::size_t, 4>{c, L[b], x2, y} : std::array<std::size_t, 4>{c, y, x2, L[b]});
+        cdt.insert_constraint(vh[k], hy);
+        cdt.insert_constraint(hy, vh[(k + 1) % vh.size()]);
+        continue;
       } else
         fine_mid[key((L[a]), (L[b]))] = c;
       cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
@@ -1195,7 +1225,9 @@ inline double best_small_quadrangulation(const std::vector<SPoint_2>& uv, const 
 /// (pave_chart_by_matching()); and, while none reaches 0.3, the split on finer coarse
 /// triangulations (the size bound halved, then quartered), each with every choice of the loops'
 /// parities (which nodes are the coarse polygon's corners: every combination up to three loops,
-/// each loop's two alone beyond). A boundary whose spacing changes sharply along a loop, or
+/// each loop's two alone beyond), and where none of these is without a fold, the split with two
+/// quads at every reflex corner on a skipped node (reflex corners an odd number of edges apart:
+/// no parity puts them all on the coarse polygon). A boundary whose spacing changes sharply along a loop, or
 /// between two loops close together (the faces between imprinted loops of a multisweep), leaves
 /// the coarse triangles along its fine part too stretched for the split at one size. With
 /// `Paving_options::adaptive_split` false, the split without corner quads, kept from 0.05 on,
@@ -1286,6 +1318,15 @@ inline bool pave_chart_general(Chart_quad_mesh& cq, const std::vector<std::vecto
       if(!pave_chart_by_split(cq, loops, orientation, o, why, &p)) continue;
       consider();
     }
+  }
+  // reflex corners on skipped nodes whatever the parities (corners an odd number of edges apart,
+  // the ends of a cross's arms): the split with two quads at each such corner, tried only where
+  // nothing above gave a mesh without a fold
+  for(const auto& p : choices) {
+    if(best_q > 0) break;
+    cq = boundary;
+    std::string why;
+    if(pave_chart_by_split(cq, loops, orientation, opt, why, &p, false, 0, nullptr, true)) consider();
   }
   if(best_q > 0) {
     cq = best;
