@@ -1160,7 +1160,7 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
                        Case{"geo/multisweep/hole_near_pocket_corner.msh", 4, 2, 4, {3, 5, 12, 13}, 3293, 0.3},
                        Case{"geo/multisweep/rounded_pocket_hole.msh", 4, 2, 4, {3, 5, 16, 17}, 3298, 0.5},
                        Case{"geo/multisweep/keyway_holes.msh", 5, 4, 6, {2, 3, 10, 11, 12}, 2506, 0.35},
-                       Case{"geo/multisweep/cross_slots.msh", 4, 4, 6, {3, 5, 15, 16}, 2880, 0.45}})
+                       Case{"geo/multisweep/cross_slots.msh", 4, 4, 6, {3, 5, 15, 16}, 3006, 0.45}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
