@@ -956,6 +956,20 @@ BOOST_AUTO_TEST_CASE(graded_face_is_paved_by_a_finer_split)
   BOOST_CHECK_EQUAL(folded, 0u);
 }
 
+namespace {
+// The signed area of a chart mesh's quads (positive where they run counter-clockwise).
+double chart_area(const SW::internal::Chart_quad_mesh& m)
+{
+  double a = 0;
+  for(const auto& q : m.quads)
+    for(int k = 0; k < 4; ++k) {
+      const auto &u = m.uv[q[std::size_t(k)]], &w = m.uv[q[std::size_t((k + 1) % 4)]];
+      a += 0.5 * (u.x() * w.y() - u.y() * w.x());
+    }
+  return a;
+}
+} // namespace
+
 // The planar all-quad mesher: the split of the coarse triangulation needs loops of 6 nodes or more
 // and folds where a corner falls on a skipped node; the triangle-pair matching takes over there.
 BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
@@ -984,13 +998,7 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
   BOOST_REQUIRE(run(L, cq, why));
   BOOST_CHECK_GT(I::min_chart_quality(cq), 0.3);
   for(std::size_t k = 0; k < L.size(); ++k) BOOST_CHECK(cq.uv[k] == L[k]);
-  double area = 0;
-  for(const auto& q : cq.quads)
-    for(int k = 0; k < 4; ++k) {
-      const auto &a = cq.uv[q[std::size_t(k)]], &b = cq.uv[q[std::size_t((k + 1) % 4)]];
-      area += 0.5 * (a.x() * b.y() - a.y() * b.x());
-    }
-  BOOST_CHECK_CLOSE(area, 3., 1e-9);
+  BOOST_CHECK_CLOSE(chart_area(cq), 3., 1e-9);
   // a loop of at most 10 nodes is cut along chords into quads without inner nodes where the worst
   // quad is better so (best_small_quadrangulation()): the L is three unit squares, and a 2 x 1
   // rectangle of 6 nodes (a pocket's floor) two, where the general meshers put an inner node
@@ -1020,13 +1028,7 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
     BOOST_REQUIRE(I::pave_chart_by_split(cq, loops, 1., SW::Paving_options(), why, &parity, false, 0, nullptr, true));
     BOOST_CHECK_GT(I::min_chart_quality(cq), 0.3);
     for(std::size_t k = 0; k < L.size(); ++k) BOOST_CHECK(cq.uv[k] == L[k]);
-    double a = 0;
-    for(const auto& q : cq.quads)
-      for(int k = 0; k < 4; ++k) {
-        const auto &u = cq.uv[q[std::size_t(k)]], &w = cq.uv[q[std::size_t((k + 1) % 4)]];
-        a += 0.5 * (u.x() * w.y() - u.y() * w.x());
-      }
-    BOOST_CHECK_CLOSE(a, 3., 1e-9);
+    BOOST_CHECK_CLOSE(chart_area(cq), 3., 1e-9);
   }
   // an odd loop has no all-quad mesh: refused by both, with both reasons
   BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
@@ -1092,15 +1094,7 @@ BOOST_AUTO_TEST_CASE(the_worst_spot_of_a_paved_mesh_is_lifted_jointly)
     m.fixed.push_back(char(v[2] != 0));
   }
   for(const auto& q : quad) m.quads.push_back({q[0], q[1], q[2], q[3]});
-  auto area = [](const I::Chart_quad_mesh& c) {
-    double a = 0;
-    for(const auto& q : c.quads)
-      for(int k = 0; k < 4; ++k) {
-        const auto &p = c.uv[q[std::size_t(k)]], &r = c.uv[q[std::size_t((k + 1) % 4)]];
-        a += 0.5 * (p.x() * r.y() - p.y() * r.x());
-      }
-    return a;
-  };
+  const auto area = chart_area;
   const I::Chart_quad_mesh before = m;
   BOOST_CHECK_CLOSE(I::min_chart_quality(m), 0.6999, 0.05);
   I::smooth_chart_mesh(m, SW::Paving_options().smoothing_iterations);
