@@ -76,11 +76,12 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 /// `0.1 size` of the other's projected polyline: a hole, a boss or a pocket with walls parallel to
 /// the sweep, not a drafted or tapered one, whose imprints the slab maps of the imprinting move),
 /// taken in pairs on disjoint levels. A periodic wall's outline is its first flat loop, closed; a
-/// mapped wall's the first of its two sides across the sweep (mapped_wall_sides()), open. A pair gives none where its outlines meet at less
-/// than 10 degrees (outlines that run together), where two closed outlines meet an odd number of
-/// times (a tangency), or where a crossing is within `size / 16` of an end of an open outline (it
-/// would be a vertex of the wall, not a column inside it). The sweep direction is the first
-/// target's normal. Deterministic: volumes, walls and segments in order.
+/// mapped wall's the first of its two sides across the sweep (mapped_wall_sides()), open. A pair
+/// gives none where its outlines meet at less than 10 degrees (outlines that run together), where
+/// two closed outlines meet an odd number of times (a tangency), or where a crossing is within
+/// `size / 16` of an end of an open outline (it would be a vertex of the wall, not a column inside
+/// it). The sweep direction is the first target's normal. Deterministic: volumes, walls and
+/// segments in order.
 inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
 {
   typedef Faceted_brep::Vector_3 V3;
