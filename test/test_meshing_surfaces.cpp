@@ -1094,7 +1094,6 @@ BOOST_AUTO_TEST_CASE(the_worst_spot_of_a_paved_mesh_is_lifted_jointly)
     m.fixed.push_back(char(v[2] != 0));
   }
   for(const auto& q : quad) m.quads.push_back({q[0], q[1], q[2], q[3]});
-  const auto area = chart_area;
   const I::Chart_quad_mesh before = m;
   BOOST_CHECK_CLOSE(I::min_chart_quality(m), 0.6999, 0.05);
   I::smooth_chart_mesh(m, SW::Paving_options().smoothing_iterations);
@@ -1104,8 +1103,8 @@ BOOST_AUTO_TEST_CASE(the_worst_spot_of_a_paved_mesh_is_lifted_jointly)
   BOOST_CHECK_EQUAL(m.quads.size(), before.quads.size());
   for(std::size_t k = 0; k < m.uv.size(); ++k)
     if(m.fixed[k]) BOOST_CHECK(m.uv[k] == before.uv[k]);
-  BOOST_CHECK_CLOSE(area(m), area(before), 1e-9);
-  BOOST_CHECK_GT(area(m), 0.);
+  BOOST_CHECK_CLOSE(chart_area(m), chart_area(before), 1e-9);
+  BOOST_CHECK_GT(chart_area(m), 0.);
 }
 
 // A curved face that projects onto no plane one-to-one (a sheet bent round three quarters of a
