@@ -1030,6 +1030,30 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
     for(std::size_t k = 0; k < L.size(); ++k) BOOST_CHECK(cq.uv[k] == L[k]);
     BOOST_CHECK_CLOSE(chart_area(cq), 3., 1e-9);
   }
+  // a triangle with three more nodes on one straight side (a face of keyway_holes' arrangement at
+  // size 0.7): the split's coarse polygon of one parity is those collinear nodes, a triangulation
+  // without faces, which the split refuses (it read past the triangulation before); the other
+  // meshers give it quads without a fold, its area, its boundary nodes unchanged
+  {
+    const std::vector<I::SPoint_2> T = {{0.4, 0.758725}, {0.684392, 1.20004}, {0.4, 1.64174},
+                                        {0.4, 1.42099},  {0.4, 1.20023},     {0.4, 0.97948}};
+    std::vector<std::vector<std::size_t>> loops(1);
+    cq = I::Chart_quad_mesh();
+    for(const auto& p : T) {
+      loops[0].push_back(cq.uv.size());
+      cq.uv.push_back(p);
+      cq.fixed.push_back(1);
+    }
+    const I::Chart_quad_mesh boundary = cq;
+    const std::vector<int> parity = {0};
+    BOOST_CHECK(!I::pave_chart_by_split(cq, loops, 1., SW::Paving_options(), why, &parity));
+    BOOST_CHECK(why.find("collinear") != std::string::npos);
+    BOOST_REQUIRE_MESSAGE(run(T, cq, why), why);
+    BOOST_CHECK_GT(I::min_chart_quality(cq), 0.1);
+    for(std::size_t k = 0; k < T.size(); ++k) BOOST_CHECK(cq.uv[k] == T[k]);
+    const double area = 0.5 * (T[2].y() - T[0].y()) * (T[1].x() - T[0].x());
+    BOOST_CHECK_CLOSE(chart_area(cq), area, 0.5);
+  }
   // an odd loop has no all-quad mesh: refused by both, with both reasons
   BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
   BOOST_CHECK(why.find("by triangle pairs") != std::string::npos);

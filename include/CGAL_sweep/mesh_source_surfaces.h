@@ -534,10 +534,12 @@ private:
 };
 
 // Marks the faces of a constrained triangulation inside the domain: those at an odd nesting level
-// of the constrained loops (the infinite face at level 0).
+// of the constrained loops (the infinite face at level 0). False, with nothing marked, where the
+// triangulation has no face (its points are collinear: loops that enclose no area).
 template <class CDT>
-void mark_domain_by_nesting(CDT& cdt)
+bool mark_domain_by_nesting(CDT& cdt)
 {
+  if(cdt.dimension() < 2) return false;
   for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
   std::unordered_map<typename CDT::Face_handle, int> lev;
   std::list<typename CDT::Edge> border;
@@ -569,6 +571,7 @@ void mark_domain_by_nesting(CDT& cdt)
   }
   for(auto& p : lev)
     if(p.second % 2 == 1) p.first->set_in_domain(true);
+  return true;
 }
 
 // One step of join_leftover_triangles(): the path from triangle `start` to the nearest other
@@ -737,7 +740,10 @@ inline bool pave_chart_by_matching(Chart_quad_mesh& cq, const std::vector<std::v
   }
   if(cdt.number_of_vertices() != nboundary) { reason = "coincident or crossing boundary in the chart"; return false; }
   mean_edge /= double(nedges);
-  mark_domain_by_nesting(cdt);
+  if(!mark_domain_by_nesting(cdt)) {
+    reason = "the chart's loops enclose no area (their nodes are collinear)";
+    return false;
+  }
   {
     Criteria crit(opt.shape_bound, 1.25 * mean_edge);
     CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria> mesher(cdt, crit);
@@ -1082,7 +1088,10 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
   mean_edge /= double(nedges);
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     if(v->info() >= cq.uv.size()) { reason = "coincident boundary nodes in the chart"; return false; }
-  mark_domain_by_nesting(cdt);
+  if(!mark_domain_by_nesting(cdt)) {
+    reason = "the chart's loops enclose no area (their nodes are collinear)";
+    return false;
+  }
   // With `grading` (> 0), the triangles are graded from the boundary's edges (their size at a
   // point: the local boundary spacing plus `grading` times the distance): where the spacing
   // changes sharply (the faces between imprinted loops of a multisweep: a coarse loop round a fine
