@@ -975,7 +975,8 @@ double chart_area(const SW::internal::Chart_quad_mesh& m)
 BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
 {
   namespace I = SW::internal;
-  auto run = [](const std::vector<I::SPoint_2>& loop, I::Chart_quad_mesh& cq, std::string& why) {
+  // a chart of one loop through `loop`, its nodes fixed
+  auto load = [](const std::vector<I::SPoint_2>& loop, I::Chart_quad_mesh& cq) {
     cq = I::Chart_quad_mesh();
     std::vector<std::vector<std::size_t>> loops(1);
     for(const auto& p : loop) {
@@ -983,7 +984,10 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
       cq.uv.push_back(p);
       cq.fixed.push_back(1);
     }
-    return I::pave_chart(cq, loops, 1., SW::Paving_options(), why);
+    return loops;
+  };
+  auto run = [&](const std::vector<I::SPoint_2>& loop, I::Chart_quad_mesh& cq, std::string& why) {
+    return I::pave_chart(cq, load(loop, cq), 1., SW::Paving_options(), why);
   };
   I::Chart_quad_mesh cq;
   std::string why;
@@ -1017,13 +1021,7 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
   // pave_chart_general(), for reflex corners an odd number of edges apart): the L with its reflex
   // corner (1, 1) skipped (parity 1) has no fold, its area, and its boundary nodes unchanged
   {
-    std::vector<std::vector<std::size_t>> loops(1);
-    cq = I::Chart_quad_mesh();
-    for(const auto& p : L) {
-      loops[0].push_back(cq.uv.size());
-      cq.uv.push_back(p);
-      cq.fixed.push_back(1);
-    }
+    const auto loops = load(L, cq);
     const std::vector<int> parity = {1};
     BOOST_REQUIRE(I::pave_chart_by_split(cq, loops, 1., SW::Paving_options(), why, &parity, false, 0, nullptr, true));
     BOOST_CHECK_GT(I::min_chart_quality(cq), 0.3);
@@ -1037,14 +1035,7 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
   {
     const std::vector<I::SPoint_2> T = {{0.4, 0.758725}, {0.684392, 1.20004}, {0.4, 1.64174},
                                         {0.4, 1.42099},  {0.4, 1.20023},     {0.4, 0.97948}};
-    std::vector<std::vector<std::size_t>> loops(1);
-    cq = I::Chart_quad_mesh();
-    for(const auto& p : T) {
-      loops[0].push_back(cq.uv.size());
-      cq.uv.push_back(p);
-      cq.fixed.push_back(1);
-    }
-    const I::Chart_quad_mesh boundary = cq;
+    const auto loops = load(T, cq);
     const std::vector<int> parity = {0};
     BOOST_CHECK(!I::pave_chart_by_split(cq, loops, 1., SW::Paving_options(), why, &parity));
     BOOST_CHECK(why.find("collinear") != std::string::npos);

@@ -486,12 +486,15 @@ struct Model_run
   Sweep_hexahedra_result hex;
 };
 
-std::unique_ptr<Model_run> run_model(const std::string& file, Sweep_placement method, unsigned threads = 1)
+// `size`: the target mesh size (0: the default, the bounding box's diagonal / 20).
+std::unique_ptr<Model_run> run_model(const std::string& file, Sweep_placement method, unsigned threads = 1, double size = 0)
 {
   std::unique_ptr<Model_run> r(new Model_run);
   r->brep = read_gmsh(data_dir + file);
   r->detection = detect_assembly(r->brep, parameters::number_of_threads(1));
-  r->surfaces = mesh_surfaces(r->brep, r->detection);
+  Surface_meshing_options opt;
+  opt.intervals.size = size;
+  r->surfaces = mesh_surfaces(r->brep, r->detection, opt);
   r->hex = sweep_hexahedra(r->brep, r->detection, r->surfaces.mesh,
                            parameters::sweep_placement(method, parameters::number_of_threads(threads)));
   multisweep_hexahedra(r->surfaces.imprinted, r->surfaces.mesh, r->hex);
@@ -1176,17 +1179,28 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
           BOOST_TEST(std::hypot(p.x() - q.x(), p.y() - q.y()) < 1e-3);  // one point seen along z
         }
       }
-      internal::Triangle_projector input;
-      const double diag = input_triangulation(r->brep, input);
-      const Volume_hexahedra* v = r->hex.volume(c.volume);
-      BOOST_REQUIRE(v != nullptr);
-      BOOST_TEST(v->reason == "");
-      BOOST_REQUIRE(v->meshed());
-      BOOST_TEST(v->pieces == c.pieces);
-      BOOST_TEST(v->imprinted_surfaces == c.imprinted);
-      BOOST_TEST(v->hexahedra == c.hexahedra);
-      BOOST_TEST(v->min_scaled_jacobian() >= c.min_quality);
-      check_volume(*r, *v, input, diag);
+      check_multisweep_row(*r, Expected_multisweep{c.file, c.volume, c.pieces, c.imprinted, c.min_quality, c.hexahedra});
+    }
+}
+
+// Multisweeps at sizes other than the default, where the imprinting once failed: keyway_holes and
+// slot_over_two_holes at 0.7 (a face of the arrangement, a triangle with three more nodes on one
+// side, gave the split a collinear coarse polygon and the mesher read past its triangulation: a
+// crash), and gmsh's t20 at 1.5 (the target, a 30-degree cone, got the imprints of two sliver
+// caps squeezed by the columns' uneven drift, and the cone's quads folded in both frames: the
+// cap parts are now smoothed again on their layer, smooth_cap_part()).
+BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
+{
+  const std::vector<std::pair<double, Expected_multisweep>> rows = {
+      {0.7, {"geo/multisweep/keyway_holes.msh", 5, 6, {2, 3, 10, 11, 12}, 0.35, 360}},
+      {0.7, {"geo/multisweep/slot_over_two_holes.msh", 5, 6, {3, 5, 13, 14, 15}, 0.35, 602}},
+      {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 4, 4, {47}, 0.025, 1404}},
+      {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 6, 4, {65}, 0.025, 1404}}};
+  for(const auto& row : rows)
+    BOOST_TEST_CONTEXT(row.second.file << " at size " << row.first << ", volume " << row.second.volume)
+    {
+      const auto r = run_model(row.second.file, Sweep_placement::HARMONIC, 1, row.first);
+      check_multisweep_row(*r, row.second);
     }
 }
 

@@ -364,6 +364,102 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   return out;
 }
 
+/// The quads of part `comp` of the cross-section on one node layer as a chart in the plane across
+/// the sweep (e1, e2): `at(a, p)` gives the position `p` of arrangement node `a` on that layer
+/// (false: none, and the chart is empty), `fixed(a)` whether the node stays. `nodes` receives the
+/// arrangement node of each chart node, `in_frame` the worst quad of the part in the arrangement.
+template <class At, class Fixed>
+Chart_quad_mesh part_chart(const Imprinted_volume& iv, const Slab_component& comp, const At& at, const Fixed& fixed,
+                           std::vector<std::uint32_t>& nodes, double& in_frame)
+{
+  typedef std::uint32_t U;
+  const Faceted_brep::Vector_3 e1 = iv.e1 / std::sqrt(iv.e1.squared_length()), e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
+  Chart_quad_mesh cq;
+  std::unordered_map<U, std::size_t> local;
+  nodes.clear();
+  in_frame = 1;
+  SPoint_2 x[4];
+  for(std::size_t q = 0; q < iv.quads.size(); ++q) {
+    if(!std::binary_search(comp.faces.begin(), comp.faces.end(), std::size_t(iv.quad_face[q]))) continue;
+    std::array<std::size_t, 4> lq;
+    for(int k = 0; k < 4; ++k) {
+      const U a = iv.quads[q][std::size_t(k)];
+      x[k] = iv.uv[a];
+      auto it = local.find(a);
+      if(it == local.end()) {
+        SPoint_3 p;
+        if(!at(a, p)) return Chart_quad_mesh();
+        it = local.emplace(a, cq.uv.size()).first;
+        cq.uv.push_back(SPoint_2((p - CGAL::ORIGIN) * e1, (p - CGAL::ORIGIN) * e2));
+        cq.fixed.push_back(fixed(a));
+        nodes.push_back(a);
+      }
+      lq[std::size_t(k)] = it->second;
+    }
+    in_frame = (std::min)(in_frame, quad_sj_2(x));
+    cq.quads.push_back(lq);
+  }
+  return cq;
+}
+
+/// Smooths chart `cq` (part_chart()) with the smoothers of the arrangement's faces,
+/// smooth_chart_mesh() and lift_worst_spots(); calls `move(i, d)` with the shift `d` across the
+/// sweep of every free chart node `i` and returns true where that raises the chart's worst quad,
+/// else leaves it and returns false.
+template <class Move>
+bool smooth_part_chart(const Imprinted_volume& iv, const Chart_quad_mesh& cq, int iterations, const Move& move)
+{
+  if(cq.quads.empty()) return false;
+  const Faceted_brep::Vector_3 e1 = iv.e1 / std::sqrt(iv.e1.squared_length()), e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
+  Chart_quad_mesh s = cq;
+  smooth_chart_mesh(s, iterations);
+  lift_worst_spots(s, iterations);
+  if(!(min_chart_quality(s) > min_chart_quality(cq))) return false;
+  for(std::size_t i = 0; i < s.uv.size(); ++i)
+    if(!s.fixed[i]) move(i, (s.uv[i].x() - cq.uv[i].x()) * e1 + (s.uv[i].y() - cq.uv[i].y()) * e2);
+  return true;
+}
+
+/// Smooths the nodes of a cap part (the caps facing one way on cap layer `t`) again where the
+/// morph of the arrangement onto that layer (morph_slab_component(), positions `pos` of
+/// `comp.movable`) folds or squeezes its quads. The harmonic morph of Cai & Tautges 2014 (§3.2,
+/// eqs. 3-7) is a bijection of the part's cage, but a face of the arrangement far thinner than the
+/// part (a sliver cap, its corners imprinted where the linking surfaces' columns drift unevenly)
+/// can leave the quads inside it folded on a layer where they were fine in the arrangement. The
+/// caps are height fields over the plane across the sweep (is_height_field()) and their nodes are
+/// projected onto them along the sweep, so a quad folds on the cap exactly where it folds in that
+/// plane. Where the worst quad of the part in the plane is below 0.2 and below half its worst in
+/// the arrangement, the movable nodes are smoothed in the plane from the morphed positions, with
+/// the part's loop nodes (and any node already on the layer) fixed (smooth_part_chart()); they
+/// move across the sweep only. Returns whether they moved. (The layers inside the slabs are left
+/// to the sweep's check and repair, multisweep_hexahedra.h: they need not be flat, and a quad
+/// folded in that plane can be a valid face of hexahedra on a layer that tilts.)
+inline bool smooth_cap_part(const Imprinted_volume& iv, const Slab_component& comp, std::size_t t, const Sweep_mesh& mesh,
+                            int iterations, std::vector<SPoint_3>& pos)
+{
+  std::unordered_map<std::uint32_t, std::size_t> movable;
+  for(std::size_t j = 0; j < comp.movable.size(); ++j)
+    if(iv.node(comp.movable[j], t) == Imprinted_volume::invalid) movable[comp.movable[j]] = j;
+  std::vector<std::uint32_t> nodes;
+  double in_frame = 1;
+  const Chart_quad_mesh cq = part_chart(
+      iv, comp,
+      [&](std::uint32_t a, SPoint_3& p) {
+        auto it = movable.find(a);
+        const Mesh_node_index n = iv.node(a, t);
+        if(it == movable.end() && n == Imprinted_volume::invalid) return false;
+        p = it != movable.end() ? pos[it->second] : mesh.nodes[n];
+        return true;
+      },
+      [&](std::uint32_t a) { return movable.count(a) == 0; }, nodes, in_frame);
+  const double on_layer = min_chart_quality(cq);
+  if(cq.quads.empty() || !(on_layer < 0.2 && on_layer < 0.5 * in_frame)) return false;
+  return smooth_part_chart(iv, cq, iterations, [&](std::size_t i, const Faceted_brep::Vector_3& d) {
+    SPoint_3& p = pos[movable.at(nodes[i])];
+    p = p + d;
+  });
+}
+
 /// The map of one cap layer into the arrangement's plane (Cai & Tautges 2014, Algorithm 2,
 /// SrcToTgt / TgtToSrc: the imprint of a loop on the next layer is its image under the harmonic
 /// cage that maps the boundary loops of one layer onto those of the next). It is built per slab
@@ -1418,6 +1514,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       Cap_part& cp = parts[by_size[k]];
       try {
         cp.pos = morph_slab_component(iv, cp.comp, mesh, std::vector<std::size_t>(1, cp.t));
+        smooth_cap_part(iv, cp.comp, cp.t, mesh, paving.smoothing_iterations, cp.pos[0]);
       } catch(...) { cp.error = std::current_exception(); }
     });
   }
