@@ -1188,14 +1188,17 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
 // side, gave the split a collinear coarse polygon and the mesher read past its triangulation: a
 // crash), and gmsh's t20 at 1.5 (the target, a 30-degree cone, got the imprints of two sliver
 // caps squeezed by the columns' uneven drift, and the cone's quads folded in both frames: the
-// cap parts are now smoothed again on their layer, smooth_cap_part()).
+// cap parts are now smoothed again on their layer, smooth_cap_part()), and stair5_mirrored at 0.87
+// (its blind hole's floor, 0.4 above the bottom, was put on the bottom's layer: the walls' rows
+// fix only differences of levels; a cap wholly above another is now at least one layer higher).
 BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
 {
   const std::vector<std::pair<double, Expected_multisweep>> rows = {
       {0.7, {"geo/multisweep/keyway_holes.msh", 5, 6, {2, 3, 10, 11, 12}, 0.35, 360}},
       {0.7, {"geo/multisweep/slot_over_two_holes.msh", 5, 6, {3, 5, 13, 14, 15}, 0.35, 602}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 4, 4, {47}, 0.025, 1404}},
-      {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 6, 4, {65}, 0.025, 1404}}};
+      {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 6, 4, {65}, 0.025, 1404}},
+      {0.87, {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.5, 348}}};
   for(const auto& row : rows)
     BOOST_TEST_CONTEXT(row.second.file << " at size " << row.first << ", volume " << row.second.volume)
     {

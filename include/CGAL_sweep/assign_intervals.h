@@ -47,7 +47,9 @@
 ///    dropped (before the sector columns) where its component has no solution with it;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
 ///    sweep-direction curves climb from the source side to the target side, so every linking chain
-///    between a source and a target has the same count;
+///    between a source and a target has the same count; the caps of a many-to-one or many-to-many
+///    sweep keep the order of their heights (a cap wholly beyond another along the sweep is at
+///    least one level further);
 ///  - hard counts (user): n_c = N.
 /// Objective: the weighted relative deviation sum_c |n_c - g_c| / g_c from the goals
 /// g_c = length_c / size, linearised with one continuous variable per absolute value.
@@ -1529,20 +1531,50 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           for(Node_index q : brep.curves[c].nodes) { h += (brep.points[q] - CGAL::ORIGIN) * up; ++k; }
         return k ? h / double(k) : 0.0;
       };
+      struct Cap_span
+      {
+        std::size_t var, group;
+        double low, high;  // the cap's extent along `up`, the direction the levels grow in
+      };
+      std::vector<Cap_span> spans;
       for(int pass = 0; pass < 2; ++pass)
         for(int id : pass ? sw.targets : sw.sources) {
           Index s = brep.surface_index(id);
           const std::size_t g = P.add_group(P_t::SWEEP, sw.volume, id);
           std::size_t cap = P.add_var(-1e302, 1e301, false);
           hard_group_of_var.push_back(std::size_t(-1));
+          Cap_span span{cap, g, std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
           for(const auto& L : brep.surfaces[s].loops)
             for(const auto& u : L.uses) {
               (pass ? on_target : on_source)[u.curve] = 1;
               P_t::Row& row = P.add_row(0, 0, g);
               row.terms.emplace_back(lv(u.start_vertex), 1.0);
               row.terms.emplace_back(cap, -1.0);
+              for(Node_index q : brep.curves[u.curve].nodes) {
+                const double h = (brep.points[q] - CGAL::ORIGIN) * up;
+                span.low = (std::min)(span.low, h);
+                span.high = (std::max)(span.high, h);
+              }
             }
+          spans.push_back(span);
         }
+      // A multisweep's caps are on the layers of Cai & Tautges 2014, Algorithm 1 (buildLayers), in
+      // the order of their heights: a cap wholly beyond another along `up` is at least one layer
+      // further. Without it, a blind hole's floor at less than half an interval above the
+      // bottom could be put on the bottom's layer (the rows of the walls fix only differences).
+      // Caps whose extents meet (a flat top and a chamfer beside it) may share a layer.
+      if(up.squared_length() > 0) {
+        double lo = std::numeric_limits<double>::max(), hi = -lo;
+        for(const Cap_span& c : spans) { lo = (std::min)(lo, c.low); hi = (std::max)(hi, c.high); }
+        const double tol = 1e-3 * (hi - lo);
+        for(const Cap_span& a : spans)
+          for(const Cap_span& b : spans)
+            if(a.low > b.high + tol) {
+              P_t::Row& row = P.add_row(1, 1e301, a.group);
+              row.terms.emplace_back(a.var, 1.0);
+              row.terms.emplace_back(b.var, -1.0);
+            }
+      }
       for(int id : sw.linking) {
         Index s = brep.surface_index(id);
         const auto& S = brep.surfaces[s];
