@@ -404,17 +404,28 @@ Chart_quad_mesh part_chart(const Imprinted_volume& iv, const Slab_component& com
 
 /// Smooths chart `cq` (part_chart()) with the smoothers of the arrangement's faces,
 /// smooth_chart_mesh() and lift_worst_spots(); calls `move(i, d)` with the shift `d` across the
-/// sweep of every free chart node `i` and returns true where that raises the chart's worst quad,
-/// else leaves it and returns false.
+/// sweep of every free chart node `i` and returns true where that leaves fewer folded quads, or as
+/// many and a better worst quad (a quad fixed by its loops can set the worst), else leaves it and
+/// returns false.
 template <class Move>
 bool smooth_part_chart(const Imprinted_volume& iv, const Chart_quad_mesh& cq, int iterations, const Move& move)
 {
   if(cq.quads.empty()) return false;
   const Faceted_brep::Vector_3 e1 = iv.e1 / std::sqrt(iv.e1.squared_length()), e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
+  auto folds = [](const Chart_quad_mesh& m) {
+    std::size_t n = 0;
+    SPoint_2 x[4];
+    for(const auto& q : m.quads) {
+      for(int k = 0; k < 4; ++k) x[k] = m.uv[q[std::size_t(k)]];
+      n += !(quad_sj_2(x, 0) > 0);
+    }
+    return n;
+  };
   Chart_quad_mesh s = cq;
   smooth_chart_mesh(s, iterations);
   lift_worst_spots(s, iterations);
-  if(!(min_chart_quality(s) > min_chart_quality(cq))) return false;
+  const std::size_t f0 = folds(cq), f1 = folds(s);
+  if(!(f1 < f0 || (f1 == f0 && min_chart_quality(s) > min_chart_quality(cq)))) return false;
   for(std::size_t i = 0; i < s.uv.size(); ++i)
     if(!s.fixed[i]) move(i, (s.uv[i].x() - cq.uv[i].x()) * e1 + (s.uv[i].y() - cq.uv[i].y()) * e2);
   return true;
