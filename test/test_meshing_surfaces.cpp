@@ -454,6 +454,26 @@ BOOST_AUTO_TEST_CASE(hard_counts)
   BOOST_CHECK(r.skipped[0].reason.find("interval assignment") != std::string::npos);
 }
 
+// A multisweep's caps keep the order of their heights: in stair5_mirrored (five steps over a
+// bottom at z = 0, a blind hole whose floor is at z = 0.4 under the first tread at z = 1) the
+// floor needs a layer between the bottom's and the tread's, so the first step's wall (curve 1,
+// height 1) gets 2 intervals at size 0.87, where its goal is 1.15. A hard count of 1 on that wall
+// leaves no room for that layer: the order rows give way (their group is dropped) and the
+// assignment stays feasible, as without them, rather than refusing the whole model.
+BOOST_AUTO_TEST_CASE(multisweep_caps_keep_their_order)
+{
+  const Meshed& M = meshed("geo/stairs/stair5_mirrored.msh");
+  SW::Interval_options o;
+  o.size = 0.87;
+  const SW::Interval_assignment a = SW::assign_intervals(M.brep, M.detection.detection, o);
+  BOOST_REQUIRE(a.feasible);
+  BOOST_CHECK_EQUAL(a.intervals(M.brep, 1), 2);
+  o.hard_counts[1] = 1;
+  const SW::Interval_assignment h = SW::assign_intervals(M.brep, M.detection.detection, o);
+  BOOST_REQUIRE_MESSAGE(h.feasible, h.message);
+  BOOST_CHECK_EQUAL(h.intervals(M.brep, 1), 1);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(output)

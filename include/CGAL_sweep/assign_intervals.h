@@ -49,7 +49,8 @@
 ///    sweep-direction curves climb from the source side to the target side, so every linking chain
 ///    between a source and a target has the same count; the caps of a many-to-one or many-to-many
 ///    sweep keep the order of their heights (a cap wholly beyond another along the sweep is at
-///    least one level further);
+///    least one level further; dropped after the sector columns where its component has no
+///    solution with it);
 ///  - hard counts (user): n_c = N.
 /// Objective: the weighted relative deviation sum_c |n_c - g_c| / g_c from the goals
 /// g_c = length_c / size, linearised with one continuous variable per absolute value.
@@ -1113,6 +1114,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   // the sector columns of periodic surfaces with holes: group, count variable of each sector,
   // sectors of each i curve; a curve gets the sectors of one surface only
   std::vector<std::size_t> column_group(ns, std::size_t(-1));
+  std::vector<std::size_t> order_groups;  // the groups of the multisweeps' cap order rows
   std::vector<std::vector<std::size_t>> sector_vars(ns);
   std::vector<std::vector<internal::Periodic_sector_span>> sector_spans(ns);
   std::vector<char> spanned_curve(nc, 0);
@@ -1562,15 +1564,19 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       // the order of their heights: a cap wholly beyond another along `up` is at least one layer
       // further. Without it, a blind hole's floor at less than half an interval above the
       // bottom could be put on the bottom's layer (the rows of the walls fix only differences).
-      // Caps whose extents meet (a flat top and a chamfer beside it) may share a layer.
+      // Caps whose extents meet (a flat top and a chamfer beside it) may share a layer. A group
+      // of its own, dropped (after the sector columns) where its component has no solution with
+      // it, as for a sweep whose layers do not follow one direction (the imprinting then says why).
       if(up.squared_length() > 0) {
         double lo = std::numeric_limits<double>::max(), hi = -lo;
         for(const Cap_span& c : spans) { lo = (std::min)(lo, c.low); hi = (std::max)(hi, c.high); }
         const double tol = 1e-3 * (hi - lo);
+        const std::size_t og = P.add_group(P_t::SWEEP, sw.volume, sw.targets[0]);
+        order_groups.push_back(og);
         for(const Cap_span& a : spans)
           for(const Cap_span& b : spans)
             if(a.low > b.high + tol) {
-              P_t::Row& row = P.add_row(1, 1e301, a.group);
+              P_t::Row& row = P.add_row(1, 1e301, og);
               row.terms.emplace_back(a.var, 1.0);
               row.terms.emplace_back(b.var, -1.0);
             }
@@ -1814,12 +1820,13 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         if(!added) break;
       }
       if(solved || timed_out) break;
-      // first the caps' lower bounds, then the sector columns
+      // first the caps' lower bounds, then the sector columns, then the caps' order
       bool dropped = false;
-      for(int stage = 0; stage < 2 && !dropped; ++stage)
+      for(int stage = 0; stage < 3 && !dropped; ++stage)
         for(std::size_t rr : comp_rows[k]) {
           const std::size_t g = P.rows[rr].group;
-          if(!off[g] && (stage == 0 ? cap_group[g] != 0 : std::find(column_group.begin(), column_group.end(), g) != column_group.end())) {
+          const std::vector<std::size_t>& droppable = stage == 1 ? column_group : order_groups;
+          if(!off[g] && (stage == 0 ? cap_group[g] != 0 : std::find(droppable.begin(), droppable.end(), g) != droppable.end())) {
             off[g] = 1;
             if(stage == 0) cap_group[g] = 2;
             dropped = true;
