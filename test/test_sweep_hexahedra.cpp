@@ -619,6 +619,9 @@ BOOST_AUTO_TEST_CASE(every_one_to_one_volume_of_the_models_is_swept_validly)
       {"geo/meshing/bent_tube.msh", {1, 2}},
       {"geo/meshing/s_bend.msh", {1, 2, 3}},
       {"geo/meshing/half_torus.msh", {1}},
+      // accepted by sweep verification: its curved linking surface is meshed with the forged
+      // corner types (detect_assembly() gives it their map scheme)
+      {"geo/verify/curved_link.msh", {3}},
   };
   std::size_t total = 0;
   for(const Expected_model& em : models)

@@ -476,6 +476,14 @@ BOOST_AUTO_TEST_CASE(forged_sweeps_need_a_geometric_argument)
     BOOST_CHECK(r.check.accepted);
     BOOST_CHECK_CLOSE(r.check.max_type_deviation, 50.1, 2.0);
     BOOST_CHECK(r.check.max_surface_change < 1.0);
+    // detect_assembly() gives the accepted volume's own linking surface (1) the forged corner
+    // types' scheme, map, which the meshing reads; by its angles alone it is paved
+    const SW::Faceted_brep& b = model("geo/verify/curved_link.msh");
+    const SW::Index s1 = b.surface_index(1);
+    BOOST_CHECK_EQUAL(SW::classify_surfaces(b)[s1].scheme, SW::Surface_scheme::PAVE);
+    const SW::Assembly_detection a = SW::detect_assembly(b);
+    BOOST_CHECK(a.verified == std::vector<int>({3}));
+    BOOST_CHECK_EQUAL(a.detection.surfaces[s1].scheme, SW::Surface_scheme::MAP);
   }
   // the strip test: the curved link's verified sweep with one linking surface turned round (its
   // source side flipped) runs against the others and is refused as a fold

@@ -71,6 +71,19 @@ Assembly_detection detect_assembly(const Faceted_brep& brep, const NamedParamete
       d.adjusted_types = vd[i].detection.adjusted_types;
       d.alternatives.clear();
       const Verification_result& r = vd[i].verification;
+      // The linking surfaces take the schemes and (i, j) directions of the forged vertex types
+      // (Shepherd et al. 2000, §2.2.1), which the interval assignment and the structured meshes
+      // read: with the angle-based ones a linking surface whose corner was forged stays paved and
+      // has no structured mesh. Only a surface of this volume alone: a surface shared with
+      // another volume keeps the classification that volume was detected with.
+      if(r.surface_classes.size() == brep.surfaces.size())
+        for(int id : d.sweep.linking) {
+          const Index s = brep.surface_index(id);
+          std::size_t bounded = 0;
+          for(const auto& v : brep.volumes)
+            for(const auto& vs : v.surfaces) bounded += vs.surface == s;
+          if(bounded == 1 && r.surface_classes[s].mappable()) a.detection.surfaces[s] = r.surface_classes[s];
+        }
       a.verified.push_back(d.sweep.volume);
       std::ostringstream os;
       os << "volume " << d.sweep.volume << " was accepted by sweep verification (local detection: "
