@@ -21,6 +21,9 @@ namespace Sweep {
 /// Result of detect_assembly(). `detection` holds the aligned sources and targets.
 struct Assembly_detection
 {
+  /// The detection of every volume; its surface classifications are the angle-based ones, except
+  /// for the linking surfaces of a volume in `verified` that bound no other volume: those have the
+  /// schemes of the forged vertex types.
   Detection_result detection;
   Sweep_grouping grouping;
   std::vector<Coincident_surfaces> coincident;
