@@ -50,9 +50,14 @@ inline std::size_t untangle_placed_nodes(const std::vector<Sweep_mesh::Hexahedro
   for(std::uint32_t h = 0; h < hexes.size(); ++h)
     for(Mesh_node_index n : hexes[h])
       if(n >= base) around[n - base].push_back(h);
-  auto local = [&](std::size_t j) {
+  // the worst hexahedron around node j; with `bound`, as soon as one is at or below it (the pattern
+  // search only asks whether a move beats its best)
+  auto local = [&](std::size_t j, double bound = -3) {
     double w = 1;
-    for(std::uint32_t h : around[j]) w = (std::min)(w, quality(h));
+    for(std::uint32_t h : around[j]) {
+      w = (std::min)(w, quality(h));
+      if(w <= bound) return w;
+    }
     return w;
   };
   std::size_t moves = 0;
@@ -96,7 +101,7 @@ inline std::size_t untangle_placed_nodes(const std::vector<Sweep_mesh::Hexahedro
             static const double dir[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
             for(const auto& dd : dir) {
               extra[j] = SPoint_3(c.x() + d * dd[0], c.y() + d * dd[1], c.z() + d * dd[2]);
-              const double q = local(j);
+              const double q = local(j, best + 1e-6);
               if(q > best + 1e-6) { best = q; improved = true; ++moves; break; }
               extra[j] = c;
             }
