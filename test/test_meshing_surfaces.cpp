@@ -1065,6 +1065,13 @@ BOOST_AUTO_TEST_CASE(planar_all_quad_mesher_falls_back_on_triangle_pairs)
     const double area = 0.5 * (T[2].y() - T[0].y()) * (T[1].x() - T[0].x());
     BOOST_CHECK_CLOSE(chart_area(cq), area, 0.5);
   }
+  // degenerate boundaries are refused with the reason before any mesher builds its triangulation
+  // (four collinear nodes: a loop that turns back on itself; it failed a precondition of CGAL's
+  // constrained triangulation before)
+  BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {3, 0}}, cq, why));
+  BOOST_CHECK(why.find("turns back on itself") != std::string::npos);
+  BOOST_CHECK(!run({{0, 0}, {1, 0}, {1, 0}, {1, 1}}, cq, why));
+  BOOST_CHECK(why.find("two consecutive nodes at one point") != std::string::npos);
   // an odd loop has no all-quad mesh: refused by both, with both reasons
   BOOST_CHECK(!run({{0, 0}, {1, 0}, {2, 0}, {1, 1}, {0, 1}}, cq, why));
   BOOST_CHECK(why.find("by triangle pairs") != std::string::npos);

@@ -1354,6 +1354,33 @@ inline bool pave_chart_general(Chart_quad_mesh& cq, const std::vector<std::vecto
 inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
                        const Paving_options& opt, std::string& reason, bool* adapted = nullptr)
 {
+  // a degenerate boundary has no all-quad mesh (and the meshers' triangulations would be built on
+  // coincident or folded constraints): two consecutive nodes at one point, a loop that turns back
+  // on itself at a node, a loop without area
+  for(std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& L = loops[l];
+    const std::size_t n = L.size();
+    double area = 0, scale = 0;
+    for(std::size_t k = 0; k < n; ++k) {
+      const SPoint_2 &p = cq.uv[L[(k + n - 1) % n]], &c = cq.uv[L[k]], &q = cq.uv[L[(k + 1) % n]];
+      const double ax = c.x() - p.x(), ay = c.y() - p.y(), bx = q.x() - c.x(), by = q.y() - c.y();
+      const double la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+      scale = (std::max)(scale, lb);
+      area += c.x() * q.y() - c.y() * q.x();
+      if(!(lb > 0)) {
+        reason = "loop " + std::to_string(l) + " of the chart has two consecutive nodes at one point";
+        return false;
+      }
+      if(std::abs(ax * by - ay * bx) <= 1e-12 * la * lb && ax * bx + ay * by < 0) {
+        reason = "loop " + std::to_string(l) + " of the chart turns back on itself at its node " + std::to_string(k);
+        return false;
+      }
+    }
+    if(n > 0 && !(std::abs(area) > 1e-12 * scale * scale)) {
+      reason = "loop " + std::to_string(l) + " of the chart encloses no area";
+      return false;
+    }
+  }
   if(loops.size() != 1 || loops[0].size() < 6 || loops[0].size() > 10 || loops[0].size() % 2)
     return pave_chart_general(cq, loops, orientation, opt, reason, adapted);
   std::vector<std::size_t> poly = loops[0];
