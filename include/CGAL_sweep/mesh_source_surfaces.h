@@ -1356,11 +1356,13 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
 {
   // a degenerate boundary has no all-quad mesh (and the meshers' triangulations would be built on
   // coincident or folded constraints): two consecutive nodes at one point, a loop that turns back
-  // on itself at a node, a loop without area
+  // on itself at a node, a loop without area (twice the signed area of each loop, kept)
+  std::vector<double> areas(loops.size(), 0.);
   for(std::size_t l = 0; l < loops.size(); ++l) {
     const auto& L = loops[l];
     const std::size_t n = L.size();
-    double area = 0, scale = 0;
+    double& area = areas[l];
+    double scale = 0;
     for(std::size_t k = 0; k < n; ++k) {
       const SPoint_2 &p = cq.uv[L[(k + n - 1) % n]], &c = cq.uv[L[k]], &q = cq.uv[L[(k + 1) % n]];
       const double ax = c.x() - p.x(), ay = c.y() - p.y(), bx = q.x() - c.x(), by = q.y() - c.y();
@@ -1384,12 +1386,7 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
   if(loops.size() != 1 || loops[0].size() < 6 || loops[0].size() > 10 || loops[0].size() % 2)
     return pave_chart_general(cq, loops, orientation, opt, reason, adapted);
   std::vector<std::size_t> poly = loops[0];
-  double area = 0;
-  for(std::size_t k = 0; k < poly.size(); ++k) {
-    const SPoint_2 &a = cq.uv[poly[k]], &b = cq.uv[poly[(k + 1) % poly.size()]];
-    area += a.x() * b.y() - a.y() * b.x();
-  }
-  if(area < 0) std::reverse(poly.begin(), poly.end());
+  if(areas[0] < 0) std::reverse(poly.begin(), poly.end());
   std::vector<std::array<std::size_t, 4>> cut;
   const double cut_q = best_small_quadrangulation(cq.uv, poly, cut);
   const Chart_quad_mesh boundary = cq;
