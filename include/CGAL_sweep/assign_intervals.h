@@ -1552,11 +1552,12 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
               P_t::Row& row = P.add_row(0, 0, g);
               row.terms.emplace_back(lv(u.start_vertex), 1.0);
               row.terms.emplace_back(cap, -1.0);
-              for(Node_index q : brep.curves[u.curve].nodes) {
-                const double h = (brep.points[q] - CGAL::ORIGIN) * up;
-                span.low = (std::min)(span.low, h);
-                span.high = (std::max)(span.high, h);
-              }
+              if(up.squared_length() > 0)  // a multisweep's (the order rows below)
+                for(Node_index q : brep.curves[u.curve].nodes) {
+                  const double h = (brep.points[q] - CGAL::ORIGIN) * up;
+                  span.low = (std::min)(span.low, h);
+                  span.high = (std::max)(span.high, h);
+                }
             }
           spans.push_back(span);
         }
