@@ -320,6 +320,9 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(intervals)
 
 // The solved counts satisfy every surface scheme's constraint and every sweep's chain equality.
+// A cap of a many-to-one or many-to-many sweep that bounds one volume is meshed by the
+// imprinting: it satisfies a paved surface's constraints whatever its scheme (i15o_s8's caps 4,
+// 10, 22 and 23 are mapped, 14 and 16 periodic: their opposite sides or loops differ).
 void check_constraints(const std::string& file)
 {
   BOOST_TEST_CONTEXT(file)
@@ -329,10 +332,24 @@ void check_constraints(const std::string& file)
     const SW::Interval_assignment& ia = M.result.intervals;
     BOOST_REQUIRE(ia.feasible);
     for(SW::Index c = 0; c < b.curves.size(); ++c) BOOST_CHECK(ia.curve_intervals[c] >= 1);
+    std::vector<int> bounded(b.surfaces.size(), 0);
+    std::vector<char> imprinted_cap(b.surfaces.size(), 0);
+    for(const auto& V : b.volumes)
+      for(const auto& vs : V.surfaces) ++bounded[vs.surface];
+    for(const auto& vd : M.detection.detection.volumes)
+      if(vd.sweep.has_sweep() && vd.sweep.variety != SW::Sweep_variety::ONE_TO_ONE)
+        for(const std::vector<int>* caps : {&vd.sweep.sources, &vd.sweep.targets})
+          for(int id : *caps) imprinted_cap[b.surface_index(id)] = bounded[b.surface_index(id)] == 1;
     for(SW::Index s = 0; s < b.surfaces.size(); ++s) {
       const auto& S = b.surfaces[s];
       const auto& sc = M.detection.detection.surfaces[s];
-      if(sc.scheme == SW::Surface_scheme::MAP || sc.scheme == SW::Surface_scheme::SUBMAP) {
+      if(imprinted_cap[s]) {
+        for(const auto& L : S.loops) {
+          int a = 0;
+          for(const auto& u : L.uses) a += ia.curve_intervals[u.curve];
+          BOOST_CHECK_MESSAGE(a % 2 == 0 && a >= 6, "imprinted cap " << S.id << ": loop with " << a << " intervals");
+        }
+      } else if(sc.scheme == SW::Surface_scheme::MAP || sc.scheme == SW::Surface_scheme::SUBMAP) {
         for(SW::Index l = 0; l < S.loops.size(); ++l) {
           int sum[4] = {0, 0, 0, 0};
           for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) sum[sc.directions[l][k]] += ia.curve_intervals[S.loops[l].uses[k].curve];
@@ -735,15 +752,15 @@ BOOST_AUTO_TEST_CASE(facing_sides_of_notches_stay_apart)
   check_submap("geo/meshing/meander.msh", 1, 0.33, true);
   check_model("geo/meshing/u_deep_notch.msh", 1);
   check_model("geo/meshing/meander.msh", 1);
-  // i15o_s8: surface 2 (the notched side, linking) is a lattice box less its notch: 14 quads, min
-  // 0.999 measured (18 quads, 0.886, before every loop of a multisweep's caps had at least 6
-  // intervals: the volume's caps have loops of 4, and the solution moved)
+  // i15o_s8: surface 2 (the notched side, linking) is a lattice box less its notch: 28 quads
+  // (14 while the mapped caps kept their equal opposite sides; 18 quads, 0.886, before every
+  // loop of a multisweep's caps had at least 6 intervals: the solution moves with the caps' rows)
   const Meshed& H = meshed("cad/hexme/msh/i15o_s8.msh");
   BOOST_CHECK_GE(count_of(H, {5}) - count_of(H, {7}), 1);  // side height, notch wall
   check_submap("cad/hexme/msh/i15o_s8.msh", 2, 0.85);
   const SW::Sweep_mesh::Surface_patch* p = H.result.mesh.surface(2);
   BOOST_REQUIRE(p != nullptr);
-  BOOST_CHECK_EQUAL(p->quads.size(), 14u);
+  BOOST_CHECK_EQUAL(p->quads.size(), 28u);
 }
 
 // Hard counts that make a notch as deep as its profile: the conflict names the submapped source (its

@@ -818,8 +818,9 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       // submapped linking surfaces (stairs flush on one side)
       {"geo/stairs/stair4_holes.msh", 8, 5, {3}, 0.5},
       // a pocket of 1 x 1 intervals in a tread: every loop of a cap gets at least 6 intervals
-      // (its imprint is a hole of the bottom's arrangement), its floor is two quads; 0.342 measured
-      {"geo/stairs/stair4_sides.msh", 8, 5, {3}, 0.3},
+      // (its imprint is a hole of the bottom's arrangement), its floor is two quads; 0.293
+      // measured (0.342 while the mapped treads kept their scheme's equal opposite sides)
+      {"geo/stairs/stair4_sides.msh", 8, 5, {3}, 0.27},
       // a corner of a face on a skipped node: meshed by the triangle-pair fallback
       {"geo/stairs/stair3_inverted.msh", 7, 4, {5}, 0.32},
       {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.4},  // 0.41 (0.47 before the fold check measured quads against the normals at their corners)
@@ -840,6 +841,24 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       // by one tilted plane; a plate's bottom cut by a tilted plane, the boss circles imprinted on it
       {"geo/multisweep/tilted_bosses.msh", 6, 3, {5}, 0.4, 1224},
       {"geo/multisweep/tilted_floor.msh", 6, 3, {5}, 0.45, 762},
+      // walls between two caps facing the same way (a counterbore's from the top down to its
+      // floor, the step between two pocket floors): their counts tie the caps' levels; without
+      // them the nut's top was put on two layers (5 by its sides, 6 by the bore and the
+      // counterbore) and the pockets' floors on wrong ones
+      {"geo/multisweep/counterbored_hex_nut.msh", 12, 2, {4}, 0.6, 1497},
+      {"geo/multisweep/two_level_pocket_holes.msh", 8, 5, {3, 5, 21}, 0.35, 2454},
+      // HexMe i15o_s8 (MAMBO S8): ten caps on six layers along x. The outlines of the block's two
+      // ends (x = -19, 19), of the lugs' (x = -5, 5) and the cylinder's rims are one curve each
+      // seen along the sweep; the T-bars' tapered ends make their columns lean and the slabs'
+      // maps put them up to 0.5 apart (edges of 4.5 and more): one loop each of the arrangement
+      // (refused before: the loops crossed at 8 points); 0.519 measured
+      {"cad/hexme/msh/i15o_s8.msh", 1, 5, {}, 0.45, 856},
+      // flat annuli as caps (periodic): meshed by the imprinting, each circle keeps its own
+      // count (the boss's rim, the counterbore and the bore all had the bore's 6: min 0.009)
+      {"geo/multisweep/boss_counterbore_slot.msh", 9, 3, {5}, 0.33, 939},
+      // the hub's rims above and below the disc: one loop of the arrangement (their polygons,
+      // placed 0.03 apart by the slabs' maps, crossed at 3 points)
+      {"geo/multisweep/pulley_hub_keyway.msh", 6, 2, {}, 0.55, 997},
   };
 
   std::string last;
@@ -1201,7 +1220,11 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
       {0.7, {"geo/multisweep/slot_over_two_holes.msh", 5, 6, {3, 5, 13, 14, 15}, 0.35, 602}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 4, 4, {47}, 0.025, 1404}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 6, 4, {65}, 0.025, 1404}},
-      {0.87, {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.5, 348}}};
+      {0.87, {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.5, 348}},
+      // at 0.275 the walls of the hole and of its counterbore (goals 3.6 and 1.8, rounded 4 and
+      // 2) must add up to the plate's sides' count (goal 5.5): the counterbore's wall, between two
+      // caps facing down, was left out of the levels and its floor put on two layers
+      {0.275, {"geo/multisweep/countersunk_counterbored_plate.msh", 6, 3, {3, 5}, 0.28, 1926}}};
   for(const auto& row : rows)
     BOOST_TEST_CONTEXT(row.second.file << " at size " << row.first << ", volume " << row.second.volume)
     {

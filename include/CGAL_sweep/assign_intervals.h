@@ -40,6 +40,8 @@
 ///    two successive such points, across the curves of several walls, is even;
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
+///  - a cap of a multisweep that bounds no other volume: the rows of a paved surface instead of
+///    its scheme's (the imprinting meshes it, the faces of its arrangement paved);
 ///  - the caps of a multisweep, whatever their scheme: every loop at least 6 (its loops are
 ///    imprinted onto the other caps, where a small one, a pocket's 1 x 1 floor, becomes a hole of a
 ///    face of the arrangement that the all-quad mesher meets; a hole of 4 nodes folds its quads);
@@ -47,10 +49,11 @@
 ///    dropped (before the sector columns) where its component has no solution with it;
 ///  - sweeps: the vertices of a source or target are on one level; along every linking surface the
 ///    sweep-direction curves climb from the source side to the target side, so every linking chain
-///    between a source and a target has the same count; the caps of a many-to-one or many-to-many
-///    sweep keep the order of their heights (a cap wholly beyond another along the sweep is at
-///    least one level further; dropped after the sector columns where its component has no
-///    solution with it);
+///    between a source and a target has the same count (in a multisweep also a wall between two
+///    caps facing the same way, a counterbore's, climbing along the sweep direction); the caps of
+///    a many-to-one or many-to-many sweep keep the order of their heights (a cap wholly beyond
+///    another along the sweep is at least one level further; dropped after the sector columns
+///    where its component has no solution with it);
 ///  - hard counts (user): n_c = N.
 /// Objective: the weighted relative deviation sum_c |n_c - g_c| / g_c from the goals
 /// g_c = length_c / size, linearised with one continuous variable per absolute value.
@@ -1135,6 +1138,21 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           multisweep_caps.push_back(s);
         }
     }
+  // A cap of a multisweep that bounds no other volume is meshed by the imprinting only: the faces
+  // of its arrangement are paved by the all-quad mesher (Cai & Tautges 2014, §3.4), whatever
+  // the cap's own scheme. It takes the rows of a paved surface (every loop even, at least 6)
+  // instead of those of its scheme: the equal opposite sides of a map or the equal loops of a
+  // periodic annulus tie curves that the imprints need free (a boss's rim to the counterbore and
+  // the bore inside it, rounded to the bore's count). A cap shared with another volume keeps its
+  // scheme's rows: that volume may mesh it first with them.
+  std::vector<char> paved_cap(ns, 0);
+  {
+    std::vector<int> bounded(ns, 0);
+    for(const auto& V : brep.volumes)
+      for(const auto& vs : V.surfaces) ++bounded[vs.surface];
+    for(Index s : multisweep_caps) paved_cap[s] = bounded[s] == 1;
+  }
+  auto paved_scheme = [&](Index s) { return paved_cap[s] ? Surface_scheme::PAVE : det.surfaces[s].scheme; };
   // where the imprints of two walls of a multisweep cross: more sector breaks on both walls
   const std::vector<internal::Wall_crossing> crossings = internal::multisweep_wall_crossings(brep, det, r.size);
   std::vector<std::vector<Faceted_brep::Point_3>> crossing_points(ns);
@@ -1190,7 +1208,8 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     const std::size_t g = P.add_group(P_t::SURFACE, S.id);
     surface_group[s] = g;
     if(S.loops.empty()) continue;
-    if(sc.scheme == Surface_scheme::MAP || sc.scheme == Surface_scheme::SUBMAP) {
+    const Surface_scheme scheme = paved_scheme(s);
+    if(scheme == Surface_scheme::MAP || scheme == Surface_scheme::SUBMAP) {
       for(Index l = 0; l < S.loops.size(); ++l)
         for(int p = 0; p < 2; ++p) {
           P_t::Row& row = P.add_row(0, 0, g);
@@ -1220,7 +1239,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       // submap: every loop a simple lattice polygon (facing_lattice_sides()); a map's four sides
       // are simple with any counts >= 1. These rows form a group of their own, enabled only
       // where the solution without them leaves a loop that touches itself (see below)
-      if(sc.scheme == Surface_scheme::SUBMAP)
+      if(scheme == Surface_scheme::SUBMAP)
         for(Index l = 0; l < S.loops.size(); ++l) {
           if(simple_group[s] == std::size_t(-1)) simple_group[s] = P.add_group(P_t::SURFACE, S.id);
           const std::size_t gs = simple_group[s];
@@ -1246,7 +1265,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             if(implied) P.rows.pop_back();
           }
         }
-    } else if(sc.scheme == Surface_scheme::PERIODIC && flat_loops(s, f0, f1)) {
+    } else if(scheme == Surface_scheme::PERIODIC && flat_loops(s, f0, f1)) {
       P_t::Row& row = P.add_row(0, 0, g);
       for(int l = 0; l < 2; ++l)
         for(const auto& u : S.loops[l ? f1 : f0].uses) row.terms.emplace_back(u.curve, l ? -1.0 : 1.0);
@@ -1474,7 +1493,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   // soft: even sides between corners on the surfaces the all-quad mesher meshes
   if(opt.odd_side_cost > 0 && !opt.even_paved_curves)
     for(Index s = 0; s < ns; ++s) {
-      const Surface_scheme sch = det.surfaces[s].scheme;
+      const Surface_scheme sch = paved_scheme(s);
       if(sch != Surface_scheme::PAVE && sch != Surface_scheme::SUBMAP) continue;
       const std::size_t g = surface_group[s];
       for(const auto& L : brep.surfaces[s].loops) {
@@ -1589,7 +1608,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         const std::size_t g = P.add_group(P_t::SWEEP, sw.volume, id);
         if(sc.scheme == Surface_scheme::MAP || sc.scheme == Surface_scheme::SUBMAP) {
           int p = -1, ds = -1;
-          bool consistent = true;
+          bool consistent = true, same_side = true;
           for(Index l = 0; l < S.loops.size(); ++l)
             for(std::size_t k = 0; k < S.loops[l].uses.size(); ++k) {
               Index c = S.loops[l].uses[k].curve;
@@ -1597,9 +1616,15 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
               if(d < 0 || (!on_source[c] && !on_target[c])) continue;
               int side = on_source[c] ? d : (d + 2) % 4;
               if(p < 0) { p = d % 2; ds = side; }
-              else if(p != d % 2 || ds != side) consistent = false;
+              else if(p != d % 2) consistent = false;
+              else if(ds != side) same_side = false;
             }
-          if(p < 0 || !consistent) continue;  // a stacked linking surface, or both sides on sources (multisweep)
+          // A stacked linking surface (no side on a cap) has no rows. Both sides on sources (or on
+          // targets) happens in a multisweep only: a counterbore's wall runs from the top, a source,
+          // down to the counterbore's floor, another source. Its climb is then set by the heights
+          // below, like every multisweep's; without its rows the floor's level would be tied to the
+          // other caps through the other walls alone and could differ from the wall's count.
+          if(p < 0 || !consistent || (!same_side && up.squared_length() == 0)) continue;
           const int q = 1 - p;
           double sigma = ((p == 0 && ds == 0) || (p == 1 && ds == 3)) ? 1.0 : -1.0;
           if(up.squared_length() > 0) {
@@ -1634,6 +1659,9 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
               if(near_loop < 0) near_loop = nl;
               else if(near_loop != nl) consistent = false;
             }
+          // both flat loops on sources (a counterbore's wall in a multisweep): the heights below
+          // set the climb, as for a mapped wall
+          if(!consistent && up.squared_length() > 0) { near_loop = 0; consistent = true; }
           if(near_loop < 0 || !consistent) continue;
           if(up.squared_length() > 0) {
             std::vector<Index> cn, cf;

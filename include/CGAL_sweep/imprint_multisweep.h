@@ -1159,6 +1159,46 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
       if(CGAL::squared_distance(column_uv[ia->second], column_uv[ib->second]) <= CGAL::square(0.25 * shortest))
         same.unite(ia->second, ib->second);
     }
+    // Two caps' loops that are one curve seen along the sweep (a hub's rim above a disc and its
+    // rim below it, the outlines of a bar's two ends, each on walls of their own): with as many
+    // nodes each and every node within a quarter of the loops' shortest edge of its partner,
+    // walking both the same way or opposite ways, they are one loop of the arrangement (Cai &
+    // Tautges 2014, Algorithm 4: the union of coincident patches). Where the linking surfaces
+    // lean a little (facets of a curved wall, a bar's tapered end), the slabs' maps place one of
+    // them a little off the other, and the two polygons would cross at every edge; loops that
+    // close are no two curves the all-quad mesher could mesh between anyway.
+    {
+      std::vector<std::vector<U>> cl;
+      for(std::size_t c = 0; c < caps.size(); ++c)
+        for(const auto& l : cap_loops[c]) {
+          cl.emplace_back();
+          for(Mesh_node_index n : l) cl.back().push_back(column_index[n]);
+        }
+      auto shortest_edge = [&](const std::vector<U>& L) {
+        double e = std::numeric_limits<double>::max();
+        for(std::size_t k = 0; k < L.size(); ++k) e = (std::min)(e, CGAL::squared_distance(column_uv[L[k]], column_uv[L[(k + 1) % L.size()]]));
+        return std::sqrt(e);
+      };
+      for(std::size_t a = 0; a < cl.size(); ++a)
+        for(std::size_t b = a + 1; b < cl.size(); ++b) {
+          const std::size_t n = cl[a].size();
+          if(n < 3 || cl[b].size() != n) continue;
+          const double tol = 0.25 * (std::min)(shortest_edge(cl[a]), shortest_edge(cl[b]));
+          if(!(tol > 0)) continue;
+          std::size_t j0 = 0;
+          for(std::size_t j = 1; j < n; ++j)
+            if(CGAL::squared_distance(column_uv[cl[a][0]], column_uv[cl[b][j]]) < CGAL::squared_distance(column_uv[cl[a][0]], column_uv[cl[b][j0]]))
+              j0 = j;
+          for(int dir : {1, -1}) {
+            auto partner = [&](std::size_t k) { return cl[b][dir > 0 ? (j0 + k) % n : (j0 + n - k) % n]; };
+            bool all = true;
+            for(std::size_t k = 0; k < n && all; ++k) all = CGAL::squared_distance(column_uv[cl[a][k]], column_uv[partner(k)]) <= tol * tol;
+            if(!all) continue;
+            for(std::size_t k = 0; k < n; ++k) same.unite(cl[a][k], partner(k));
+            break;
+          }
+        }
+    }
     std::vector<U> id_of(columns.size(), U(-1));
     for(U c = 0; c < columns.size(); ++c) {
       const U r = U(same.find(c));
