@@ -1,0 +1,10 @@
+// Probe shape of the multisweep (doc/multisweep.md, "Shapes the repository did not have"; data/geo/probe/README.md).
+// Regenerate: gmsh boss_pocket.geo -2 -format msh41 -save_all -clscale 1 -o boss_pocket.msh
+SetFactory("OpenCASCADE");
+Mesh.MeshSizeMax = 0.3;
+Box(1) = {0,0,0, 6,4,1};
+Box(2) = {1.5,1,1, 3,2,1.2};
+BooleanUnion(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+Box(4) = {2,1.5,1.7, 1.2,1,0.6};
+Cylinder(5) = {4,2,-0.1, 0,0,2.5, 0.3};
+BooleanDifference(6) = { Volume{3}; Delete; }{ Volume{4,5}; Delete; };
