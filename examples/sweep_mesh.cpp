@@ -237,8 +237,17 @@ int main(int argc, char** argv)
             for(const auto& k : m.skipped)
               if(k.volume == v.volume) std::cout << " (surfaces: " << k.reason << ")";
         }
-        else if(v.repaired_nodes) std::cout << "  (" << v.inverted_before_repair << " hexahedra repaired)";
-        else if(v.pieces) std::cout << "  (multisweep: " << v.pieces << " one-to-one pieces)";
+        else {
+          // a multisweep's pieces, and what the repair did (node moves; the hexahedra inverted or
+          // below the check's threshold before it, where there were any)
+          std::string note;
+          if(v.pieces) note = "multisweep: " + std::to_string(v.pieces) + " one-to-one pieces";
+          if(v.repaired_nodes) {
+            note += (note.empty() ? "" : "; ") + std::string("repair: ") + std::to_string(v.repaired_nodes) + " node moves";
+            if(v.inverted_before_repair) note += ", " + std::to_string(v.inverted_before_repair) + " hexahedra inverted or below the threshold before it";
+          }
+          if(!note.empty()) std::cout << "  (" << note << ")";
+        }
         std::cout << "\n";
       }
       if(hex.quality.count) {

@@ -117,6 +117,8 @@ BOOST_AUTO_TEST_CASE(sources_targets_linking_of_every_model)
   {"geo/sphere.msh", 1, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
   {"geo/stepped.msh", 4, "submap", "many_to_one", {3,11,16}, {5}, {1,2,4,6,7,8,9,10,12,13,14,15}, ""},
   {"geo/tetrahedron.msh", 1, "not_sweepable", "none", {}, {}, {}, "Theorem 1(a)"},
+  // a cylinder (surfaces 9, 10, 11) and a sphere (12) inside the material, shells of their own
+  {"geo/block_cavities.msh", 5, "not_sweepable", "none", {}, {}, {}, "the volume has 2 cavities (closed shells inside it that no curve joins to its outer boundary; surfaces 9, 10, 11; 12)"},
   {"cad/gmsh/msh/benchmarks/brep/cylinder2.msh", 1, "sweep", "many_to_many", {1,5}, {3,7}, {2,4,6}, ""},
   {"cad/gmsh/msh/examples/boolean/compsolid.msh", 1, "submap", "one_to_one", {4}, {5}, {1,2,3,6,7}, ""},
   {"cad/gmsh/msh/examples/boolean/compsolid.msh", 2, "submap", "one_to_one", {10}, {11}, {2,8,9,12,13}, ""},

@@ -285,14 +285,61 @@ private:
     return false;
   }
 
+  // the surfaces of the volume joined to s by chains of shared curves (s's shell), sorted
+  std::vector<Index> shell_of(Index s) const
+  {
+    const Faceted_brep::Volume& V = brep.volumes[vol];
+    std::vector<Index> in_volume;
+    for(const auto& vs : V.surfaces) in_volume.push_back(vs.surface);
+    std::sort(in_volume.begin(), in_volume.end());
+    std::vector<Index> shell(1, s), todo(1, s);
+    while(!todo.empty()) {
+      const Index r = todo.back();
+      todo.pop_back();
+      for(const auto& loop : brep.surfaces[r].loops)
+        for(const auto& u : loop.uses)
+          for(Index t : brep.curves[u.curve].surfaces)
+            if(std::binary_search(in_volume.begin(), in_volume.end(), t) && std::find(shell.begin(), shell.end(), t) == shell.end()) {
+              shell.push_back(t);
+              todo.push_back(t);
+            }
+    }
+    std::sort(shell.begin(), shell.end());
+    return shell;
+  }
+
   bool check()
   {
     const Faceted_brep::Volume& V = brep.volumes[vol];
     int ns = 0, nt = 0, nl = 0;
     for(const auto& vs : V.surfaces) {
       Sweep_role r = R(vs.surface);
-      if(r == Sweep_role::NONE)
+      if(r == Sweep_role::NONE) {
+        // a surface the traversal cannot reach from the others: where no chain of curves joins it
+        // to them, it bounds a cavity inside the material (a closed inner shell), which no sweep
+        // of the volume's layers can mesh
+        std::vector<std::vector<Index>> shells;
+        std::vector<Index> seen;
+        for(const auto& w : V.surfaces) {
+          if(std::find(seen.begin(), seen.end(), w.surface) != seen.end()) continue;
+          shells.push_back(shell_of(w.surface));
+          seen.insert(seen.end(), shells.back().begin(), shells.back().end());
+        }
+        if(shells.size() > 1) {
+          // the shell with the most surfaces is taken as the outer boundary, the others as cavities
+          std::stable_sort(shells.begin(), shells.end(),
+                           [](const std::vector<Index>& x, const std::vector<Index>& y) { return x.size() > y.size(); });
+          std::string ids;
+          for(std::size_t k = 1; k < shells.size(); ++k) {
+            ids += k > 1 ? "; " : "";
+            for(std::size_t m = 0; m < shells[k].size(); ++m) ids += (m ? ", " : "") + sid(shells[k][m]);
+          }
+          return fail("the volume has " + std::to_string(shells.size() - 1) + " cavit" + (shells.size() > 2 ? "ies" : "y") +
+                      " (closed shells inside it that no curve joins to its outer boundary; surfaces " + ids +
+                      "): a void in the material cannot be swept");
+        }
         return fail("Table I: surface " + sid(vs.surface) + " is not reached by the traversal");
+      }
       ns += r == Sweep_role::SOURCE;
       nt += r == Sweep_role::TARGET;
       nl += r == Sweep_role::LINKING;
