@@ -1138,13 +1138,13 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           multisweep_caps.push_back(s);
         }
     }
-  // A cap of a multisweep that bounds no other volume is meshed by the imprinting only: the faces
-  // of its arrangement are paved by the all-quad mesher (Cai & Tautges 2014, §3.4), whatever
-  // the cap's own scheme. It takes the rows of a paved surface (every loop even, at least 6)
-  // instead of those of its scheme: the equal opposite sides of a map or the equal loops of a
-  // periodic annulus tie curves that the imprints need free (a boss's rim to the counterbore and
-  // the bore inside it, rounded to the bore's count). A cap shared with another volume keeps its
-  // scheme's rows: that volume may mesh it first with them.
+  // A cap of a multisweep that bounds no other volume is meshed by the imprinting only: it is
+  // partitioned by the imprints and the pieces are paved by the all-quad mesher (Cai & Tautges
+  // 2014, §4.4 and §5.2), whatever the cap's own scheme. It takes the rows of a paved surface
+  // (every loop even, at least 6) instead of those of its scheme: the equal opposite sides of a
+  // map or the equal loops of a periodic annulus tie curves that the imprints need free (a boss's
+  // rim to the counterbore and the bore inside it, rounded to the bore's count). A cap shared
+  // with another volume keeps its scheme's rows: that volume may mesh it first with them.
   std::vector<char> paved_cap(ns, 0);
   {
     std::vector<int> bounded(ns, 0);
