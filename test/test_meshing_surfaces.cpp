@@ -332,10 +332,8 @@ void check_constraints(const std::string& file)
     const SW::Interval_assignment& ia = M.result.intervals;
     BOOST_REQUIRE(ia.feasible);
     for(SW::Index c = 0; c < b.curves.size(); ++c) BOOST_CHECK(ia.curve_intervals[c] >= 1);
-    std::vector<int> bounded(b.surfaces.size(), 0);
+    const std::vector<int> bounded = SW::internal::bounding_volume_counts(b);
     std::vector<char> imprinted_cap(b.surfaces.size(), 0);
-    for(const auto& V : b.volumes)
-      for(const auto& vs : V.surfaces) ++bounded[vs.surface];
     for(const auto& vd : M.detection.detection.volumes)
       if(vd.sweep.has_sweep() && vd.sweep.variety != SW::Sweep_variety::ONE_TO_ONE)
         for(const std::vector<int>* caps : {&vd.sweep.sources, &vd.sweep.targets})

@@ -1147,9 +1147,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   // with another volume keeps its scheme's rows: that volume may mesh it first with them.
   std::vector<char> paved_cap(ns, 0);
   {
-    std::vector<int> bounded(ns, 0);
-    for(const auto& V : brep.volumes)
-      for(const auto& vs : V.surfaces) ++bounded[vs.surface];
+    const std::vector<int> bounded = internal::bounding_volume_counts(brep);
     for(Index s : multisweep_caps) paved_cap[s] = bounded[s] == 1;
   }
   auto paved_scheme = [&](Index s) { return paved_cap[s] ? Surface_scheme::PAVE : det.surfaces[s].scheme; };

@@ -10,6 +10,7 @@
 #include <CGAL_sweep/detect_sweep_with_verification.h>
 #include <CGAL_sweep/find_coincident_surfaces.h>
 #include <CGAL_sweep/group_sweeps.h>
+#include <CGAL_sweep/internal/surface_measures.h>
 
 #include <sstream>
 #include <string>
@@ -57,6 +58,7 @@ Assembly_detection detect_assembly(const Faceted_brep& brep, const NamedParamete
       vd[i] = detect_sweep_with_verification(brep, rejected[i], a.detection.surfaces, a.detection.volumes[rejected[i]],
                                              Verification_settings(), np);
     });
+    std::vector<int> bounded;  // internal::bounding_volume_counts(), once a verified volume needs it
     for(std::size_t i = 0; i < rejected.size(); ++i) {
       Volume_detection& d = a.detection.volumes[rejected[i]];
       if(!vd[i].by_verification) {
@@ -79,14 +81,13 @@ Assembly_detection detect_assembly(const Faceted_brep& brep, const NamedParamete
       // read: with the angle-based ones a linking surface whose corner was forged stays paved and
       // has no structured mesh. Only a surface of this volume alone: a surface shared with
       // another volume keeps the classification that volume was detected with.
-      if(r.surface_classes.size() == brep.surfaces.size())
+      if(r.surface_classes.size() == brep.surfaces.size()) {
+        if(bounded.empty()) bounded = internal::bounding_volume_counts(brep);
         for(int id : d.sweep.linking) {
           const Index s = brep.surface_index(id);
-          std::size_t bounded = 0;
-          for(const auto& v : brep.volumes)
-            for(const auto& vs : v.surfaces) bounded += vs.surface == s;
-          if(bounded == 1 && r.surface_classes[s].mappable()) a.detection.surfaces[s] = r.surface_classes[s];
+          if(bounded[s] == 1 && r.surface_classes[s].mappable()) a.detection.surfaces[s] = r.surface_classes[s];
         }
+      }
       a.verified.push_back(d.sweep.volume);
       std::ostringstream os;
       os << "volume " << d.sweep.volume << " was accepted by sweep verification (local detection: "

@@ -285,27 +285,28 @@ private:
     return false;
   }
 
-  // the surfaces of the volume joined to s by chains of shared curves (s's shell), sorted
-  std::vector<Index> shell_of(Index s) const
+  // the shells of the volume: its surfaces grouped by chains of shared curves, each sorted, in
+  // the order of their first surface in the volume's list
+  std::vector<std::vector<Index>> shells() const
   {
     const Faceted_brep::Volume& V = brep.volumes[vol];
-    std::vector<Index> in_volume;
-    for(const auto& vs : V.surfaces) in_volume.push_back(vs.surface);
-    std::sort(in_volume.begin(), in_volume.end());
-    std::vector<Index> shell(1, s), todo(1, s);
-    while(!todo.empty()) {
-      const Index r = todo.back();
-      todo.pop_back();
-      for(const auto& loop : brep.surfaces[r].loops)
+    Union_find uf(brep.surfaces.size());
+    std::vector<char> in_volume(brep.surfaces.size(), 0);
+    for(const auto& vs : V.surfaces) in_volume[vs.surface] = 1;
+    for(const auto& vs : V.surfaces)
+      for(const auto& loop : brep.surfaces[vs.surface].loops)
         for(const auto& u : loop.uses)
           for(Index t : brep.curves[u.curve].surfaces)
-            if(std::binary_search(in_volume.begin(), in_volume.end(), t) && std::find(shell.begin(), shell.end(), t) == shell.end()) {
-              shell.push_back(t);
-              todo.push_back(t);
-            }
+            if(in_volume[t]) uf.unite(vs.surface, t);
+    std::vector<std::vector<Index>> out;
+    std::vector<std::size_t> shell_of(brep.surfaces.size(), std::size_t(-1));
+    for(const auto& vs : V.surfaces) {
+      std::size_t& k = shell_of[uf.find(vs.surface)];
+      if(k == std::size_t(-1)) { k = out.size(); out.emplace_back(); }
+      out[k].push_back(vs.surface);
     }
-    std::sort(shell.begin(), shell.end());
-    return shell;
+    for(auto& sh : out) std::sort(sh.begin(), sh.end());
+    return out;
   }
 
   bool check()
@@ -318,13 +319,7 @@ private:
         // a surface the traversal cannot reach from the others: where no chain of curves joins it
         // to them, it bounds a cavity inside the material (a closed inner shell), which no sweep
         // of the volume's layers can mesh
-        std::vector<std::vector<Index>> shells;
-        std::vector<Index> seen;
-        for(const auto& w : V.surfaces) {
-          if(std::find(seen.begin(), seen.end(), w.surface) != seen.end()) continue;
-          shells.push_back(shell_of(w.surface));
-          seen.insert(seen.end(), shells.back().begin(), shells.back().end());
-        }
+        std::vector<std::vector<Index>> shells = this->shells();
         if(shells.size() > 1) {
           // the shell with the most surfaces is taken as the outer boundary, the others as cavities
           std::stable_sort(shells.begin(), shells.end(),

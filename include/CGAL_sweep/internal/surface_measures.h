@@ -8,6 +8,7 @@
 #include <CGAL_sweep/Faceted_brep.h>
 
 #include <cmath>
+#include <vector>
 
 namespace CGAL {
 namespace Sweep {
@@ -53,6 +54,15 @@ inline bool is_planar(const Faceted_brep& brep, Index s)
   for(Index t : brep.surfaces[s].triangles)
     if(brep.triangle_normal(t) * n < cos_limit) return false;
   return true;
+}
+
+// How many volumes each surface bounds (1: a surface of one volume alone, 2: one shared by two).
+inline std::vector<int> bounding_volume_counts(const Faceted_brep& brep)
+{
+  std::vector<int> n(brep.surfaces.size(), 0);
+  for(const auto& V : brep.volumes)
+    for(const auto& vs : V.surfaces) ++n[vs.surface];
+  return n;
 }
 
 } // namespace internal
