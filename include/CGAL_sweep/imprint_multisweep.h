@@ -1496,17 +1496,10 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     if(!fp.done)
       throw Sweep_failure("face " + std::to_string(f) + " of the arrangement (between " + std::to_string(fp.loops.size()) +
                           " imprinted loops): " + fp.why);
-    {
-      double worst = 1;
-      SPoint_2 x[4];
-      for(const auto& q : cq.quads) {
-        for(int j = 0; j < 4; ++j) x[j] = cq.uv[q[std::size_t(j)]];
-        worst = (std::min)(worst, quad_sj_2(x));
-      }
-      if(!(worst > 0))
-        throw Sweep_failure("the all-quad mesh of face " + std::to_string(f) + " of the arrangement folds (scaled Jacobian " +
-                            std::to_string(worst) + "; its boundary is too uneven for the mesher: try a smaller --size)");
-    }
+    const double worst = min_chart_quality(cq);
+    if(!(worst > 0))
+      throw Sweep_failure("the all-quad mesh of face " + std::to_string(f) + " of the arrangement folds (scaled Jacobian " +
+                          std::to_string(worst) + "; its boundary is too uneven for the mesher: try a smaller --size)");
     for(std::size_t k = global.size(); k < cq.uv.size(); ++k) {
       global.push_back(U(iv.uv.size()));
       iv.uv.push_back(cq.uv[k]);
