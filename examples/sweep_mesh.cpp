@@ -11,6 +11,7 @@
 #include <CGAL_sweep/IO/read_model.h>
 #include <CGAL_sweep/IO/write_gmsh_mesh.h>
 #include <CGAL_sweep/IO/write_vtu.h>
+#include <CGAL_sweep/composite_sliver_caps.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/mesh_surfaces.h>
 #include <CGAL_sweep/multisweep_hexahedra.h>
@@ -122,6 +123,14 @@ int main(int argc, char** argv)
       if(brep.curve_index(h.first) == SW::invalid_index)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
+    // caps split off as slivers are meshed together with their neighbour cap (the user's model
+    // is kept in `composites.original`; the mesh is given back to its surfaces before writing)
+    const SW::Composite_caps composites = SW::composite_sliver_caps(brep, a);
+    for(auto h = opt.intervals.hard_counts.begin(); h != opt.intervals.hard_counts.end();)
+      if(brep.curve_index(h->first) == SW::invalid_index) {
+        std::cerr << "sweep_mesh: warning: --intervals: curve " << h->first << " is inside a composite surface and has no mesh\n";
+        h = opt.intervals.hard_counts.erase(h);
+      } else ++h;
     stage("detect");
     opt.paving.number_of_threads = threads;  // 0: all cores
     SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
@@ -149,8 +158,9 @@ int main(int argc, char** argv)
     for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     if(!surfaces_only) stage("hexahedra");
+    SW::restore_composite_surfaces(composites, m.mesh);
     if(SW::file_extension(out) == ".vtu") SW::write_vtu(out, m.mesh);
-    else SW::write_gmsh_mesh(out, brep, m.mesh);
+    else SW::write_gmsh_mesh(out, composites.empty() ? brep : composites.original, m.mesh);
     stage("write");
     if(json) {
       std::cout << "{\"model\":\"" << file << "\",\"size\":" << m.intervals.size
@@ -160,7 +170,18 @@ int main(int argc, char** argv)
         for(char c : m.intervals.message) msg += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
         std::cout << ",\"intervals_message\":\"" << msg << "\"";
       }
-      std::cout << ",\"curves\":[";
+      std::cout << ",\"composites\":[";
+      for(std::size_t k = 0; k < composites.composites.size(); ++k) {
+        const SW::Composite_surface& c = composites.composites[k];
+        auto list = [](const std::vector<int>& ids) {
+          std::string r;
+          for(int id : ids) r += (r.empty() ? "" : ",") + std::to_string(id);
+          return "[" + r + "]";
+        };
+        std::cout << (k ? "," : "") << "{\"id\":" << c.id << ",\"members\":" << list(c.members)
+                  << ",\"curves\":" << list(c.curves) << ",\"sliver_angle\":" << c.sliver_angle << "}";
+      }
+      std::cout << "],\"curves\":[";
       for(std::size_t c = 0; c < brep.curves.size(); ++c)
         std::cout << (c ? "," : "") << "{\"id\":" << brep.curves[c].id << ",\"intervals\":" << m.intervals.curve_intervals[c]
                   << ",\"length\":" << m.intervals.curve_lengths[c] << "}";
@@ -201,6 +222,15 @@ int main(int argc, char** argv)
     std::cout << file << ": size " << m.intervals.size << ", " << brep.curves.size() << " curves, "
               << m.mesh.number_of_nodes() << " nodes, " << m.mesh.number_of_quads() << " quads -> " << out << "\n";
     if(!m.intervals.feasible) std::cout << "interval assignment: " << m.intervals.message << "\n";
+    for(const auto& c : composites.composites) {
+      std::cout << "composite surface " << c.id << ": surfaces";
+      for(int id : c.members) std::cout << " " << id;
+      const auto precision = std::cout.precision(3);
+      std::cout << " meshed as one (a sliver corner of " << c.sliver_angle << " degrees between them; curves";
+      std::cout.precision(precision);
+      for(int id : c.curves) std::cout << " " << id;
+      std::cout << " not meshed)\n";
+    }
     std::cout << "\n" << std::left << std::setw(9) << "surface" << std::setw(8) << "volume" << std::setw(10) << "scheme"
               << std::setw(9) << "quads" << "min scaled Jacobian\n";
     for(const auto& s : m.surfaces) {

@@ -6,6 +6,7 @@
 
 #include <CGAL_sweep/IO/read_gmsh.h>
 #include <CGAL_sweep/IO/write_gmsh_mesh.h>
+#include <CGAL_sweep/composite_sliver_caps.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 #include <CGAL_sweep/mesh_surfaces.h>
 #include <CGAL_sweep/multisweep_hexahedra.h>
@@ -1116,7 +1117,7 @@ BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
         BOOST_TEST(v->reason == "");
         BOOST_REQUIRE(v->meshed());
         BOOST_TEST(v->hexahedra == 320u);  // 300 before the sharp corners on skipped nodes got quads of their own
-        BOOST_TEST(v->min_scaled_jacobian() > 0.02);  // 0.029 measured: a quad of a sliver cap's 3-degree corner
+        BOOST_TEST(v->min_scaled_jacobian() > 0.02);  // 0.029: a quad of a sliver cap's 3-degree corner (no composite caps here)
         check_volume(*r, *v, input, diag);
       }
   }
@@ -1130,6 +1131,95 @@ BOOST_AUTO_TEST_CASE(tilted_caps_of_t20_and_of_a_chamfered_cube_are_imprinted)
   internal::Triangle_projector input;
   const double diag = input_triangulation(c->brep, input);
   check_volume(*c, *v, input, diag);
+}
+
+// Sliver caps (a corner of a few degrees at the curve to a neighbour cap facing the same way) are
+// meshed as one composite surface with that neighbour, and the mesh is given back to the user's
+// surfaces: t20's top caps (above: 0.029 without composites), a block whose top is split along a
+// near-diagonal, a tapered chamfer, a boss plate with a sliver and a blind hole (a multisweep with a
+// composite cap), and a split that is no sliver (nothing changes).
+BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
+{
+  struct Case
+  {
+    const char* file;
+    std::vector<Composite_surface> composites;  // id, members, curves (sliver_angle checked below)
+    int volume;
+    std::size_t pieces;                          // 0: one-to-one
+    std::size_t hexahedra;
+    double min_quality;
+  };
+  const std::vector<Case> cases = {
+      {"cad/gmsh/msh/tutorials/t20.msh", {{41, {41, 42, 43, 44}, {91, 92, 93}, 0}, {60, {60, 61, 62, 63}, {119, 120, 121}, 0}}, 4, 0, 180, 0.35},  // 0.383
+      {"geo/composite/sliver_split_block.msh", {{6, {6, 7}, {100}, 0}}, 1, 0, 612, 0.95},                  // 0.999
+      {"geo/composite/sliver_chamfer_block.msh", {{2, {2, 3}, {7}, 0}}, 1, 0, 612, 0.75},                  // 0.799
+      {"geo/composite/sliver_split_boss_plate.msh", {{3, {3, 4}, {100}, 0}}, 5, 3, 2070, 0.55},            // 0.625
+      {"geo/composite/sliver_split_negative.msh", {}, 1, 2, 1488, 0.3},                                    // 0.351, 20.6-degree corner
+  };
+  for(const Case& c : cases)
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      Model_run r;
+      r.brep = read_gmsh(data_dir + c.file);
+      const std::size_t user_surfaces = r.brep.surfaces.size();
+      r.detection = detect_assembly(r.brep, parameters::number_of_threads(1));
+      Composite_caps caps = composite_sliver_caps(r.brep, r.detection, Composite_options(), parameters::number_of_threads(1));
+      BOOST_REQUIRE(caps.composites.size() == c.composites.size());
+      for(std::size_t k = 0; k < c.composites.size(); ++k) {
+        BOOST_TEST(caps.composites[k].id == c.composites[k].id);
+        BOOST_TEST(caps.composites[k].members == c.composites[k].members, boost::test_tools::per_element());
+        BOOST_TEST(caps.composites[k].curves == c.composites[k].curves, boost::test_tools::per_element());
+        BOOST_TEST(caps.composites[k].sliver_angle < 10);
+        // the composite B-rep has one surface for the members, and none of their inner curves
+        for(int m : c.composites[k].members) BOOST_TEST((r.brep.surface_index(m) != invalid_index) == (m == c.composites[k].id));
+        for(int id : c.composites[k].curves) BOOST_TEST(r.brep.curve_index(id) == invalid_index);
+      }
+      std::size_t joined = 0;
+      for(const auto& cs : c.composites) joined += cs.members.size() - 1;
+      BOOST_TEST(r.brep.surfaces.size() + joined == user_surfaces);
+      r.surfaces = mesh_surfaces(r.brep, r.detection, Surface_meshing_options());
+      r.hex = sweep_hexahedra(r.brep, r.detection, r.surfaces.mesh, parameters::number_of_threads(1));
+      multisweep_hexahedra(r.surfaces.imprinted, r.surfaces.mesh, r.hex);
+      const Volume_hexahedra* v = r.hex.volume(c.volume);
+      BOOST_REQUIRE(v != nullptr);
+      BOOST_REQUIRE(v->meshed());
+      BOOST_TEST(v->pieces == c.pieces);
+      BOOST_TEST(v->hexahedra == c.hexahedra);
+      BOOST_TEST(v->min_scaled_jacobian() >= c.min_quality);
+      const std::size_t quads = r.surfaces.mesh.number_of_quads();
+      restore_composite_surfaces(caps, r.surfaces.mesh);
+      BOOST_TEST(r.surfaces.mesh.number_of_quads() == quads);
+      if(!caps.empty()) std::swap(r.brep, caps.original);  // the checks below on the user's B-rep
+      // every member has a patch, its quads oriented like its triangles; surface nodes name user surfaces
+      for(const auto& cs : c.composites)
+        for(int m : cs.members) {
+          const Sweep_mesh::Surface_patch* p = r.surfaces.mesh.surface(m);
+          BOOST_REQUIRE(p != nullptr);
+          // a sliver narrower than the quads may keep none (the quads across it go to its neighbour)
+          BOOST_TEST((m != cs.id || !p->quads.empty()), "surface " << m);
+          const Index s = r.brep.surface_index(m);
+          std::size_t against = 0;
+          for(const auto& q : p->quads) {
+            const auto x = element_points(r.surfaces.mesh, q);
+            const Vector_3 n = CGAL::cross_product(x[2] - x[0], x[3] - x[1]);
+            const Point_3 g = CGAL::centroid(x[0], x[1], x[2], x[3]);
+            double best = 1e300;
+            Index near = invalid_index;
+            for(Index t : r.brep.surfaces[s].triangles) {
+              const auto& T = r.brep.triangles[t];
+              const double d = CGAL::squared_distance(g, internal::SK::Triangle_3(r.brep.points[T[0]], r.brep.points[T[1]], r.brep.points[T[2]]));
+              if(d < best) { best = d; near = t; }
+            }
+            against += n * r.brep.triangle_normal(near) <= 0;
+          }
+          BOOST_TEST(against == 0u, "surface " << m);
+        }
+      for(const auto& o : r.surfaces.mesh.node_owners)
+        if(o.dimension == 2) BOOST_TEST(r.brep.surface_index(o.id) != invalid_index);
+      internal::Triangle_projector input;
+      const double diag = input_triangulation(r.brep, input);
+      check_volume(r, *v, input, diag);
+    }
 }
 
 // A cap that is no height field over the plane across the sweep (a hemisphere: its triangles reach
