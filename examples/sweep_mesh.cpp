@@ -16,6 +16,7 @@
 #include <CGAL_sweep/mesh_surfaces.h>
 #include <CGAL_sweep/multisweep_hexahedra.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iomanip>
@@ -123,23 +124,30 @@ int main(int argc, char** argv)
       if(brep.curve_index(h.first) == SW::invalid_index)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
-    // caps split off as slivers are meshed together with their neighbour cap (the user's model
-    // is kept in `composites.original`; the mesh is given back to its surfaces before writing)
-    const SW::Composite_caps composites = SW::composite_sliver_caps(brep, a);
-    for(auto h = opt.intervals.hard_counts.begin(); h != opt.intervals.hard_counts.end();)
-      if(brep.curve_index(h->first) == SW::invalid_index) {
-        std::cerr << "sweep_mesh: warning: --intervals: curve " << h->first << " is inside a composite surface and has no mesh\n";
-        h = opt.intervals.hard_counts.erase(h);
-      } else ++h;
     stage("detect");
     opt.paving.number_of_threads = threads;  // 0: all cores
-    SW::Surface_meshing m = SW::mesh_surfaces(brep, a, opt);
-    stage("surfaces");
-    // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.
+    // Surfaces and hexahedra of the model in `b`, detected in `d`. Caps split off as slivers are
+    // meshed together with their neighbour cap (composite_sliver_caps.h; `c.original` keeps the
+    // user's model and the mesh is given back to its surfaces before it is written).
+    SW::Composite_caps composites;
+    SW::Surface_meshing m;
     SW::Sweep_hexahedra_result hex;
-    if(!surfaces_only) {
+    auto mesh_model = [&](SW::Faceted_brep& b, SW::Assembly_detection& d, const SW::Composite_options& copt,
+                          SW::Composite_caps& c, SW::Surface_meshing& ms, SW::Sweep_hexahedra_result& hx) {
+      c = SW::composite_sliver_caps(b, d, copt);
+      SW::Surface_meshing_options o = opt;
+      for(auto h = o.intervals.hard_counts.begin(); h != o.intervals.hard_counts.end();)
+        if(b.curve_index(h->first) == SW::invalid_index) {
+          std::cerr << "sweep_mesh: warning: --intervals: curve " << h->first << " is inside a composite surface and has no mesh\n";
+          h = o.intervals.hard_counts.erase(h);
+        } else ++h;
+      ms = SW::mesh_surfaces(b, d, o);
+      stage("surfaces");
+      // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.
+      hx = SW::Sweep_hexahedra_result();
+      if(surfaces_only) return;
       std::mutex progress_mutex;
-      const std::size_t total_quads = m.mesh.number_of_quads();
+      const std::size_t total_quads = ms.mesh.number_of_quads();
       SW::Sweep_progress progress;
       if(!quiet && total_quads > 20000)  // long runs only: one line per volume and every tenth layer
         progress = [&](int v, std::size_t k, std::size_t n) {
@@ -149,15 +157,47 @@ int main(int argc, char** argv)
           else if(k % 10 == 0) std::cerr << "sweep_mesh: volume " << v << ": layer " << k << " of " << n << "\n";
         };
       const unsigned nt = threads ? threads : (std::max)(1u, std::thread::hardware_concurrency());
-      hex = SW::sweep_hexahedra(brep, a, m.mesh,
-                                SW::parameters::sweep_placement(method, SW::parameters::number_of_threads(nt,
-                                  SW::parameters::quality_threshold(min_quality, SW::parameters::sweep_progress(progress)))));
+      hx = SW::sweep_hexahedra(b, d, ms.mesh,
+                               SW::parameters::sweep_placement(method, SW::parameters::number_of_threads(nt,
+                                 SW::parameters::quality_threshold(min_quality, SW::parameters::sweep_progress(progress)))));
       // many-to-one and many-to-many volumes: their imprinted pieces
-      SW::multisweep_hexahedra(m.imprinted, m.mesh, hex, SW::parameters::quality_threshold(min_quality));
+      SW::multisweep_hexahedra(ms.imprinted, ms.mesh, hx, SW::parameters::quality_threshold(min_quality));
+      stage("hexahedra");
+    };
+    const SW::Assembly_detection user_detection = a;
+    mesh_model(brep, a, SW::Composite_options(), composites, m, hex);
+    // Volumes with a sweep that were not meshed: once more with their caps joined where they meet
+    // tangentially too (a block with rounded edges: its top, fillets and corner patches are one
+    // cap), kept where that meshes more volumes.
+    {
+      SW::Composite_options tangent;
+      for(const auto& k : m.skipped)
+        if(a.detection.volumes[brep.volume_index(k.volume)].sweep.has_sweep()) tangent.tangent_volumes.push_back(k.volume);
+      for(const SW::Volume_hexahedra& v : hex.volumes)
+        if(!v.meshed() && v.status != SW::Hex_status::NOT_SWEEPABLE &&
+           std::find(tangent.tangent_volumes.begin(), tangent.tangent_volumes.end(), v.volume) == tangent.tangent_volumes.end())
+          tangent.tangent_volumes.push_back(v.volume);
+      if(!tangent.tangent_volumes.empty()) {
+        SW::Faceted_brep b2 = composites.empty() ? brep : composites.original;
+        SW::Assembly_detection d2 = user_detection;
+        SW::Composite_caps c2;
+        SW::Surface_meshing m2;
+        SW::Sweep_hexahedra_result hex2;
+        mesh_model(b2, d2, tangent, c2, m2, hex2);
+        const bool better = surfaces_only ? m2.skipped.size() < m.skipped.size() : hex2.number_meshed() > hex.number_meshed();
+        bool joined = false;
+        for(const auto& cs : c2.composites) joined = joined || cs.tangent;
+        if(joined && better) {
+          brep = std::move(b2);
+          a = std::move(d2);
+          composites = std::move(c2);
+          m = std::move(m2);
+          hex = std::move(hex2);
+        }
+      }
     }
     for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
-    if(!surfaces_only) stage("hexahedra");
     SW::restore_composite_surfaces(composites, m.mesh);
     if(SW::file_extension(out) == ".vtu") SW::write_vtu(out, m.mesh);
     else SW::write_gmsh_mesh(out, composites.empty() ? brep : composites.original, m.mesh);
@@ -179,7 +219,8 @@ int main(int argc, char** argv)
           return "[" + r + "]";
         };
         std::cout << (k ? "," : "") << "{\"id\":" << c.id << ",\"members\":" << list(c.members)
-                  << ",\"curves\":" << list(c.curves) << ",\"sliver_angle\":" << c.sliver_angle << "}";
+                  << ",\"curves\":" << list(c.curves) << ",\"sliver_angle\":" << c.sliver_angle
+                  << ",\"tangent\":" << (c.tangent ? "true" : "false") << "}";
       }
       std::cout << "],\"curves\":[";
       for(std::size_t c = 0; c < brep.curves.size(); ++c)
@@ -226,7 +267,10 @@ int main(int argc, char** argv)
       std::cout << "composite surface " << c.id << ": surfaces";
       for(int id : c.members) std::cout << " " << id;
       const auto precision = std::cout.precision(3);
-      std::cout << " meshed as one (a sliver corner of " << c.sliver_angle << " degrees between them; curves";
+      std::cout << " meshed as one (";
+      if(c.sliver_angle < 360) std::cout << "a sliver corner of " << c.sliver_angle << " degrees between them";
+      if(c.tangent) std::cout << (c.sliver_angle < 360 ? ", " : "") << "tangent caps of a volume not meshed without";
+      std::cout << "; curves";
       std::cout.precision(precision);
       for(int id : c.curves) std::cout << " " << id;
       std::cout << " not meshed)\n";

@@ -1148,6 +1148,8 @@ BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
     std::size_t pieces;                          // 0: one-to-one
     std::size_t hexahedra;
     double min_quality;
+    std::vector<int> tangent_volumes;            // Composite_options::tangent_volumes
+    bool tangent;                                // the composites join tangent caps
   };
   const std::vector<Case> cases = {
       {"cad/gmsh/msh/tutorials/t20.msh", {{41, {41, 42, 43, 44}, {91, 92, 93}, 0}, {60, {60, 61, 62, 63}, {119, 120, 121}, 0}}, 4, 0, 180, 0.35},  // 0.383
@@ -1155,6 +1157,14 @@ BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
       {"geo/composite/sliver_chamfer_block.msh", {{2, {2, 3}, {7}, 0}}, 1, 0, 612, 0.75},                  // 0.799
       {"geo/composite/sliver_split_boss_plate.msh", {{3, {3, 4}, {100}, 0}}, 5, 3, 2070, 0.55},            // 0.625
       {"geo/composite/sliver_split_negative.msh", {}, 1, 2, 1488, 0.3},                                    // 0.351, 20.6-degree corner
+      // with tangent joins: the same flat top (one plane), and a block with rounded edges whose top
+      // (face, fillets, corner patches) and bottom are one cap each; without, its multisweep is
+      // refused (a fillet's triangle stands at 77 degrees to the sweep)
+      {"geo/composite/sliver_split_negative.msh", {{6, {6, 7}, {100}, 0}}, 1, 0, 612, 0.95, {1}, true},     // 0.995
+      {"geo/verify/rounded_block.msh",
+       {{9, {3, 6, 9, 10, 14, 17, 18, 22, 25}, {8, 9, 10, 18, 24, 25, 26, 28, 37, 42, 43, 45}, 0},
+        {11, {4, 7, 11, 12, 15, 19, 20, 23, 26}, {11, 12, 13, 20, 29, 30, 31, 33, 38, 46, 47, 49}, 0}},
+       1, 0, 1776, 0.2, {1}, true},                                                                        // 0.208
   };
   for(const Case& c : cases)
     BOOST_TEST_CONTEXT(c.file)
@@ -1163,13 +1173,16 @@ BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
       r.brep = read_gmsh(data_dir + c.file);
       const std::size_t user_surfaces = r.brep.surfaces.size();
       r.detection = detect_assembly(r.brep, parameters::number_of_threads(1));
-      Composite_caps caps = composite_sliver_caps(r.brep, r.detection, Composite_options(), parameters::number_of_threads(1));
+      Composite_options copt;
+      copt.tangent_volumes = c.tangent_volumes;
+      Composite_caps caps = composite_sliver_caps(r.brep, r.detection, copt, parameters::number_of_threads(1));
       BOOST_REQUIRE(caps.composites.size() == c.composites.size());
       for(std::size_t k = 0; k < c.composites.size(); ++k) {
         BOOST_TEST(caps.composites[k].id == c.composites[k].id);
         BOOST_TEST(caps.composites[k].members == c.composites[k].members, boost::test_tools::per_element());
         BOOST_TEST(caps.composites[k].curves == c.composites[k].curves, boost::test_tools::per_element());
-        BOOST_TEST(caps.composites[k].sliver_angle < 10);
+        BOOST_TEST(caps.composites[k].tangent == c.tangent);
+        BOOST_TEST((caps.composites[k].sliver_angle < 10) == !c.tangent);
         // the composite B-rep has one surface for the members, and none of their inner curves
         for(int m : c.composites[k].members) BOOST_TEST((r.brep.surface_index(m) != invalid_index) == (m == c.composites[k].id));
         for(int id : c.composites[k].curves) BOOST_TEST(r.brep.curve_index(id) == invalid_index);

@@ -47,6 +47,12 @@ struct Composite_options
   /// The most the caps' normals may turn across the curve between them (degrees): a composite
   /// is meshed as one chart, so it may fold across its inner curves as much as a chamfer, no more.
   double max_crease_degrees = 45;
+  /// Volumes (ids) whose caps are also joined where they meet tangentially, whatever their
+  /// corners: a fillet between two caps, or a face split without a crease, is no feature of the
+  /// sweep either, but its curve may matter to the user (a boundary condition's patch), so these
+  /// joins are made only for the volumes named here (sweep_mesh names those it could not mesh
+  /// without them).
+  std::vector<int> tangent_volumes;
 };
 
 /// One composite surface: user surfaces meshed as one.
@@ -55,7 +61,10 @@ struct Composite_surface
   int id = 0;                 ///< the id it has in the composite B-rep: that of its largest member
   std::vector<int> members;   ///< the user's surfaces it is made of (ids, sorted; `id` among them)
   std::vector<int> curves;    ///< the user's curves inside it, dropped from the composite B-rep
-  double sliver_angle = 0;    ///< the sharpest cap corner it removes (degrees)
+  /// the sharpest cap corner below Composite_options::sliver_angle_degrees it removes (degrees),
+  /// 360 when it joins caps across tangent curves only
+  double sliver_angle = 360;
+  bool tangent = false;       ///< some of its members are joined across a tangent curve
 };
 
 /// What composite_sliver_caps() did. `original` is the user's B-rep when `composites` is not
@@ -139,7 +148,9 @@ inline Faceted_brep composite_brep(const Faceted_brep& brep, const std::vector<s
 /// that share a curve, bound the same volumes, are caps facing the same way (both sources or both
 /// targets) in every sweep of those volumes (and a sweep of one of them), turn by at most
 /// `max_crease_degrees` across the curve, and have a corner below `sliver_angle_degrees` at one of
-/// its ends. Such pairs are joined into groups; each group becomes one surface with the id of its
+/// its ends, or, for a volume of `tangent_volumes`, meet tangentially there (at every edge of the
+/// curve its two triangles turn by no more than the surfaces bend from them to their neighbours,
+/// plus 3 degrees). Such pairs are joined into groups; each group becomes one surface with the id of its
 /// member of most triangles (the smaller id on a tie). `brep` and `a` are then replaced by the
 /// composite B-rep and its detection (detect_assembly() with `np`); a group is dropped again
 /// (and the B-rep rebuilt without it) when a volume it bounds loses its sweep. The user's B-rep
@@ -172,10 +183,42 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
         }
     return least;
   };
+  // the triangles at each node, for the bend of a surface next to a curve
+  std::vector<std::vector<Index>> node_triangles;
+  auto angle = [](const Faceted_brep::Vector_3& x, const Faceted_brep::Vector_3& y) {
+    const double l = std::sqrt(x.squared_length() * y.squared_length());
+    return l > 0 ? std::acos((std::max)(-1., (std::min)(1., (x * y) / l))) * 180 / CGAL_PI : 0.;
+  };
+  // the most the surface of triangle t bends from t to its neighbours in it (degrees)
+  auto bend = [&](Index t) {
+    const Index s = brep.triangle_surface[t];
+    const Faceted_brep::Vector_3 n = brep.triangle_normal(t);
+    double b = 0;
+    for(Node_index v : brep.triangles[t])
+      for(Index u : node_triangles[v])
+        if(u != t && brep.triangle_surface[u] == s) b = (std::max)(b, angle(n, brep.triangle_normal(u)));
+    return b;
+  };
+  // Tangent across curve C (G1 as far as the triangulation shows): at every edge of C the two
+  // triangles there turn by no more than the surfaces bend from them to their neighbours, plus
+  // 3 degrees: a fillet running into a face, not a crease
+  auto smooth_across = [&](const Faceted_brep::Curve& C, int os, int ot) {
+    if(node_triangles.empty()) {
+      node_triangles.resize(brep.points.size());
+      for(Index t = 0; t < brep.triangles.size(); ++t)
+        for(Node_index v : brep.triangles[t]) node_triangles[v].push_back(t);
+    }
+    for(const auto& et : C.edge_triangles) {
+      if(et.size() != 2 || et[0] == invalid_index || et[1] == invalid_index) return false;
+      const double turn = angle(brep.triangle_normal(et[0]) * double(os), brep.triangle_normal(et[1]) * double(ot));
+      if(turn > (std::max)(bend(et[0]), bend(et[1])) + 3) return false;
+    }
+    return true;
+  };
   struct Pair
   {
     Index s, t;
-    double corner;
+    double corner;  // the least corner at the curve, or 360 for a tangent join
   };
   std::vector<Pair> pairs;
   for(Index c = 0; c < brep.curves.size(); ++c) {
@@ -205,7 +248,12 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
     }
     if(crease > opt.max_crease_degrees) continue;
     const double corner = (std::min)(corner_at(s, c), corner_at(t, c));
-    if(corner < opt.sliver_angle_degrees) pairs.push_back({s, t, corner});
+    if(corner < opt.sliver_angle_degrees) { pairs.push_back({s, t, corner}); continue; }
+    bool named = false;
+    for(const auto& vo : vols[s])
+      named = named || std::find(opt.tangent_volumes.begin(), opt.tangent_volumes.end(), brep.volumes[vo.first].id) !=
+                         opt.tangent_volumes.end();
+    if(named && smooth_across(C, os, ot)) pairs.push_back({s, t, 360.});
   }
   if(pairs.empty()) return result;
 
@@ -268,10 +316,11 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
       result.composite_of[s] = int(result.composites.size());
     }
     std::sort(cs.members.begin(), cs.members.end());
-    cs.sliver_angle = 360;
     for(std::size_t p = 0; p < pairs.size(); ++p)
-      if(!dropped[p] && result.composite_of[pairs[p].s] == int(result.composites.size()))
+      if(!dropped[p] && result.composite_of[pairs[p].s] == int(result.composites.size())) {
         cs.sliver_angle = (std::min)(cs.sliver_angle, pairs[p].corner);
+        cs.tangent = cs.tangent || pairs[p].corner >= 360;
+      }
     result.composites.push_back(cs);
   }
   for(const auto& c : brep.curves) {
