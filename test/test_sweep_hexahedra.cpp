@@ -1157,6 +1157,9 @@ BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
       {"geo/composite/sliver_chamfer_block.msh", {{2, {2, 3}, {7}, 0}}, 1, 0, 612, 0.75},                  // 0.799
       {"geo/composite/sliver_split_boss_plate.msh", {{3, {3, 4}, {100}, 0}}, 5, 3, 2070, 0.55},            // 0.625
       {"geo/composite/sliver_split_negative.msh", {}, 1, 2, 1488, 0.3},                                    // 0.351, 20.6-degree corner
+      {"geo/composite/cyl_chord_sliver.msh", {{2, {2, 3}, {100}, 0}}, 1, 0, 2583, 0.7},                    // 0.763 (0.050 without)
+      {"geo/composite/boss_top_chord.msh", {{8, {8, 9}, {100}, 0}}, 3, 2, 2004, 0.65},                     // 0.706 (inverted without)
+      {"geo/composite/both_sides_slivers.msh", {{3, {3, 4}, {100}, 0}, {7, {6, 7}, {101}, 0}}, 3, 2, 1860, 0.6},  // 0.661 (0.050)
       // with tangent joins: the same flat top (one plane), and a block with rounded edges whose top
       // (face, fillets, corner patches) and bottom are one cap each; without, its multisweep is
       // refused (a fillet's triangle stands at 77 degrees to the sweep)

@@ -145,6 +145,22 @@ struct Chart_adjacency
     }
     return w;
   }
+  // true when a quad of v has its corner opposite v (the one corner of it that does not move
+  // with v) at or below `bound`, as quad_sj_2() computes it: every position of v then leaves
+  // star_quality(v) at or below `bound`
+  bool opposite_corner_bounds(std::size_t v, double bound) const
+  {
+    for(std::size_t q : vq[v]) {
+      const auto& Q = m.quads[q];
+      int kv = 0;
+      while(Q[std::size_t(kv)] != v) ++kv;
+      const SPoint_2 &p = m.uv[Q[std::size_t((kv + 2) % 4)]], &a = m.uv[Q[std::size_t((kv + 3) % 4)]], &b = m.uv[Q[std::size_t((kv + 1) % 4)]];
+      const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
+      const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+      if((l > 0 ? (ax * by - ay * bx) / l : 0.) <= bound) return true;
+    }
+    return false;
+  }
   // Calls f(role, ux, uy, wx, wy) for every corner of the quads of v whose term moves with v, u =
   // a - p and w = b - p being the edge vectors from the corner p to its next (a) and previous (b)
   // corners: role 0 where v is p (u and w both move by -dv), 1 where v is a, 2 where v is b. The
@@ -291,6 +307,8 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
       double best = adj.star_quality(v);
+      // a quad of v whose corner opposite v is at or below the bound: no move of v lifts it
+      if(adj.opposite_corner_bounds(v, best + 1e-6)) continue;
       for(double d = 0.25 * len; d > 0.01 * len; d /= 2) {
         bool improved = true;
         while(improved) {
