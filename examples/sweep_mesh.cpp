@@ -124,23 +124,19 @@ int main(int argc, char** argv)
       if(brep.curve_index(h.first) == SW::invalid_index)
         throw SW::Input_error("--intervals: the model has no curve " + std::to_string(h.first), file);
     SW::Assembly_detection a = SW::detect_assembly(brep);
-    stage("detect");
     opt.paving.number_of_threads = threads;  // 0: all cores
-    // Surfaces and hexahedra of the model in `b`, detected in `d`. Caps split off as slivers are
-    // meshed together with their neighbour cap (composite_sliver_caps.h; `c.original` keeps the
-    // user's model and the mesh is given back to its surfaces before it is written).
+    // Caps split off as slivers are meshed together with their neighbour cap
+    // (composite_sliver_caps.h): `brep` and `a` become the composite model, `composites.original`
+    // keeps the user's, and the mesh is given back to its surfaces before it is written.
+    // mesh_model(): the surfaces and hexahedra of the model in `b`, detected in `d`.
     SW::Composite_caps composites;
     SW::Surface_meshing m;
     SW::Sweep_hexahedra_result hex;
-    auto mesh_model = [&](SW::Faceted_brep& b, SW::Assembly_detection& d, const SW::Composite_options& copt,
-                          SW::Composite_caps& c, SW::Surface_meshing& ms, SW::Sweep_hexahedra_result& hx) {
-      c = SW::composite_sliver_caps(b, d, copt);
+    auto mesh_model = [&](SW::Faceted_brep& b, SW::Assembly_detection& d, SW::Surface_meshing& ms, SW::Sweep_hexahedra_result& hx) {
       SW::Surface_meshing_options o = opt;
       for(auto h = o.intervals.hard_counts.begin(); h != o.intervals.hard_counts.end();)
-        if(b.curve_index(h->first) == SW::invalid_index) {
-          std::cerr << "sweep_mesh: warning: --intervals: curve " << h->first << " is inside a composite surface and has no mesh\n";
-          h = o.intervals.hard_counts.erase(h);
-        } else ++h;
+        if(b.curve_index(h->first) == SW::invalid_index) h = o.intervals.hard_counts.erase(h);  // warned below
+        else ++h;
       ms = SW::mesh_surfaces(b, d, o);
       stage("surfaces");
       // Hexahedra: every one-to-one volume whose surfaces are meshed, in sweep-group order.
@@ -165,7 +161,9 @@ int main(int argc, char** argv)
       stage("hexahedra");
     };
     const SW::Assembly_detection user_detection = a;
-    mesh_model(brep, a, SW::Composite_options(), composites, m, hex);
+    composites = SW::composite_sliver_caps(brep, a);
+    stage("detect");
+    mesh_model(brep, a, m, hex);
     // Volumes with a sweep that were not meshed: once more with their caps joined where they meet
     // tangentially too (a block with rounded edges: its top, fillets and corner patches are one
     // cap), kept where that meshes more volumes.
@@ -180,13 +178,19 @@ int main(int argc, char** argv)
       if(!tangent.tangent_volumes.empty()) {
         SW::Faceted_brep b2 = composites.empty() ? brep : composites.original;
         SW::Assembly_detection d2 = user_detection;
-        SW::Composite_caps c2;
-        SW::Surface_meshing m2;
-        SW::Sweep_hexahedra_result hex2;
-        mesh_model(b2, d2, tangent, c2, m2, hex2);
-        const bool better = surfaces_only ? m2.skipped.size() < m.skipped.size() : hex2.number_meshed() > hex.number_meshed();
+        SW::Composite_caps c2 = SW::composite_sliver_caps(b2, d2, tangent);
         bool joined = false;
         for(const auto& cs : c2.composites) joined = joined || cs.tangent;
+        SW::Surface_meshing m2;
+        SW::Sweep_hexahedra_result hex2;
+        if(joined) mesh_model(b2, d2, m2, hex2);
+        // kept where it meshes more volumes and every volume the first mesh had
+        bool better = surfaces_only ? m2.skipped.size() < m.skipped.size() : hex2.number_meshed() > hex.number_meshed();
+        if(joined && better && !surfaces_only)
+          for(const SW::Volume_hexahedra& v : hex.volumes) {
+            const SW::Volume_hexahedra* w = hex2.volume(v.volume);
+            better = better && (!v.meshed() || (w && w->meshed()));
+          }
         if(joined && better) {
           brep = std::move(b2);
           a = std::move(d2);
@@ -196,6 +200,9 @@ int main(int argc, char** argv)
         }
       }
     }
+    for(const auto& h : opt.intervals.hard_counts)
+      if(brep.curve_index(h.first) == SW::invalid_index)
+        std::cerr << "sweep_mesh: warning: --intervals: curve " << h.first << " is inside a composite surface and has no mesh\n";
     for(const std::string& w : a.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     for(const std::string& w : m.warnings) std::cerr << "sweep_mesh: warning: " << w << "\n";
     SW::restore_composite_surfaces(composites, m.mesh);

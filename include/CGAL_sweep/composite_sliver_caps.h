@@ -148,13 +148,15 @@ inline Faceted_brep composite_brep(const Faceted_brep& brep, const std::vector<s
 /// that share a curve, bound the same volumes, are caps facing the same way (both sources or both
 /// targets) in every sweep of those volumes (and a sweep of one of them), turn by at most
 /// `max_crease_degrees` across the curve, and have a corner below `sliver_angle_degrees` at one of
-/// its ends, or, for a volume of `tangent_volumes`, meet tangentially there (at every edge of the
+/// its ends, or, where every volume they bound is in `tangent_volumes`, meet tangentially there (at every edge of the
 /// curve its two triangles turn by no more than the surfaces bend from them to their neighbours,
 /// plus 3 degrees). Such pairs are joined into groups; each group becomes one surface with the id of its
 /// member of most triangles (the smaller id on a tie). `brep` and `a` are then replaced by the
-/// composite B-rep and its detection (detect_assembly() with `np`); a group is dropped again
-/// (and the B-rep rebuilt without it) when a volume it bounds loses its sweep. The user's B-rep
-/// is moved into the result. Nothing changes when no group is found.
+/// composite B-rep and its detection (detect_assembly() with `np`). A group is given up where two
+/// of its members share a curve no pair was joined across (a sharp one), and, with every group on
+/// the same volume (the B-rep rebuilt without them), where a volume it bounds loses its sweep. The
+/// user's B-rep is moved into the result. Nothing changes when no group is found, nor for a model
+/// with a defect other than a repair (Faceted_brep::defects).
 /// \throws Input_error as build_faceted_brep() (not expected: the composite B-rep is built from a
 ///         valid one).
 template <class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -163,6 +165,10 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
 {
   Composite_caps result;
   const std::size_t ns = brep.surfaces.size();
+  // a model with a defect other than a repair is left as it is: the rebuilt B-rep would find the
+  // defect again but name its nodes and triangles by position instead of by the input's tags
+  for(const auto& d : brep.defects)
+    if(!d.repaired()) return result;
   const auto vols = internal::surface_volumes(brep);
   // the role of a surface in the sweep of volume v: +1 source, -1 target, 0 neither
   auto role = [&](Index v, Index s) {
@@ -217,7 +223,7 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
   };
   struct Pair
   {
-    Index s, t;
+    Index s, t, curve;
     double corner;  // the least corner at the curve, or 360 for a tangent join
   };
   std::vector<Pair> pairs;
@@ -248,12 +254,12 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
     }
     if(crease > opt.max_crease_degrees) continue;
     const double corner = (std::min)(corner_at(s, c), corner_at(t, c));
-    if(corner < opt.sliver_angle_degrees) { pairs.push_back({s, t, corner}); continue; }
-    bool named = false;
+    if(corner < opt.sliver_angle_degrees) { pairs.push_back({s, t, c, corner}); continue; }
+    bool named = true;  // every volume the caps bound
     for(const auto& vo : vols[s])
-      named = named || std::find(opt.tangent_volumes.begin(), opt.tangent_volumes.end(), brep.volumes[vo.first].id) !=
+      named = named && std::find(opt.tangent_volumes.begin(), opt.tangent_volumes.end(), brep.volumes[vo.first].id) !=
                          opt.tangent_volumes.end();
-    if(named && smooth_across(C, os, ot)) pairs.push_back({s, t, 360.});
+    if(named && smooth_across(C, os, ot)) pairs.push_back({s, t, c, 360.});
   }
   if(pairs.empty()) return result;
 
@@ -286,20 +292,43 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
       groups.push_back(m);
     }
     if(groups.empty()) return result;
+    // every curve inside a group must be the curve of one of its pairs (two members may share
+    // another curve, a sharp one, that no test passed): else the group is given up
+    std::vector<int> gof(ns, -1);
+    for(std::size_t g = 0; g < groups.size(); ++g)
+      for(Index s : groups[g]) gof[s] = int(g);
+    std::vector<char> tested(brep.curves.size(), 0), refused(groups.size(), 0);
+    for(std::size_t p = 0; p < pairs.size(); ++p)
+      if(!dropped[p]) tested[pairs[p].curve] = 1;
+    bool refuse = false;
+    for(Index c = 0; c < brep.curves.size(); ++c) {
+      const auto& cs = brep.curves[c].surfaces;
+      if(cs.empty() || gof[cs.front()] < 0 || tested[c]) continue;
+      bool inside = true;
+      for(Index x : cs) inside = inside && gof[x] == gof[cs.front()];
+      if(inside) refuse = refused[std::size_t(gof[cs.front()])] = 1;
+    }
+    if(refuse) {
+      for(std::size_t p = 0; p < pairs.size(); ++p)
+        if(!dropped[p] && refused[std::size_t(gof[pairs[p].s])]) dropped[p] = 1;
+      continue;
+    }
     std::fill(reversed.begin(), reversed.end(), 0);
     for(const auto& g : groups)
       for(Index s : g) reversed[s] = vols[s][0].second != vols[g.front()][0].second;
     composite = internal::composite_brep(brep, groups, reversed);
     detected = detect_assembly(composite, np);
     // a volume that had a sweep must keep one
+    std::map<int, Index> composite_volume;  // by id
+    for(Index v = 0; v < composite.volumes.size(); ++v) composite_volume[composite.volumes[v].id] = v;
     bool changed = false;
     for(std::size_t p = 0; p < pairs.size(); ++p) {
       if(dropped[p]) continue;
       for(const auto& vo : vols[pairs[p].s]) {
         const Index v = vo.first;
-        const Index cv = composite.volume_index(brep.volumes[v].id);
+        const auto cv = composite_volume.find(brep.volumes[v].id);
         if(a.detection.volumes[v].sweep.has_sweep() &&
-           (cv == invalid_index || !detected.detection.volumes[cv].sweep.has_sweep())) {
+           (cv == composite_volume.end() || !detected.detection.volumes[cv->second].sweep.has_sweep())) {
           dropped[p] = 1;
           changed = true;
         }
@@ -316,13 +345,14 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
       result.composite_of[s] = int(result.composites.size());
     }
     std::sort(cs.members.begin(), cs.members.end());
-    for(std::size_t p = 0; p < pairs.size(); ++p)
-      if(!dropped[p] && result.composite_of[pairs[p].s] == int(result.composites.size())) {
-        cs.sliver_angle = (std::min)(cs.sliver_angle, pairs[p].corner);
-        cs.tangent = cs.tangent || pairs[p].corner >= 360;
-      }
     result.composites.push_back(cs);
   }
+  for(std::size_t p = 0; p < pairs.size(); ++p)
+    if(!dropped[p]) {
+      Composite_surface& cs = result.composites[std::size_t(result.composite_of[pairs[p].s])];
+      cs.sliver_angle = (std::min)(cs.sliver_angle, pairs[p].corner);
+      cs.tangent = cs.tangent || pairs[p].corner >= 360;
+    }
   for(const auto& c : brep.curves) {
     if(c.surfaces.empty()) continue;
     const int g = result.composite_of[c.surfaces.front()];
