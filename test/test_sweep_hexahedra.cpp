@@ -1154,6 +1154,8 @@ BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
   const std::vector<Case> cases = {
       {"cad/gmsh/msh/tutorials/t20.msh", {{41, {41, 42, 43, 44}, {91, 92, 93}, 0}, {60, {60, 61, 62, 63}, {119, 120, 121}, 0}}, 4, 0, 180, 0.35},  // 0.383
       {"geo/composite/sliver_split_block.msh", {{6, {6, 7}, {100}, 0}}, 1, 0, 612, 0.95},                  // 0.999
+      // the same split line as two curves, one of them with the sliver's corner: both are dropped
+      {"geo/composite/sliver_split_polyline.msh", {{6, {6, 7}, {100, 101}, 0}}, 1, 0, 612, 0.95},          // 0.999
       {"geo/composite/sliver_chamfer_block.msh", {{2, {2, 3}, {7}, 0}}, 1, 0, 612, 0.75},                  // 0.799
       {"geo/composite/sliver_split_boss_plate.msh", {{3, {3, 4}, {100}, 0}}, 5, 3, 2070, 0.55},            // 0.625
       {"geo/composite/sliver_split_negative.msh", {}, 1, 2, 1488, 0.3},                                    // 0.351, 20.6-degree corner

@@ -153,7 +153,8 @@ inline Faceted_brep composite_brep(const Faceted_brep& brep, const std::vector<s
 /// plus 3 degrees). Such pairs are joined into groups; each group becomes one surface with the id of its
 /// member of most triangles (the smaller id on a tie). `brep` and `a` are then replaced by the
 /// composite B-rep and its detection (detect_assembly() with `np`). A group is given up where two
-/// of its members share a curve no pair was joined across (a sharp one), and, with every group on
+/// of its members share another curve that fails the tests but the corner's (a sharp or a closed
+/// one), and, with every group on
 /// the same volume (the B-rep rebuilt without them), where a volume it bounds loses its sweep. The
 /// user's B-rep is moved into the result. Nothing changes when no group is found, nor for a model
 /// with a defect other than a repair (Faceted_brep::defects).
@@ -227,6 +228,7 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
     double corner;  // the least corner at the curve, or 360 for a tangent join
   };
   std::vector<Pair> pairs;
+  std::vector<char> joinable(brep.curves.size(), 0);  // the caps' tests and the crease's passed
   for(Index c = 0; c < brep.curves.size(); ++c) {
     const Faceted_brep::Curve& C = brep.curves[c];
     if(C.surfaces.size() != 2 || C.closed()) continue;
@@ -253,6 +255,7 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
       crease = (std::max)(crease, std::acos(cosine) * 180 / CGAL_PI);
     }
     if(crease > opt.max_crease_degrees) continue;
+    joinable[c] = 1;
     const double corner = (std::min)(corner_at(s, c), corner_at(t, c));
     if(corner < opt.sliver_angle_degrees) { pairs.push_back({s, t, c, corner}); continue; }
     bool named = true;  // every volume the caps bound
@@ -292,18 +295,17 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
       groups.push_back(m);
     }
     if(groups.empty()) return result;
-    // every curve inside a group must be the curve of one of its pairs (two members may share
-    // another curve, a sharp one, that no test passed): else the group is given up
+    // every curve inside a group must pass the tests of a pair but the corner's (a split line of
+    // two curves, one with the sliver's corner); two members may share another curve, a sharp
+    // one, or a closed one: then the group is given up
     std::vector<int> gof(ns, -1);
     for(std::size_t g = 0; g < groups.size(); ++g)
       for(Index s : groups[g]) gof[s] = int(g);
-    std::vector<char> tested(brep.curves.size(), 0), refused(groups.size(), 0);
-    for(std::size_t p = 0; p < pairs.size(); ++p)
-      if(!dropped[p]) tested[pairs[p].curve] = 1;
+    std::vector<char> refused(groups.size(), 0);
     bool refuse = false;
     for(Index c = 0; c < brep.curves.size(); ++c) {
       const auto& cs = brep.curves[c].surfaces;
-      if(cs.empty() || gof[cs.front()] < 0 || tested[c]) continue;
+      if(cs.empty() || gof[cs.front()] < 0 || joinable[c]) continue;
       bool inside = true;
       for(Index x : cs) inside = inside && gof[x] == gof[cs.front()];
       if(inside) refuse = refused[std::size_t(gof[cs.front()])] = 1;
