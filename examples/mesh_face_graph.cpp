@@ -1,10 +1,13 @@
 // mesh_face_graph [MESH.off|.ply|.obj] [SHARP_ANGLE_DEG] [OUT.vtu]
 // A plain triangle mesh meshed end to end with hexahedra: surfaces from its sharp edges, sweep
-// detection, interval assignment and surface meshes, one-to-one sweeping, a VTU file for ParaView.
+// detection, sliver caps joined into composite surfaces, interval assignment and surface meshes,
+// one-to-one sweeping and multisweep, a VTU file for ParaView.
 #include <CGAL_sweep/IO/write_vtu.h>
 #include <CGAL_sweep/build_faceted_brep.h>
+#include <CGAL_sweep/composite_sliver_caps.h>
 #include <CGAL_sweep/detect_assembly.h>
 #include <CGAL_sweep/mesh_surfaces.h>
+#include <CGAL_sweep/multisweep_hexahedra.h>
 #include <CGAL_sweep/sweep_hexahedra.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -34,10 +37,15 @@ int main(int argc, char** argv)
   auto patch = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
   PMP::sharp_edges_segmentation(mesh, sharp_angle, is_sharp, patch);
   try {
-    const SW::Faceted_brep brep = SW::build_faceted_brep(mesh, patch);
-    const SW::Assembly_detection detection = SW::detect_assembly(brep);
+    SW::Faceted_brep brep = SW::build_faceted_brep(mesh, patch);
+    SW::Assembly_detection detection = SW::detect_assembly(brep);
+    // caps split off as slivers become one surface with their neighbour (brep and detection are
+    // replaced; the model as built is in caps.original)
+    const SW::Composite_caps caps = SW::composite_sliver_caps(brep, detection);
     SW::Surface_meshing m = SW::mesh_surfaces(brep, detection);
-    const SW::Sweep_hexahedra_result r = SW::sweep_hexahedra(brep, detection, m.mesh);
+    SW::Sweep_hexahedra_result r = SW::sweep_hexahedra(brep, detection, m.mesh);
+    SW::multisweep_hexahedra(m.imprinted, m.mesh, r);  // many-to-one and many-to-many volumes
+    SW::restore_composite_surfaces(caps, m.mesh);       // quads back on the surfaces as built
     for(const SW::Volume_hexahedra& v : r.volumes)
       std::cout << "volume " << v.volume << ": " << v.status << ", " << v.hexahedra << " hexahedra, min scaled Jacobian "
                 << v.min_scaled_jacobian() << (v.reason.empty() ? "" : " (" + v.reason + ")") << "\n";
