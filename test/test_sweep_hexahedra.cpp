@@ -1240,6 +1240,35 @@ BOOST_AUTO_TEST_CASE(sliver_caps_are_meshed_as_composite_surfaces)
     }
 }
 
+// No composite where the model has a defect other than a repair (the rebuilt B-rep would name its
+// nodes by position), nor for tangent caps of volumes that are not named; the model stays as it was.
+BOOST_AUTO_TEST_CASE(composite_caps_leave_defective_models_and_unnamed_tangent_caps_alone)
+{
+  {
+    Faceted_brep b = read_gmsh(data_dir + "cad/gmsh/msh/tutorials/t20.msh");
+    Assembly_detection a = detect_assembly(b, parameters::number_of_threads(1));
+    Faceted_brep::Defect d;
+    d.kind = Faceted_brep::Defect_kind::FOLDED_TRIANGLE;
+    d.message = "surface 1: folded triangle (a test)";
+    b.defects.push_back(d);
+    const std::size_t surfaces = b.surfaces.size();
+    const Composite_caps caps = composite_sliver_caps(b, a, Composite_options(), parameters::number_of_threads(1));
+    BOOST_TEST(caps.empty());
+    BOOST_TEST(b.surfaces.size() == surfaces);
+    BOOST_TEST(b.surface_index(42) != invalid_index);
+    BOOST_TEST(a.detection.volumes[b.volume_index(4)].sweep.sources.size() == 4u);
+  }
+  {
+    Faceted_brep b = read_gmsh(data_dir + "geo/verify/rounded_block.msh");
+    Assembly_detection a = detect_assembly(b, parameters::number_of_threads(1));
+    Composite_options o;
+    o.tangent_volumes = {2};  // not its volume
+    const Composite_caps caps = composite_sliver_caps(b, a, o, parameters::number_of_threads(1));
+    BOOST_TEST(caps.empty());
+    BOOST_TEST(a.detection.volumes[b.volume_index(1)].sweep.sources.size() == 9u);
+  }
+}
+
 // A cap that is no height field over the plane across the sweep (a hemisphere: its triangles reach
 // 90 degrees to the axis) is refused with the triangle and its angle; a tilted planar one is not.
 BOOST_AUTO_TEST_CASE(caps_that_are_no_height_field_over_the_sweep_plane_are_refused)
