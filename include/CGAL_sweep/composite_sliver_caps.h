@@ -89,6 +89,17 @@ inline std::vector<std::vector<std::pair<Index, int>>> surface_volumes(const Fac
   return r;
 }
 
+// The group (index) every surface of curve `c` is in, by `group_of` (a group per surface, -1 for
+// none), or -1 where they are not all in one: the curves a composite surface drops.
+inline int inner_group(const Faceted_brep::Curve& c, const std::vector<int>& group_of)
+{
+  if(c.surfaces.empty()) return -1;
+  const int g = group_of[c.surfaces.front()];
+  for(Index s : c.surfaces)
+    if(group_of[s] != g) return -1;
+  return g;
+}
+
 // The B-rep with the surfaces of each group (surface indices of `brep`) as one surface: the
 // groups' triangles take the id of the group's first surface, those of a member oriented against
 // it in their volumes are reversed; the curves inside a group are left out of the curve edges,
@@ -116,15 +127,9 @@ inline Faceted_brep composite_brep(const Faceted_brep& brep, const std::vector<s
     soup.triangles.push_back(tri);
     soup.triangle_surface_id.push_back(new_id[s]);
   }
-  auto inside = [&](const Faceted_brep::Curve& c) {
-    if(c.surfaces.empty() || group_of[c.surfaces.front()] < 0) return false;
-    for(Index s : c.surfaces)
-      if(group_of[s] != group_of[c.surfaces.front()]) return false;
-    return true;
-  };
   std::vector<char> on_curve(brep.vertices.size(), 0);
   for(const auto& c : brep.curves) {
-    if(inside(c)) continue;
+    if(inner_group(c, group_of) >= 0) continue;
     for(std::size_t k = 0; k + 1 < c.nodes.size(); ++k) soup.curve_edges.push_back({{c.nodes[k], c.nodes[k + 1]}, c.id});
     if(c.source_vertex != invalid_index) on_curve[c.source_vertex] = 1;
     if(c.target_vertex != invalid_index) on_curve[c.target_vertex] = 1;
@@ -247,13 +252,7 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
     // the turn across the curve, with both normals out of the first volume
     const int os = vols[s][0].second, ot = vols[t][0].second;
     double crease = 0;
-    for(const auto& nn : C.node_normals) {
-      const Faceted_brep::Vector_3 a1 = nn[0] * double(os), b1 = nn[1] * double(ot);
-      const double l = std::sqrt(a1.squared_length() * b1.squared_length());
-      if(!(l > 0)) continue;
-      const double cosine = (std::max)(-1., (std::min)(1., (a1 * b1) / l));
-      crease = (std::max)(crease, std::acos(cosine) * 180 / CGAL_PI);
-    }
+    for(const auto& nn : C.node_normals) crease = (std::max)(crease, angle(nn[0] * double(os), nn[1] * double(ot)));
     if(crease > opt.max_crease_degrees) continue;
     joinable[c] = 1;
     const double corner = (std::min)(corner_at(s, c), corner_at(t, c));
@@ -304,11 +303,8 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
     std::vector<char> refused(groups.size(), 0);
     bool refuse = false;
     for(Index c = 0; c < brep.curves.size(); ++c) {
-      const auto& cs = brep.curves[c].surfaces;
-      if(cs.empty() || gof[cs.front()] < 0 || joinable[c]) continue;
-      bool inside = true;
-      for(Index x : cs) inside = inside && gof[x] == gof[cs.front()];
-      if(inside) refuse = refused[std::size_t(gof[cs.front()])] = 1;
+      const int g = internal::inner_group(brep.curves[c], gof);
+      if(g >= 0 && !joinable[c]) refuse = refused[std::size_t(g)] = 1;
     }
     if(refuse) {
       for(std::size_t p = 0; p < pairs.size(); ++p)
@@ -356,11 +352,8 @@ Composite_caps composite_sliver_caps(Faceted_brep& brep, Assembly_detection& a, 
       cs.tangent = cs.tangent || pairs[p].corner >= 360;
     }
   for(const auto& c : brep.curves) {
-    if(c.surfaces.empty()) continue;
-    const int g = result.composite_of[c.surfaces.front()];
-    bool in = g >= 0;
-    for(Index s : c.surfaces) in = in && result.composite_of[s] == g;
-    if(in) result.composites[std::size_t(g)].curves.push_back(c.id);
+    const int g = internal::inner_group(c, result.composite_of);
+    if(g >= 0) result.composites[std::size_t(g)].curves.push_back(c.id);
   }
   for(auto& cs : result.composites) std::sort(cs.curves.begin(), cs.curves.end());
   result.original = std::move(brep);
