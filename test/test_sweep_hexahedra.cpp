@@ -1316,11 +1316,11 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
                        Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3493, 0.42},
                        Case{"geo/multisweep/pocket_hole_crossing.msh", 4, 2, 4, {3, 5, 12, 13}, 3140, 0.2},
                        Case{"geo/multisweep/pocket_hole_rotated.msh", 4, 2, 4, {3, 5, 12, 13}, 3498, 0.6},
-                       Case{"geo/multisweep/hole_under_pocket_side.msh", 4, 2, 4, {3, 5, 12, 13}, 2892, 0.6},
+                       Case{"geo/multisweep/hole_under_pocket_side.msh", 4, 2, 4, {3, 5, 12, 13}, 2940, 0.6},
                        Case{"geo/multisweep/pocket_pocket_crossing.msh", 4, 2, 4, {3, 5, 15, 16}, 3538, 0.6},
                        Case{"geo/multisweep/slot_over_two_holes.msh", 5, 4, 6, {3, 5, 13, 14, 15}, 1648, 0.5},
                        Case{"geo/multisweep/hole_near_pocket_corner.msh", 4, 2, 4, {3, 5, 12, 13}, 3293, 0.3},
-                       Case{"geo/multisweep/rounded_pocket_hole.msh", 4, 2, 4, {3, 5, 16, 17}, 3298, 0.5},
+                       Case{"geo/multisweep/rounded_pocket_hole.msh", 4, 2, 4, {3, 5, 16, 17}, 3346, 0.5},
                        Case{"geo/multisweep/keyway_holes.msh", 5, 4, 6, {2, 3, 10, 11, 12}, 2506, 0.35},
                        Case{"geo/multisweep/cross_slots.msh", 4, 4, 6, {3, 5, 15, 16}, 3006, 0.45}})
     BOOST_TEST_CONTEXT(c.file)
@@ -1339,6 +1339,46 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
         }
       }
       check_multisweep_row(*r, Expected_multisweep{c.file, c.volume, c.pieces, c.imprinted, c.min_quality, c.hexahedra});
+    }
+}
+
+// Crossing outlines where a wall is tapered or drafted (its columns move across the sweep): a cone
+// frustum from the top over a straight hole from the bottom (tapered_holes_crossing.geo) or over a
+// slot (tapered_hole_over_slot.geo: mapped walls), a drafted square pocket over a hole
+// (drafted_pocket_over_hole.geo: planar walls 11 degrees off the sweep), a tapered boss on a plate
+// over a hole from below (tapered_boss_over_hole.geo), a straight hole over a tapered one from
+// the bottom (cone_under_hole.geo) and two tapered holes (tapered_holes_both_sides.geo). Each
+// crossing is taken on the tapered wall's loop nearer the other wall: of the four nodes of a
+// crossing (a node on both loops of each wall), the two on the loops facing each other across the
+// heights between the walls are one point seen along z, and the tapered wall's other node is not.
+BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
+{
+  struct Case { const char* file; int volume; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
+  for(const Case& c : {Case{"geo/multisweep/tapered_holes_crossing.msh", 4, {3, 5, 9, 10}, 3761, 0.35},
+                       Case{"geo/multisweep/tapered_hole_over_slot.msh", 4, {3, 5, 12, 13}, 4278, 0.28},
+                       Case{"geo/multisweep/drafted_pocket_over_hole.msh", 4, {3, 5, 12, 13}, 3658, 0.38},
+                       Case{"geo/multisweep/tapered_boss_over_hole.msh", 5, {3, 5, 9, 10}, 1273, 0.6},
+                       Case{"geo/multisweep/cone_under_hole.msh", 4, {3, 5, 9, 10}, 4019, 0.21},
+                       Case{"geo/multisweep/tapered_holes_both_sides.msh", 4, {3, 5, 9, 10}, 4164, 0.32}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC);
+      const auto& ia = r->surfaces.intervals;
+      BOOST_REQUIRE(ia.feasible);
+      BOOST_REQUIRE_EQUAL(ia.crossing_nodes.size(), 2u);
+      const Sweep_mesh& m = r->surfaces.mesh;
+      for(const auto& cn : ia.crossing_nodes) {
+        BOOST_REQUIRE_EQUAL(cn.size(), 4u);
+        std::vector<Sweep_mesh::Point_3> p;
+        for(const auto& x : cn) p.push_back(m.nodes[r->surfaces.curves.curve_nodes[x.first][x.second]]);
+        std::sort(p.begin(), p.end(), [](const Sweep_mesh::Point_3& a, const Sweep_mesh::Point_3& b) { return a.z() < b.z(); });
+        BOOST_TEST(p[2].z() - p[1].z() > 0.3);  // the heights between the walls
+        BOOST_TEST(std::hypot(p[1].x() - p[2].x(), p[1].y() - p[2].y()) < 1e-3);
+        // the tapered wall's far node is off the crossing seen along z
+        const double off = (std::max)(std::hypot(p[0].x() - p[1].x(), p[0].y() - p[1].y()), std::hypot(p[3].x() - p[2].x(), p[3].y() - p[2].y()));
+        BOOST_TEST(off > 0.05);
+      }
+      check_multisweep_row(*r, Expected_multisweep{c.file, c.volume, 4, c.imprinted, c.min_quality, c.hexahedra});
     }
 }
 
@@ -1370,15 +1410,15 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
     }
 }
 
-// What imprinting refuses, with the reason: imprints that cross where a wall is not along the
-// sweep (a tapered hole from the top over a straight one from the bottom: the crossing points of
-// the imprints move from layer to layer, no column can stand at them), or so close to a wall's
-// vertex that a face of the arrangement is a sliver (a hole from the bottom that grazes a pocket's
-// corner).
+// What imprinting refuses, with the reason: imprints that cross where the linking surfaces between
+// two walls are not along the sweep (the holes of tapered_holes_crossing in a drafted block: the
+// slab maps move the imprints at every height, no column can be put at their crossing points
+// before meshing), or so close to a wall's vertex that a face of the arrangement is a sliver (a
+// hole from the bottom that grazes a pocket's corner).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
-      {"geo/multisweep/tapered_holes_crossing.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
+      {"geo/multisweep/tapered_holes_drafted_block.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
       {"geo/multisweep/hole_grazing_pocket_corner.msh", "of the arrangement (between 3 imprinted loops): a quad folds"},
   };
   for(const auto& c : cases)

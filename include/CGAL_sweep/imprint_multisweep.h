@@ -1103,7 +1103,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
           else if(in_above) { F = frame(2 * sa); p = phi; }
           else { column_uv[c] = plo; assigned[c] = 1; --left; progress = true; continue; }
           if(!F) continue;
-          column_uv[c] = F->is_identity() ? plo : (*F)(p);
+          column_uv[c] = F->is_identity() ? p : (*F)(p);
           assigned[c] = 1; --left; progress = true; continue;
         }
         if(klo <= ref && ref <= khi) { column_uv[c] = project(columns[c][ref - klo]); assigned[c] = 1; --left; progress = true; continue; }
@@ -1114,7 +1114,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         else if(down && in_below) F = frame(2 * (sb - 1) + 1);
         else { column_uv[c] = down ? phi : plo; assigned[c] = 1; --left; progress = true; continue; }
         if(!F) continue;
-        column_uv[c] = F->is_identity() ? plo : (*F)(p);
+        column_uv[c] = F->is_identity() ? p : (*F)(p);
         assigned[c] = 1;
         --left;
         progress = true;
@@ -1246,7 +1246,9 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
                       " crossing points): ";
     if(drift > 0.25 * shortest)
       why += "the linking surfaces are not parallel to the sweep (the columns move up to " + std::to_string(drift) +
-             " across it; tapered or turning layers are not supported)";
+             " across it): a tapered wall's imprint crosses another wall's only at the columns put where its loop nearer "
+             "that wall crosses the other's outline, with every linking surface between the two along the sweep "
+             "(internal::multisweep_wall_crossings()); other crossings of tapered or turning layers are not supported";
     else
       why += "imprints cross away from the columns that the interval assignment puts where the outlines of two walls "
              "along the sweep cross (internal::multisweep_wall_crossings(): periodic linking surfaces, or mapped ones whose "

@@ -5,9 +5,9 @@
 /// \file wall_crossings.h
 /// The points where the imprints of two walls of a multisweep cross (Cai & Tautges 2014,
 /// Algorithm 4, intersection processing): two linking surfaces of one many-to-one or many-to-many
-/// volume that stand along the sweep on disjoint levels (a blind hole from the top and one from
-/// the bottom; a pocket from the top and a hole from the bottom) whose outlines, seen along the
-/// sweep, cross. A wall is a periodic surface (its outline a closed loop) or a mapped one with its
+/// volume on disjoint levels (a blind hole from the top and one from the bottom; a pocket from the
+/// top and a hole from the bottom; either of them tapered or drafted) whose outlines, seen along
+/// the sweep, cross. A wall is a periodic surface (its outline a closed loop) or a mapped one with its
 /// two flat sides one curve each (its outline that curve: a side of a pocket or a slot). Each
 /// crossing point must be a node of both loops in the arrangement, so it is found on the B-rep's
 /// polylines before the interval assignment, which puts a lattice column of each wall there
@@ -28,7 +28,8 @@ namespace Sweep {
 namespace internal {
 
 /// One crossing point of two walls' outlines: the walls (surface indices) and the point on each
-/// wall's first flat loop (its polyline, in space) whose projection along the sweep is the crossing.
+/// wall's outline (its first flat loop, or its loop nearer the other wall where one of them is
+/// tapered; a polyline in space) whose projection along the sweep is the crossing.
 struct Wall_crossing
 {
   Index wall[2];
@@ -71,17 +72,22 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 
 /// The crossings of the outlines of the walls of every multisweep volume of `det`: its periodic
 /// linking surfaces with two flat loops (all-i loops of the detection's directions) and its mapped
-/// linking surfaces of one loop whose two sides across the sweep are one curve each, whose
-/// flat loops or sides project onto each other along the sweep (every node of one within
-/// `0.1 size` of the other's projected polyline: a hole, a boss or a pocket with walls parallel to
-/// the sweep, not a drafted or tapered one, whose imprints the slab maps of the imprinting move),
-/// taken in pairs on disjoint levels. A periodic wall's outline is its first flat loop, closed; a
-/// mapped wall's the first of its two sides across the sweep (mapped_wall_sides()), open. A pair
-/// gives none where its outlines meet at less than 10 degrees (outlines that run together), where
-/// two closed outlines meet an odd number of times (a tangency), or where a crossing is within
-/// `size / 16` of an end of an open outline (it would be a vertex of the wall, not a column inside
-/// it). The sweep direction is the first target's normal. Deterministic: volumes, walls and
-/// segments in order.
+/// linking surfaces of one loop whose two sides across the sweep are one curve each, taken in
+/// pairs on disjoint levels. A wall is *along* the sweep where its flat loops or sides project
+/// onto each other (every node of the second within `0.1 size` of the first's projected
+/// polyline: a hole, a boss or a pocket with walls parallel to the sweep); its outline is then its
+/// first flat loop (closed) or the first of its two sides across the sweep (mapped_wall_sides(),
+/// open). A tapered or drafted wall (a cone frustum, a drafted pocket's side) has columns that
+/// move across the sweep, but each column still meets its loops at one node each: its outline
+/// against the other wall of a pair is its loop nearer to that wall, which the other's imprint
+/// reaches straight along the sweep where every linking surface at the heights between the two
+/// walls is along it (the slab maps of the imprinting are then the identity there). Such a pair
+/// needs that near loop flat across the sweep (within `0.1 size`) and gives no crossing
+/// otherwise. A pair gives none where its outlines meet at less than 10 degrees (outlines that
+/// run together), where two closed outlines meet an odd number of times (a tangency), or where a
+/// crossing is within `size / 16` of an end of an open outline (it would be a vertex of the wall,
+/// not a column inside it). The sweep direction is the first target's normal. Deterministic:
+/// volumes, walls and segments in order.
 inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
 {
   typedef Faceted_brep::Vector_3 V3;
@@ -106,11 +112,27 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       const V3 p = brep.points[q] - CGAL::ORIGIN;
       return P2(p * e1, p * e2);
     };
-    struct Wall { Index s; std::vector<Node_index> loop; std::vector<P2> uv; double lo, hi; bool closed; };
+    // a wall: its two flat loops (or sides) `loop[0]`, `loop[1]` and their heights along the sweep;
+    // `along` where the second projects onto the first
+    struct Wall { Index s; std::vector<Node_index> loop[2]; std::vector<P2> uv[2]; double level[2], lo, hi; bool closed, along, flat[2]; };
     std::vector<Wall> walls;
+    // the heights of every linking surface's loops: a tapered wall's crossings are taken only
+    // across heights where every linking surface is a wall along the sweep
+    std::vector<std::pair<double, double>> spans;
+    std::vector<char> straight;
+    auto height = [&](Node_index q) { return (brep.points[q] - CGAL::ORIGIN) * up; };
     for(int id : sw.linking) {
       const Index s = brep.surface_index(id);
       if(s == invalid_index) continue;
+      double lo = 1e300, hi = -1e300;
+      for(const auto& L : brep.surfaces[s].loops)
+        for(const auto& u : L.uses)
+          for(Node_index q : brep.curves[u.curve].nodes) {
+            lo = (std::min)(lo, height(q));
+            hi = (std::max)(hi, height(q));
+          }
+      spans.emplace_back(lo, hi);
+      straight.push_back(0);
       Wall w;
       w.s = s;
       std::vector<Node_index> other;
@@ -129,7 +151,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         }
         if(hi - lo < flattest) {
           flattest = hi - lo;
-          w.loop = a;
+          w.loop[0] = a;
           other = b;
           mapped = true;
         }
@@ -144,20 +166,31 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
           flat = flat && !d.empty() && (std::all_of(d.begin(), d.end(), [](int x) { return x == 0; }) ||
                                         std::all_of(d.begin(), d.end(), [](int x) { return x == 2; }));
         if(!flat) continue;
-        w.loop = loop_polyline(brep, s, 0);
+        w.loop[0] = loop_polyline(brep, s, 0);
         other = loop_polyline(brep, s, 1);
-        if(w.loop.size() < 3 || other.size() < 3) continue;
+        if(w.loop[0].size() < 3 || other.size() < 3) continue;
       }
       w.closed = det.surfaces[s].scheme == Surface_scheme::PERIODIC;
-      for(Node_index q : w.loop) w.uv.push_back(project(q));
+      w.loop[1] = other;
+      for(int k = 0; k < 2; ++k) {
+        double h = 0, lo = 1e300, hi = -1e300;
+        for(Node_index q : w.loop[k]) {
+          w.uv[k].push_back(project(q));
+          h += height(q);
+          lo = (std::min)(lo, height(q));
+          hi = (std::max)(hi, height(q));
+        }
+        w.level[k] = h / double(w.loop[k].size());
+        w.flat[k] = hi - lo <= 0.1 * size * std::sqrt(up.squared_length());
+      }
       // along the sweep: every node of the other loop on the projected polyline of this one
       const double tol2 = CGAL::square(0.1 * size);
       bool along = true;
       for(Node_index q : other) {
         const P2 p = project(q);
         double best = 1e300;
-        for(std::size_t i = 0; i + (w.closed ? 0 : 1) < w.uv.size(); ++i) {
-          const P2 &a = w.uv[i], &b = w.uv[(i + 1) % w.uv.size()];
+        for(std::size_t i = 0; i + (w.closed ? 0 : 1) < w.uv[0].size(); ++i) {
+          const P2 &a = w.uv[0][i], &b = w.uv[0][(i + 1) % w.uv[0].size()];
           const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
           double u = l2 > 0 ? ((p.first - a.first) * dx + (p.second - a.second) * dy) / l2 : 0;
           u = (std::min)(1.0, (std::max)(0.0, u));
@@ -165,32 +198,47 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         }
         if(best > tol2) { along = false; break; }
       }
-      if(!along) continue;
-      w.lo = 1e300;
-      w.hi = -1e300;
-      for(const auto& l : {w.loop, other})
-        for(Node_index q : l) {
-          const double h = (brep.points[q] - CGAL::ORIGIN) * up;
-          w.lo = (std::min)(w.lo, h);
-          w.hi = (std::max)(w.hi, h);
-        }
+      w.along = along;
+      straight.back() = along;
+      w.lo = spans.back().first;
+      w.hi = spans.back().second;
       walls.push_back(w);
     }
+    // every linking surface along the sweep over the open heights (lo, hi)
+    auto clear_between = [&](double lo, double hi, double eps) {
+      for(std::size_t k = 0; k < spans.size(); ++k)
+        if(!straight[k] && spans[k].first < hi - eps && spans[k].second > lo + eps) return false;
+      return true;
+    };
     for(std::size_t i = 0; i < walls.size(); ++i)
       for(std::size_t j = i + 1; j < walls.size(); ++j) {
         const Wall &A = walls[i], &B = walls[j];
         const double eps = 1e-6 * (std::max)(A.hi - A.lo, B.hi - B.lo);
         if(!(A.hi <= B.lo + eps || B.hi <= A.lo + eps)) continue;  // overlapping levels: walls that meet in space
+        // the outlines compared: the first loops of walls along the sweep; of a tapered (drafted)
+        // wall, its loop nearer the other wall, where the other's imprint reaches it straight
+        // along the sweep (the slab maps of the imprinting are the identity between the two only
+        // where every linking surface between them is along it); the crossing point is then on
+        // that loop, and the column through it is the wall's column there
+        int ka = 0, kb = 0;
+        if(!A.along || !B.along) {
+          const bool below = A.hi <= B.lo + eps;  // A under B
+          ka = (A.level[1] > A.level[0]) == below ? 1 : 0;
+          kb = (B.level[1] > B.level[0]) == below ? 0 : 1;
+          if(!A.flat[ka] || !B.flat[kb] || !clear_between(below ? A.hi : B.hi, below ? B.lo : A.lo, eps)) continue;
+        }
         if(!done.insert(std::make_pair((std::min)(A.s, B.s), (std::max)(A.s, B.s))).second) continue;
         std::vector<Wall_crossing> found;
         bool grazing = false;
-        const std::size_t na = A.uv.size(), nb = B.uv.size();
+        const std::vector<P2>&Au = A.uv[ka], &Bu = B.uv[kb];
+        const std::vector<Node_index>&Al = A.loop[ka], &Bl = B.loop[kb];
+        const std::size_t na = Au.size(), nb = Bu.size();
         // how far along an open outline a crossing is, from either end
-        auto near_end = [&](const Wall& W, std::size_t seg, double t) {
+        auto near_end = [&](const Wall& W, const std::vector<P2>& uv, std::size_t seg, double t) {
           if(W.closed) return false;
           double before = 0, total = 0;
-          for(std::size_t i = 0; i + 1 < W.uv.size(); ++i) {
-            const double l = std::hypot(W.uv[i + 1].first - W.uv[i].first, W.uv[i + 1].second - W.uv[i].second);
+          for(std::size_t i = 0; i + 1 < uv.size(); ++i) {
+            const double l = std::hypot(uv[i + 1].first - uv[i].first, uv[i + 1].second - uv[i].second);
             if(i < seg) before += l;
             if(i == seg) before += t * l;
             total += l;
@@ -198,9 +246,9 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
           return (std::min)(before, total - before) < 0.0625 * size;
         };
         for(std::size_t a = 0; a + (A.closed ? 0 : 1) < na; ++a) {
-          const P2 &p0 = A.uv[a], &p1 = A.uv[(a + 1) % na];
+          const P2 &p0 = Au[a], &p1 = Au[(a + 1) % na];
           for(std::size_t b = 0; b + (B.closed ? 0 : 1) < nb; ++b) {
-            const P2 &q0 = B.uv[b], &q1 = B.uv[(b + 1) % nb];
+            const P2 &q0 = Bu[b], &q1 = Bu[(b + 1) % nb];
             const double rx = p1.first - p0.first, ry = p1.second - p0.second, sx = q1.first - q0.first, sy = q1.second - q0.second;
             const double den = rx * sy - ry * sx;
             if(!(std::abs(den) > 0)) continue;
@@ -213,12 +261,12 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
               grazing = true;
               continue;
             }
-            if(near_end(A, a, s) || near_end(B, b, u)) {  // at a vertex of a mapped wall, or too close to one
+            if(near_end(A, Au, a, s) || near_end(B, Bu, b, u)) {  // at a vertex of a mapped wall, or too close to one
               grazing = true;
               continue;
             }
-            const Faceted_brep::Point_3 &x0 = brep.points[A.loop[a]], &x1 = brep.points[A.loop[(a + 1) % na]];
-            const Faceted_brep::Point_3 &y0 = brep.points[B.loop[b]], &y1 = brep.points[B.loop[(b + 1) % nb]];
+            const Faceted_brep::Point_3 &x0 = brep.points[Al[a]], &x1 = brep.points[Al[(a + 1) % na]];
+            const Faceted_brep::Point_3 &y0 = brep.points[Bl[b]], &y1 = brep.points[Bl[(b + 1) % nb]];
             Wall_crossing c;
             c.wall[0] = A.s;
             c.wall[1] = B.s;
