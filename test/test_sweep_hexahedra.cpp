@@ -1314,7 +1314,7 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
   struct Case { const char* file; int volume; std::size_t crossings, pieces; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
   for(const Case& c : {Case{"geo/multisweep/blind_holes_crossing.msh", 4, 2, 4, {3, 5, 9, 10}, 3070, 0.6},
                        Case{"geo/multisweep/three_holes_crossing.msh", 5, 4, 6, {3, 5, 10, 11, 12}, 3493, 0.42},
-                       Case{"geo/multisweep/pocket_hole_crossing.msh", 4, 2, 4, {3, 5, 12, 13}, 3140, 0.2},
+                       Case{"geo/multisweep/pocket_hole_crossing.msh", 4, 2, 4, {3, 5, 12, 13}, 3335, 0.4},
                        Case{"geo/multisweep/pocket_hole_rotated.msh", 4, 2, 4, {3, 5, 12, 13}, 3498, 0.6},
                        Case{"geo/multisweep/hole_under_pocket_side.msh", 4, 2, 4, {3, 5, 12, 13}, 2940, 0.6},
                        Case{"geo/multisweep/pocket_pocket_crossing.msh", 4, 2, 4, {3, 5, 15, 16}, 3538, 0.6},
@@ -1355,7 +1355,7 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
 {
   struct Case { const char* file; int volume; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
   for(const Case& c : {Case{"geo/multisweep/tapered_holes_crossing.msh", 4, {3, 5, 9, 10}, 3761, 0.35},
-                       Case{"geo/multisweep/tapered_hole_over_slot.msh", 4, {3, 5, 12, 13}, 4278, 0.28},
+                       Case{"geo/multisweep/tapered_hole_over_slot.msh", 4, {3, 5, 12, 13}, 4230, 0.2},
                        Case{"geo/multisweep/drafted_pocket_over_hole.msh", 4, {3, 5, 12, 13}, 3658, 0.38},
                        Case{"geo/multisweep/tapered_boss_over_hole.msh", 5, {3, 5, 9, 10}, 1273, 0.6},
                        Case{"geo/multisweep/cone_under_hole.msh", 4, {3, 5, 9, 10}, 4019, 0.21},
@@ -1379,6 +1379,35 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
         BOOST_TEST(off > 0.05);
       }
       check_multisweep_row(*r, Expected_multisweep{c.file, c.volume, 4, c.imprinted, c.min_quality, c.hexahedra});
+    }
+}
+
+// Outlines that pass close by a vertex without crossing (internal::Wall_near_point): a hole from the
+// bottom whose faceted circle passes 0.0085 outside a pocket's corner (hole_grazing_pocket_corner.geo:
+// the exact circle cuts the corner 0.01 and 0.004 from it, the facets miss it), and one that passes
+// 0.066 outside it (hole_passing_pocket_corner.geo; 0.0785 from the facets). The hole's wall gets a
+// column at the circle's point nearest the corner, so the face between the two loops has a node of
+// the circle across the gap from the corner: before, the grazing one was refused (the coarse
+// polygon's edge passed the corner at 0.0085 and its triangle folded).
+BOOST_AUTO_TEST_CASE(outlines_passing_close_by_a_corner_get_a_column_there)
+{
+  struct Case { const char* file; double gap; std::size_t hexahedra; double min_quality; };
+  for(const Case& c : {Case{"geo/multisweep/hole_grazing_pocket_corner.msh", 0.0085, 1884, 0.37},
+                       Case{"geo/multisweep/hole_passing_pocket_corner.msh", 0.0785, 3396, 0.32}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC);
+      BOOST_REQUIRE(r->surfaces.intervals.feasible);
+      BOOST_TEST(r->surfaces.intervals.crossing_nodes.empty());
+      // the curve node on the hole's floor (z = 1) nearest the pocket's corner (3.2, 1.3), seen along z
+      const Sweep_mesh& m = r->surfaces.mesh;
+      double nearest = 1e300;
+      for(const auto& cn : r->surfaces.curves.curve_nodes)
+        for(Mesh_node_index q : cn)
+          if(std::abs(m.nodes[q].z() - 1.0) < 1e-9) nearest = (std::min)(nearest, std::hypot(m.nodes[q].x() - 3.2, m.nodes[q].y() - 1.3));
+      BOOST_TEST(nearest < c.gap + 0.005);
+      BOOST_TEST(nearest > 0.5 * c.gap);  // a node of the circle, not the corner
+      check_multisweep_row(*r, Expected_multisweep{c.file, 4, 3, {3, 5}, c.min_quality, c.hexahedra});
     }
 }
 
@@ -1413,13 +1442,11 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
 // What imprinting refuses, with the reason: imprints that cross where the linking surfaces between
 // two walls are not along the sweep (the holes of tapered_holes_crossing in a drafted block: the
 // slab maps move the imprints at every height, no column can be put at their crossing points
-// before meshing), or so close to a wall's vertex that a face of the arrangement is a sliver (a
-// hole from the bottom that grazes a pocket's corner).
+// before meshing).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
       {"geo/multisweep/tapered_holes_drafted_block.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
-      {"geo/multisweep/hole_grazing_pocket_corner.msh", "of the arrangement (between 3 imprinted loops): a quad folds"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

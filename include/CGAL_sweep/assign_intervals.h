@@ -38,6 +38,10 @@
 ///    hole from the other side): their two flat sides are cut at the crossing points into sectors
 ///    with one count each (internal::mapped_wall_sectors()), and every arc of a cap's loop between
 ///    two successive such points, across the curves of several walls, is even;
+///  - a wall whose outline passes within a quarter of an interval of a vertex of another wall's
+///    outline without crossing it (a hole's circle by a pocket's corner) is cut at its point
+///    nearest the vertex as at a crossing point, without the even arcs (internal::Wall_near_point;
+///    dropped where the cut does not fit the wall's other breaks);
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - a cap of a multisweep that bounds no other volume: the rows of a paved surface instead of
@@ -1152,8 +1156,10 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   }
   auto paved_scheme = [&](Index s) { return paved_cap[s] ? Surface_scheme::PAVE : det.surfaces[s].scheme; };
   // where the imprints of two walls of a multisweep cross: more sector breaks on both walls
-  const std::vector<internal::Wall_crossing> crossings = internal::multisweep_wall_crossings(brep, det, r.size);
-  std::vector<std::vector<Faceted_brep::Point_3>> crossing_points(ns);
+  std::vector<internal::Wall_near_point> near;
+  const std::vector<internal::Wall_crossing> crossings = internal::multisweep_wall_crossings(brep, det, r.size, &near);
+  std::vector<std::vector<Faceted_brep::Point_3>> crossing_points(ns), near_points(ns);
+  for(const auto& q : near) near_points[q.wall].push_back(q.point);
   std::vector<std::vector<std::size_t>> crossing_ids(ns), crossing_breaks(ns);
   for(std::size_t x = 0; x < crossings.size(); ++x)
     for(int w = 0; w < 2; ++w) {
@@ -1222,11 +1228,18 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       // other side): a column at each crossing point, its flat sides cut there into sectors with
       // one count each (internal::mapped_wall_sectors()); a group of its own like the sectors of
       // the periodic walls below
-      if(!crossing_points[s].empty()) {
+      if(!crossing_points[s].empty() || !near_points[s].empty()) {
         std::vector<double> fractions;
         std::vector<internal::Periodic_sector_span> spans;
-        if(opt.hole_columns && multisweep_linking[s] &&
-           internal::mapped_wall_sectors(brep, det, s, crossing_points[s], 0.0625 * r.size, fractions, spans, crossing_breaks[s]) &&
+        // the near points after the crossing points; without them where they do not fit
+        auto cut = [&](bool with_near) {
+          std::vector<Faceted_brep::Point_3> pts = crossing_points[s];
+          if(with_near) pts.insert(pts.end(), near_points[s].begin(), near_points[s].end());
+          const bool ok = !pts.empty() && internal::mapped_wall_sectors(brep, det, s, pts, 0.0625 * r.size, fractions, spans, crossing_breaks[s]);
+          crossing_breaks[s].resize((std::min)(crossing_breaks[s].size(), crossing_points[s].size()));
+          return ok;
+        };
+        if(opt.hole_columns && multisweep_linking[s] && (cut(true) || (!near_points[s].empty() && cut(false))) &&
            std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
           std::vector<double> goals;
           for(double f : fractions) goals.push_back((std::max)(1.0, f * r.curve_lengths[spans[0].curve] / r.size));
@@ -1322,9 +1335,17 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(const auto& u : S.loops[l].uses) rim += r.curve_lengths[u.curve] / 2;
       std::vector<double> widths;
       std::vector<internal::Periodic_sector_span> spans;
+      // the near points after the crossing points; without them where they do not fit
+      auto sectors = [&](bool with_near) {
+        std::vector<Faceted_brep::Point_3> pts = crossing_points[s];
+        if(with_near) pts.insert(pts.end(), near_points[s].begin(), near_points[s].end());
+        const bool ok = internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths,
+                                                        spans, pts, &crossing_breaks[s]);
+        crossing_breaks[s].resize((std::min)(crossing_breaks[s].size(), crossing_points[s].size()));
+        return ok;
+      };
       if(opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) &&
-         internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans,
-                                         crossing_points[s], &crossing_breaks[s]) &&
+         (sectors(true) || (!near_points[s].empty() && sectors(false))) &&
          widths.size() > 1 &&
          std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
         std::vector<double> goals;

@@ -1,9 +1,9 @@
 // Box 6 x 4 x 3 with a square pocket from the top ([1.8,3.2] x [1.3,2.7], depth 1) and a blind hole
 // from the bottom (centre (3.9, 1), r 0.7656, depth 1): seen along z the circle grazes the pocket's
-// corner (3.2, 1.3), crossing its sides 0.01 and 0.004 from it. Sweep z, many_to_many; refused by
-// the imprinting with the reason: no column is put within a sixteenth of an interval of a wall's
-// vertex, and at the default size the faceted circle and the corner nearly touch, which leaves a
-// sliver face of the arrangement whose quads fold.
+// corner (3.2, 1.3), crossing its sides 0.01 and 0.004 from it; the faceted circle (default size)
+// misses the corner by 0.0085. Sweep z, many_to_many: the hole's wall gets a column at the
+// circle's point nearest the corner (internal::Wall_near_point), so the face of the arrangement
+// between the two has a node across the gap from the corner; three pieces.
 // Regenerate: gmsh hole_grazing_pocket_corner.geo -2 -format msh41 -save_all -clscale 1 -o hole_grazing_pocket_corner.msh
 SetFactory("OpenCASCADE");
 Mesh.MeshSizeMax = 0.3;

@@ -36,6 +36,17 @@ struct Wall_crossing
   Faceted_brep::Point_3 point[2];
 };
 
+/// A point of a wall's outline nearest a vertex of another wall's outline, on disjoint levels,
+/// that comes within a quarter of an interval of it without crossing it (a hole's circle that
+/// passes by a pocket's corner): a column of the wall there puts a node across the narrow gap
+/// from the vertex, so that the face of the arrangement between the two loops can be meshed
+/// through it with one short edge instead of a sliver.
+struct Wall_near_point
+{
+  Index wall;
+  Faceted_brep::Point_3 point;
+};
+
 /// The polyline of loop `l` of surface `s`, closed implicitly (the first node is not repeated).
 inline std::vector<Node_index> loop_polyline(const Faceted_brep& brep, Index s, Index l)
 {
@@ -86,9 +97,16 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 /// otherwise. A pair gives none where its outlines meet at less than 10 degrees (outlines that
 /// run together), where two closed outlines meet an odd number of times (a tangency), or where a
 /// crossing is within `size / 16` of an end of an open outline (it would be a vertex of the wall,
-/// not a column inside it). The sweep direction is the first target's normal. Deterministic:
-/// volumes, walls and segments in order.
-inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size)
+/// not a column inside it). With `near`, a pair whose outlines do not cross gives a
+/// Wall_near_point on one outline wherever a vertex of the other (an end of an open outline; a
+/// vertex of the B-rep where a closed one turns by 30 degrees or more) comes within `size / 4` of
+/// it, away from its ends: at that distance the coarse polygon of the all-quad mesher
+/// (mesh_source_surfaces.h: every other boundary node, edges of two intervals) would have an edge
+/// passing the vertex with angles under 14 degrees at its ends, below what Delaunay refinement
+/// keeps (20.7) and cannot mend without splitting the boundary. The sweep direction is the first
+/// target's normal. Deterministic: volumes, walls and segments in order.
+inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& brep, const Detection_result& det, double size,
+                                                            std::vector<Wall_near_point>* near = nullptr)
 {
   typedef Faceted_brep::Vector_3 V3;
   typedef std::pair<double, double> P2;
@@ -210,6 +228,9 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         if(!straight[k] && spans[k].first < hi - eps && spans[k].second > lo + eps) return false;
       return true;
     };
+    std::set<Node_index> vertex_node;
+    if(near)
+      for(const auto& v : brep.vertices) vertex_node.insert(v.node);
     for(std::size_t i = 0; i < walls.size(); ++i)
       for(std::size_t j = i + 1; j < walls.size(); ++j) {
         const Wall &A = walls[i], &B = walls[j];
@@ -276,6 +297,46 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
           }
         }
         if(!grazing && (found.size() % 2 == 0 || !A.closed || !B.closed)) out.insert(out.end(), found.begin(), found.end());
+        if(!near || !found.empty() || grazing) continue;
+        // outlines that do not cross: a vertex of one within a quarter of an interval of the other
+        for(int side = 0; side < 2; ++side) {
+          const Wall& W = side ? B : A;
+          const Wall& O = side ? A : B;
+          const std::vector<P2>& Wu = side ? Bu : Au;
+          const std::vector<P2>& Ou = side ? Au : Bu;
+          const std::vector<Node_index>& Ol = side ? Al : Bl;
+          const std::size_t nw = Wu.size(), no = Ou.size();
+          for(std::size_t i = 0; i < nw; ++i) {
+            // a vertex: an end of an open outline, or a vertex of the B-rep where a closed one turns
+            // by 30 degrees or more (not a facet node of a small circle)
+            if(W.closed || (i != 0 && i + 1 != nw)) {
+              if(!W.closed || !vertex_node.count((side ? Bl : Al)[i])) continue;
+              const P2 &a = Wu[(i + nw - 1) % nw], &b = Wu[i], &c = Wu[(i + 1) % nw];
+              const double ux = b.first - a.first, uy = b.second - a.second, vx = c.first - b.first, vy = c.second - b.second;
+              const double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
+              if(!(lu > 0 && lv > 0) || (ux * vx + uy * vy) / (lu * lv) > std::cos(30 * CGAL_PI / 180)) continue;
+            }
+            const P2& v = Wu[i];
+            double best = 1e300, at = 0;
+            std::size_t seg = 0;
+            for(std::size_t k = 0; k + (O.closed ? 0 : 1) < no; ++k) {
+              const P2 &a = Ou[k], &b = Ou[(k + 1) % no];
+              const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
+              double u = l2 > 0 ? ((v.first - a.first) * dx + (v.second - a.second) * dy) / l2 : 0;
+              u = (std::min)(1.0, (std::max)(0.0, u));
+              const double d2 = CGAL::square(a.first + u * dx - v.first) + CGAL::square(a.second + u * dy - v.second);
+              if(d2 < best) { best = d2; at = u; seg = k; }
+            }
+            if(!(std::sqrt(best) < 0.25 * size) || near_end(O, Ou, seg, at)) continue;
+            const Faceted_brep::Point_3 &y0 = brep.points[Ol[seg]], &y1 = brep.points[Ol[(seg + 1) % no]];
+            const Faceted_brep::Point_3 x = y0 + at * (y1 - y0);
+            // once per point (a corner ends two sides of a pocket)
+            if(std::none_of(near->begin(), near->end(), [&](const Wall_near_point& q) {
+                 return q.wall == O.s && CGAL::squared_distance(q.point, x) < CGAL::square(0.0625 * size);
+               }))
+              near->push_back(Wall_near_point{O.s, x});
+          }
+        }
       }
   }
   return out;
