@@ -1351,15 +1351,21 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
 // crossing is taken on the tapered wall's loop nearer the other wall: of the four nodes of a
 // crossing (a node on both loops of each wall), the two on the loops facing each other across the
 // heights between the walls are one point seen along z, and the tapered wall's other node is not.
+// In a block drafted on every side (tapered_holes_drafted_block.geo: the cone and the hole;
+// drafted_block_holes_crossing.geo: two straight holes) the cross-section shrinks between the
+// walls, and the two facing nodes stand apart by that shrinking (the lower one carried up by an
+// affine map).
 BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
 {
-  struct Case { const char* file; int volume; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; };
-  for(const Case& c : {Case{"geo/multisweep/tapered_holes_crossing.msh", 4, {3, 5, 9, 10}, 3761, 0.35},
-                       Case{"geo/multisweep/tapered_hole_over_slot.msh", 4, {3, 5, 12, 13}, 4230, 0.2},
-                       Case{"geo/multisweep/drafted_pocket_over_hole.msh", 4, {3, 5, 12, 13}, 3658, 0.38},
-                       Case{"geo/multisweep/tapered_boss_over_hole.msh", 5, {3, 5, 9, 10}, 1273, 0.6},
-                       Case{"geo/multisweep/cone_under_hole.msh", 4, {3, 5, 9, 10}, 4019, 0.21},
-                       Case{"geo/multisweep/tapered_holes_both_sides.msh", 4, {3, 5, 9, 10}, 4164, 0.32}})
+  struct Case { const char* file; int volume; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; bool tapered, carried; };
+  for(const Case& c : {Case{"geo/multisweep/tapered_holes_crossing.msh", 4, {3, 5, 9, 10}, 3761, 0.35, true, false},
+                       Case{"geo/multisweep/tapered_hole_over_slot.msh", 4, {3, 5, 12, 13}, 4230, 0.2, true, false},
+                       Case{"geo/multisweep/drafted_pocket_over_hole.msh", 4, {3, 5, 12, 13}, 3658, 0.38, true, false},
+                       Case{"geo/multisweep/tapered_boss_over_hole.msh", 5, {3, 5, 9, 10}, 1273, 0.6, true, false},
+                       Case{"geo/multisweep/cone_under_hole.msh", 4, {3, 5, 9, 10}, 4019, 0.21, true, false},
+                       Case{"geo/multisweep/tapered_holes_both_sides.msh", 4, {3, 5, 9, 10}, 4164, 0.32, true, false},
+                       Case{"geo/multisweep/tapered_holes_drafted_block.msh", 4, {2, 4, 9, 10}, 2755, 0.17, true, true},
+                       Case{"geo/multisweep/drafted_block_holes_crossing.msh", 4, {2, 4, 9, 10}, 2772, 0.6, false, true}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
@@ -1373,10 +1379,16 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
         for(const auto& x : cn) p.push_back(m.nodes[r->surfaces.curves.curve_nodes[x.first][x.second]]);
         std::sort(p.begin(), p.end(), [](const Sweep_mesh::Point_3& a, const Sweep_mesh::Point_3& b) { return a.z() < b.z(); });
         BOOST_TEST(p[2].z() - p[1].z() > 0.3);  // the heights between the walls
-        BOOST_TEST(std::hypot(p[1].x() - p[2].x(), p[1].y() - p[2].y()) < 1e-3);
+        const double facing = std::hypot(p[1].x() - p[2].x(), p[1].y() - p[2].y());
+        if(c.carried) {
+          BOOST_TEST(facing > 1e-3);
+          BOOST_TEST(facing < 0.05);
+        } else
+          BOOST_TEST(facing < 1e-3);
         // the tapered wall's far node is off the crossing seen along z
         const double off = (std::max)(std::hypot(p[0].x() - p[1].x(), p[0].y() - p[1].y()), std::hypot(p[3].x() - p[2].x(), p[3].y() - p[2].y()));
-        BOOST_TEST(off > 0.05);
+        if(c.tapered) BOOST_TEST(off > 0.05);
+        else BOOST_TEST(off < 1e-3);
       }
       check_multisweep_row(*r, Expected_multisweep{c.file, c.volume, 4, c.imprinted, c.min_quality, c.hexahedra});
     }
@@ -1440,13 +1452,14 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
 }
 
 // What imprinting refuses, with the reason: imprints that cross where the linking surfaces between
-// two walls are not along the sweep (the holes of tapered_holes_crossing in a drafted block: the
-// slab maps move the imprints at every height, no column can be put at their crossing points
-// before meshing).
+// two walls are not along the sweep and do not move by one affine map (the holes of
+// drafted_block_holes_crossing with a straight through hole beside them: the block's sides move
+// inward and the through hole's wall does not, so the slab maps move the imprints in a way not
+// known before meshing).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {
-      {"geo/multisweep/tapered_holes_drafted_block.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
+      {"geo/multisweep/drafted_block_crossing_through_hole.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
   };
   for(const auto& c : cases)
     BOOST_TEST_CONTEXT(c.first)

@@ -1247,8 +1247,9 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     if(drift > 0.25 * shortest)
       why += "the linking surfaces are not parallel to the sweep (the columns move up to " + std::to_string(drift) +
              " across it): a tapered wall's imprint crosses another wall's only at the columns put where its loop nearer "
-             "that wall crosses the other's outline, with every linking surface between the two along the sweep "
-             "(internal::multisweep_wall_crossings()); other crossings of tapered or turning layers are not supported";
+             "that wall crosses the other's outline, with every linking surface between the two along the sweep or all "
+             "of them moving by one affine map (internal::multisweep_wall_crossings()); other crossings of tapered or "
+             "turning layers are not supported";
     else
       why += "imprints cross away from the columns that the interval assignment puts where the outlines of two walls "
              "along the sweep cross (internal::multisweep_wall_crossings(): periodic linking surfaces, or mapped ones whose "

@@ -1,9 +1,9 @@
 // The holes of tapered_holes_crossing (a cone frustum from the top, r 0.5 at its floor z 2 and
 // 0.86 at the top, over a straight hole from the bottom, r 0.8, depth 1, outlines crossing seen
 // along z) in a drafted block (ruled between 6 x 4 at z 0 and 5.6 x 3.6 at z 3): the block's
-// sides taper at every height, so the slab maps between the two holes move the imprints and no
-// column can be put at their crossing points before meshing. Sweep z, many_to_many; refused by
-// the imprinting with the reason.
+// sides taper at every height, so the slab maps between the two holes move the straight hole's
+// imprint, by one affine map (the block's cross-section shrinking), which carries its outline up
+// to the cone's floor before the crossing points are taken. Sweep z, many_to_many.
 // Regenerate: gmsh tapered_holes_drafted_block.geo -2 -format msh41 -save_all -clscale 1 -o tapered_holes_drafted_block.msh
 SetFactory("OpenCASCADE");
 Mesh.MeshSizeMax = 0.3;

@@ -6,8 +6,8 @@
 /// The points where the imprints of two walls of a multisweep cross (Cai & Tautges 2014,
 /// Algorithm 4, intersection processing): two linking surfaces of one many-to-one or many-to-many
 /// volume on disjoint levels (a blind hole from the top and one from the bottom; a pocket from the
-/// top and a hole from the bottom; either of them tapered or drafted) whose outlines, seen along
-/// the sweep, cross. A wall is a periodic surface (its outline a closed loop) or a mapped one with its
+/// top and a hole from the bottom; either of them tapered or drafted, or both in a drafted block)
+/// whose outlines, seen along the sweep, cross. A wall is a periodic surface (its outline a closed loop) or a mapped one with its
 /// two flat sides one curve each (its outline that curve: a side of a pocket or a slot). Each
 /// crossing point must be a node of both loops in the arrangement, so it is found on the B-rep's
 /// polylines before the interval assignment, which puts a lattice column of each wall there
@@ -92,9 +92,11 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 /// move across the sweep, but each column still meets its loops at one node each: its outline
 /// against the other wall of a pair is its loop nearer to that wall, which the other's imprint
 /// reaches straight along the sweep where every linking surface at the heights between the two
-/// walls is along it (the slab maps of the imprinting are then the identity there). Such a pair
-/// needs that near loop flat across the sweep (within `0.1 size`) and gives no crossing
-/// otherwise. A pair gives none where its outlines meet at less than 10 degrees (outlines that
+/// walls is along it (the slab maps of the imprinting are then the identity there). Where they
+/// are not, but move together by one affine map of the plane (a block drafted on every side), the
+/// lower wall's near loop is carried up by that map (the slab maps reproduce affine motions) and
+/// compared with the upper one's; other motions give no crossing. Such a pair needs both near
+/// loops flat across the sweep (within `0.1 size`) and gives no crossing otherwise. A pair gives none where its outlines meet at less than 10 degrees (outlines that
 /// run together), where two closed outlines meet an odd number of times (a tangency), or where a
 /// crossing is within `size / 16` of an end of an open outline (it would be a vertex of the wall,
 /// not a column inside it). With `near`, a pair whose outlines do not cross gives a
@@ -228,6 +230,122 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         if(!straight[k] && spans[k].first < hi - eps && spans[k].second > lo + eps) return false;
       return true;
     };
+    // The affine map of the plane that takes the cross-section at height g0 to the one at g1 where
+    // the linking surfaces over those heights move so (a block drafted on every side): the slab
+    // maps of the imprinting reproduce affine motions of their loops (harmonic and mean value
+    // coordinates), so an imprint crosses the heights between two walls by that map. Fitted by
+    // least squares on points of every linking surface over the heights: a wall along the sweep
+    // stays put, a tapered wall's points move along its columns (a mapped wall's two flat sides
+    // paired at equal fractions of their lengths, a periodic wall's two flat loops at equal
+    // angles about their centroids). False where a surface over those heights is no wall with two
+    // flat loops spanning them, or where the fit misses a point by more than `0.05 size`.
+    struct Affine { double a[2][3]; P2 operator()(const P2& p) const { return P2(a[0][0] * p.first + a[0][1] * p.second + a[0][2], a[1][0] * p.first + a[1][1] * p.second + a[1][2]); } };
+    std::vector<std::size_t> wall_of(spans.size(), std::size_t(-1));
+    {
+      std::size_t k = 0;
+      for(int id : sw.linking) {
+        const Index s = brep.surface_index(id);
+        if(s == invalid_index) continue;
+        for(std::size_t w = 0; w < walls.size(); ++w)
+          if(walls[w].s == s) wall_of[k] = w;
+        ++k;
+      }
+    }
+    auto gap_map = [&](double g0, double g1, double eps, Affine& M) {
+      std::vector<std::pair<P2, P2>> pairs;
+      // the point of polyline `uv` at arc-length fraction t (closed: around)
+      auto at_fraction = [](const std::vector<P2>& uv, bool closed, double t) {
+        const std::size_t n = uv.size(), m = closed ? n : n - 1;
+        double total = 0;
+        for(std::size_t i = 0; i < m; ++i) total += std::hypot(uv[(i + 1) % n].first - uv[i].first, uv[(i + 1) % n].second - uv[i].second);
+        double goal = t * total;
+        for(std::size_t i = 0; i < m; ++i) {
+          const P2 &a = uv[i], &b = uv[(i + 1) % n];
+          const double l = std::hypot(b.first - a.first, b.second - a.second);
+          if(goal <= l || i + 1 == m) {
+            const double u = l > 0 ? (std::min)(1.0, goal / l) : 0.0;
+            return P2(a.first + u * (b.first - a.first), a.second + u * (b.second - a.second));
+          }
+          goal -= l;
+        }
+        return uv.front();
+      };
+      // the point of closed polyline `uv` in direction th from c
+      auto at_angle = [](const std::vector<P2>& uv, const P2& c, double th, P2& out) {
+        const double dx = std::cos(th), dy = std::sin(th);
+        double best = -1;
+        for(std::size_t i = 0; i < uv.size(); ++i) {
+          const P2 &a = uv[i], &b = uv[(i + 1) % uv.size()];
+          const double ex = b.first - a.first, ey = b.second - a.second, den = dx * ey - dy * ex;
+          if(!(std::abs(den) > 0)) continue;
+          const double wx = a.first - c.first, wy = a.second - c.second;
+          const double r = (wx * ey - wy * ex) / den, u = (wx * dy - wy * dx) / den;
+          if(u >= 0 && u <= 1 && r > best) { best = r; out = P2(c.first + r * dx, c.second + r * dy); }
+        }
+        return best > 0;
+      };
+      auto centroid = [](const std::vector<P2>& uv) {
+        double x = 0, y = 0;
+        for(const P2& p : uv) { x += p.first; y += p.second; }
+        return P2(x / double(uv.size()), y / double(uv.size()));
+      };
+      for(std::size_t k = 0; k < spans.size(); ++k) {
+        if(!(spans[k].first < g1 - eps && spans[k].second > g0 + eps)) continue;
+        if(wall_of[k] == std::size_t(-1)) return false;
+        const Wall& W = walls[wall_of[k]];
+        if(W.along) {
+          for(const P2& p : W.uv[0]) pairs.emplace_back(p, p);
+          continue;
+        }
+        if(!W.flat[0] || !W.flat[1] || !(std::abs(W.level[1] - W.level[0]) > 0) ||
+           (std::min)(W.level[0], W.level[1]) > g0 + eps || (std::max)(W.level[0], W.level[1]) < g1 - eps)
+          return false;
+        const int n = 16;
+        const P2 c0 = centroid(W.uv[0]), c1 = centroid(W.uv[1]);
+        for(int t = 0; t <= n; ++t) {
+          P2 p0, p1;
+          if(W.closed) {
+            if(t == n) break;
+            const double th = 2 * CGAL_PI * t / n;
+            if(!at_angle(W.uv[0], c0, th, p0) || !at_angle(W.uv[1], c1, th, p1)) return false;
+          } else {
+            p0 = at_fraction(W.uv[0], false, double(t) / n);
+            p1 = at_fraction(W.uv[1], false, 1.0 - double(t) / n);  // the sides run opposite ways in the loop
+          }
+          auto lerp = [&](double h) {
+            const double f = (h - W.level[0]) / (W.level[1] - W.level[0]);
+            return P2(p0.first + f * (p1.first - p0.first), p0.second + f * (p1.second - p0.second));
+          };
+          pairs.emplace_back(lerp(g0), lerp(g1));
+        }
+      }
+      if(pairs.size() < 3) return false;
+      // least squares: [x y 1] a_r = target_r for r = 0, 1
+      double N[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, R[2][3] = {{0, 0, 0}, {0, 0, 0}};
+      for(const auto& pr : pairs) {
+        const double v[3] = {pr.first.first, pr.first.second, 1.0}, t[2] = {pr.second.first, pr.second.second};
+        for(int i = 0; i < 3; ++i) {
+          for(int j = 0; j < 3; ++j) N[i][j] += v[i] * v[j];
+          for(int r = 0; r < 2; ++r) R[r][i] += v[i] * t[r];
+        }
+      }
+      const double det = N[0][0] * (N[1][1] * N[2][2] - N[1][2] * N[2][1]) - N[0][1] * (N[1][0] * N[2][2] - N[1][2] * N[2][0]) +
+                         N[0][2] * (N[1][0] * N[2][1] - N[1][1] * N[2][0]);
+      if(!(std::abs(det) > 1e-12 * std::pow(N[0][0] + N[1][1] + N[2][2], 3))) return false;
+      for(int r = 0; r < 2; ++r)
+        for(int c = 0; c < 3; ++c) {  // Cramer's rule: column c replaced by R[r]
+          double Mx[3][3];
+          for(int i = 0; i < 3; ++i)
+            for(int j = 0; j < 3; ++j) Mx[i][j] = j == c ? R[r][i] : N[i][j];
+          M.a[r][c] = (Mx[0][0] * (Mx[1][1] * Mx[2][2] - Mx[1][2] * Mx[2][1]) - Mx[0][1] * (Mx[1][0] * Mx[2][2] - Mx[1][2] * Mx[2][0]) +
+                       Mx[0][2] * (Mx[1][0] * Mx[2][1] - Mx[1][1] * Mx[2][0])) / det;
+        }
+      for(const auto& pr : pairs) {
+        const P2 q = M(pr.first);
+        if(std::hypot(q.first - pr.second.first, q.second - pr.second.second) > 0.05 * size) return false;
+      }
+      return true;
+    };
     std::set<Node_index> vertex_node;
     if(near)
       for(const auto& v : brep.vertices) vertex_node.insert(v.node);
@@ -241,17 +359,25 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         // along the sweep (the slab maps of the imprinting are the identity between the two only
         // where every linking surface between them is along it); the crossing point is then on
         // that loop, and the column through it is the wall's column there
+        // where a linking surface between them is not along the sweep, the lower wall's outline
+        // is carried up to the upper wall's by the affine map of the heights between (gap_map())
         int ka = 0, kb = 0;
-        if(!A.along || !B.along) {
-          const bool below = A.hi <= B.lo + eps;  // A under B
+        const bool below = A.hi <= B.lo + eps;  // A under B
+        const double g0 = below ? A.hi : B.hi, g1 = below ? B.lo : A.lo;
+        const bool clear = clear_between(g0, g1, eps);
+        Affine M;
+        if(!A.along || !B.along || !clear) {
           ka = (A.level[1] > A.level[0]) == below ? 1 : 0;
           kb = (B.level[1] > B.level[0]) == below ? 0 : 1;
-          if(!A.flat[ka] || !B.flat[kb] || !clear_between(below ? A.hi : B.hi, below ? B.lo : A.lo, eps)) continue;
+          if(!A.flat[ka] || !B.flat[kb] || (!clear && !gap_map(g0, g1, eps, M))) continue;
         }
         if(!done.insert(std::make_pair((std::min)(A.s, B.s), (std::max)(A.s, B.s))).second) continue;
         std::vector<Wall_crossing> found;
         bool grazing = false;
-        const std::vector<P2>&Au = A.uv[ka], &Bu = B.uv[kb];
+        std::vector<P2> carried;  // the lower wall's outline at the upper wall's height
+        if(!clear)
+          for(const P2& p : (below ? A.uv[ka] : B.uv[kb])) carried.push_back(M(p));
+        const std::vector<P2>&Au = !clear && below ? carried : A.uv[ka], &Bu = !clear && !below ? carried : B.uv[kb];
         const std::vector<Node_index>&Al = A.loop[ka], &Bl = B.loop[kb];
         const std::size_t na = Au.size(), nb = Bu.size();
         // how far along an open outline a crossing is, from either end

@@ -1,0 +1,20 @@
+// drafted_block_holes_crossing (a block drafted on every side, two straight blind holes from both
+// sides whose outlines cross seen along z) with a straight through hole as well (centre (1, 1),
+// r 0.3): between the two blind holes the block's sides move inward and the through hole's wall
+// does not, a motion of the cross-section that no affine map gives, so the bottom hole's imprint
+// reaches the top hole's floor by the harmonic slab map alone, which is not known before meshing.
+// Sweep z, many_to_many; refused by the imprinting with the reason.
+// Regenerate: gmsh drafted_block_crossing_through_hole.geo -2 -format msh41 -save_all -clscale 1 -o drafted_block_crossing_through_hole.msh
+SetFactory("OpenCASCADE");
+Mesh.MeshSizeMax = 0.3;
+Point(1) = {0, 0, 0}; Point(2) = {6, 0, 0}; Point(3) = {6, 4, 0}; Point(4) = {0, 4, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Point(11) = {0.2, 0.2, 3}; Point(12) = {5.8, 0.2, 3}; Point(13) = {5.8, 3.8, 3}; Point(14) = {0.2, 3.8, 3};
+Line(11) = {11, 12}; Line(12) = {12, 13}; Line(13) = {13, 14}; Line(14) = {14, 11};
+Curve Loop(11) = {11, 12, 13, 14};
+Ruled ThruSections(1) = {1, 11};
+Cylinder(2) = {2.6, 2, 2, 0, 0, 1.1, 0.7};
+Cylinder(3) = {3.4, 2, -0.1, 0, 0, 1.1, 0.8};
+Cylinder(5) = {1, 1, -0.1, 0, 0, 3.2, 0.3};
+BooleanDifference(4) = { Volume{1}; Delete; }{ Volume{2, 3, 5}; Delete; };
