@@ -1354,18 +1354,20 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
 // In a block drafted on every side (tapered_holes_drafted_block.geo: the cone and the hole;
 // drafted_block_holes_crossing.geo: two straight holes) the cross-section shrinks between the
 // walls, and the two facing nodes stand apart by that shrinking (the lower one carried up by an
-// affine map).
+// affine map); with a straight through hole beside them (steep_drafted_block_through_hole.geo) no
+// affine map fits, and two straight holes are projected straight along the sweep as before.
 BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
 {
   struct Case { const char* file; int volume; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; bool tapered, carried; };
   for(const Case& c : {Case{"geo/multisweep/tapered_holes_crossing.msh", 4, {3, 5, 9, 10}, 3761, 0.35, true, false},
                        Case{"geo/multisweep/tapered_hole_over_slot.msh", 4, {3, 5, 12, 13}, 4230, 0.2, true, false},
-                       Case{"geo/multisweep/drafted_pocket_over_hole.msh", 4, {3, 5, 12, 13}, 3658, 0.38, true, false},
+                       Case{"geo/multisweep/drafted_pocket_over_hole.msh", 4, {3, 5, 12, 13}, 3718, 0.38, true, false},
                        Case{"geo/multisweep/tapered_boss_over_hole.msh", 5, {3, 5, 9, 10}, 1273, 0.6, true, false},
                        Case{"geo/multisweep/cone_under_hole.msh", 4, {3, 5, 9, 10}, 4019, 0.21, true, false},
                        Case{"geo/multisweep/tapered_holes_both_sides.msh", 4, {3, 5, 9, 10}, 4164, 0.32, true, false},
-                       Case{"geo/multisweep/tapered_holes_drafted_block.msh", 4, {2, 4, 9, 10}, 2755, 0.17, true, true},
-                       Case{"geo/multisweep/drafted_block_holes_crossing.msh", 4, {2, 4, 9, 10}, 2772, 0.6, false, true}})
+                       Case{"geo/multisweep/tapered_holes_drafted_block.msh", 4, {2, 4, 9, 10}, 2803, 0.2, true, true},
+                       Case{"geo/multisweep/drafted_block_holes_crossing.msh", 4, {2, 4, 9, 10}, 2772, 0.6, false, true},
+                       Case{"geo/multisweep/steep_drafted_block_through_hole.msh", 4, {2, 4, 10, 11}, 2579, 0.27, false, false}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
@@ -1451,11 +1453,11 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
     }
 }
 
-// What imprinting refuses, with the reason: imprints that cross where the linking surfaces between
-// two walls are not along the sweep and do not move by one affine map (the holes of
-// drafted_block_holes_crossing with a straight through hole beside them: the block's sides move
-// inward and the through hole's wall does not, so the slab maps move the imprints in a way not
-// known before meshing).
+// What imprinting refuses, with the reason: a tapered wall's imprints that cross where the linking
+// surfaces between the two walls are not along the sweep and do not move by one affine map (the
+// holes of tapered_holes_drafted_block with a straight through hole beside them: the block's sides
+// move inward and the through hole's wall does not, so the slab maps move the imprints in a way
+// not known before meshing).
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   const std::vector<std::pair<std::string, std::string> > cases = {

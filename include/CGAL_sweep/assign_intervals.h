@@ -41,7 +41,7 @@
 ///  - a wall whose outline passes within a quarter of an interval of a vertex of another wall's
 ///    outline without crossing it (a hole's circle by a pocket's corner) is cut at its point
 ///    nearest the vertex as at a crossing point, without the even arcs (internal::Wall_near_point;
-///    dropped where the cut does not fit the wall's other breaks);
+///    all of a wall's near points are dropped where one of them does not fit its other breaks);
 ///  - paved surfaces: every loop even (the all-quad mesher of mesh_source_surfaces.h needs each
 ///    loop even, which implies the boundary total even) and at least 6;
 ///  - a cap of a multisweep that bounds no other volume: the rows of a paved surface instead of
@@ -1014,10 +1014,11 @@ inline bool mapped_wall_sectors(const Faceted_brep& brep, const Detection_result
   for(int p : {0, 1}) {
     std::vector<Node_index> first, second;
     if(!mapped_wall_sides(brep, det, s, p, first, second)) continue;
-    double far = 0, len = 0, dist = 0;
-    for(const auto& x : extra) {
+    double far = 0, len = 0, dist = 0, dist2 = 0;
+    for(const auto& x : extra) {  // on either side (a drafted wall's crossing is on its side nearer the other wall)
       locate(first, x, len, &dist);
-      far = (std::max)(far, dist);
+      locate(second, x, len, &dist2);
+      far = (std::max)(far, (std::min)(dist, dist2));
     }
     if(far < nearest) {
       nearest = far;

@@ -28,8 +28,9 @@ namespace Sweep {
 namespace internal {
 
 /// One crossing point of two walls' outlines: the walls (surface indices) and the point on each
-/// wall's outline (its first flat loop, or its loop nearer the other wall where one of them is
-/// tapered; a polyline in space) whose projection along the sweep is the crossing.
+/// wall's outline (its first flat loop; a tapered wall's loop nearer the other wall; a polyline in
+/// space) whose projection along the sweep, carried by the affine map of the heights between the
+/// walls where there is one, is the crossing.
 struct Wall_crossing
 {
   Index wall[2];
@@ -152,7 +153,19 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
             hi = (std::max)(hi, height(q));
           }
       spans.emplace_back(lo, hi);
-      straight.push_back(0);
+      // a surface that is no wall is along the sweep where every triangle stands within a degree
+      // of it (a wall with a window, a side split by a vertex); a wall is tested below
+      {
+        bool upright = !brep.surfaces[s].triangles.empty();
+        const double ul = std::sqrt(up.squared_length());
+        for(Index t : brep.surfaces[s].triangles) {
+          const auto& tr = brep.triangles[t];
+          const V3 n = CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
+          const double nl = std::sqrt(n.squared_length());
+          if(nl > 0 && std::abs(n * up) > std::sin(CGAL_PI / 180) * nl * ul) { upright = false; break; }
+        }
+        straight.push_back(upright ? 1 : 0);
+      }
       Wall w;
       w.s = s;
       std::vector<Node_index> other;
@@ -241,15 +254,13 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
     // flat loops spanning them, or where the fit misses a point by more than `0.05 size`.
     struct Affine { double a[2][3]; P2 operator()(const P2& p) const { return P2(a[0][0] * p.first + a[0][1] * p.second + a[0][2], a[1][0] * p.first + a[1][1] * p.second + a[1][2]); } };
     std::vector<std::size_t> wall_of(spans.size(), std::size_t(-1));
-    {
-      std::size_t k = 0;
-      for(int id : sw.linking) {
-        const Index s = brep.surface_index(id);
-        if(s == invalid_index) continue;
-        for(std::size_t w = 0; w < walls.size(); ++w)
-          if(walls[w].s == s) wall_of[k] = w;
-        ++k;
-      }
+    std::vector<Index> linking_index;
+    for(int id : sw.linking) {
+      const Index s = brep.surface_index(id);
+      if(s == invalid_index) continue;
+      for(std::size_t w = 0; w < walls.size(); ++w)
+        if(walls[w].s == s) wall_of[linking_index.size()] = w;
+      linking_index.push_back(s);
     }
     auto gap_map = [&](double g0, double g1, double eps, Affine& M) {
       std::vector<std::pair<P2, P2>> pairs;
@@ -291,7 +302,16 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       };
       for(std::size_t k = 0; k < spans.size(); ++k) {
         if(!(spans[k].first < g1 - eps && spans[k].second > g0 + eps)) continue;
-        if(wall_of[k] == std::size_t(-1)) return false;
+        if(wall_of[k] == std::size_t(-1)) {
+          if(!straight[k]) return false;
+          const Index s = linking_index[k];
+          for(const auto& L : brep.surfaces[s].loops)
+            for(const auto& u : L.uses) {
+              const P2 p = project(brep.curves[u.curve].nodes.front());
+              pairs.emplace_back(p, p);
+            }
+          continue;
+        }
         const Wall& W = walls[wall_of[k]];
         if(W.along) {
           for(const P2& p : W.uv[0]) pairs.emplace_back(p, p);
@@ -320,26 +340,27 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         }
       }
       if(pairs.size() < 3) return false;
-      // least squares: [x y 1] a_r = target_r for r = 0, 1
-      double N[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, R[2][3] = {{0, 0, 0}, {0, 0, 0}};
+      // least squares, centred: q - mq = L (p - mp), so that the test of the normal matrix does
+      // not depend on where the part lies or on its scale
+      double mp[2] = {0, 0}, mq[2] = {0, 0};
       for(const auto& pr : pairs) {
-        const double v[3] = {pr.first.first, pr.first.second, 1.0}, t[2] = {pr.second.first, pr.second.second};
-        for(int i = 0; i < 3; ++i) {
-          for(int j = 0; j < 3; ++j) N[i][j] += v[i] * v[j];
-          for(int r = 0; r < 2; ++r) R[r][i] += v[i] * t[r];
-        }
+        mp[0] += pr.first.first; mp[1] += pr.first.second;
+        mq[0] += pr.second.first; mq[1] += pr.second.second;
       }
-      const double det = N[0][0] * (N[1][1] * N[2][2] - N[1][2] * N[2][1]) - N[0][1] * (N[1][0] * N[2][2] - N[1][2] * N[2][0]) +
-                         N[0][2] * (N[1][0] * N[2][1] - N[1][1] * N[2][0]);
-      if(!(std::abs(det) > 1e-12 * std::pow(N[0][0] + N[1][1] + N[2][2], 3))) return false;
-      for(int r = 0; r < 2; ++r)
-        for(int c = 0; c < 3; ++c) {  // Cramer's rule: column c replaced by R[r]
-          double Mx[3][3];
-          for(int i = 0; i < 3; ++i)
-            for(int j = 0; j < 3; ++j) Mx[i][j] = j == c ? R[r][i] : N[i][j];
-          M.a[r][c] = (Mx[0][0] * (Mx[1][1] * Mx[2][2] - Mx[1][2] * Mx[2][1]) - Mx[0][1] * (Mx[1][0] * Mx[2][2] - Mx[1][2] * Mx[2][0]) +
-                       Mx[0][2] * (Mx[1][0] * Mx[2][1] - Mx[1][1] * Mx[2][0])) / det;
-        }
+      for(int i = 0; i < 2; ++i) { mp[i] /= double(pairs.size()); mq[i] /= double(pairs.size()); }
+      double C[2][2] = {{0, 0}, {0, 0}}, B[2][2] = {{0, 0}, {0, 0}};  // sum d d^T, sum e d^T
+      for(const auto& pr : pairs) {
+        const double d[2] = {pr.first.first - mp[0], pr.first.second - mp[1]}, e[2] = {pr.second.first - mq[0], pr.second.second - mq[1]};
+        for(int i = 0; i < 2; ++i)
+          for(int j = 0; j < 2; ++j) { C[i][j] += d[i] * d[j]; B[i][j] += e[i] * d[j]; }
+      }
+      const double det = C[0][0] * C[1][1] - C[0][1] * C[1][0];
+      if(!(det > 1e-12 * CGAL::square(C[0][0] + C[1][1]))) return false;
+      const double Ci[2][2] = {{C[1][1] / det, -C[0][1] / det}, {-C[1][0] / det, C[0][0] / det}};
+      for(int r = 0; r < 2; ++r) {
+        for(int c = 0; c < 2; ++c) M.a[r][c] = B[r][0] * Ci[0][c] + B[r][1] * Ci[1][c];
+        M.a[r][2] = mq[r] - M.a[r][0] * mp[0] - M.a[r][1] * mp[1];
+      }
       for(const auto& pr : pairs) {
         const P2 q = M(pr.first);
         if(std::hypot(q.first - pr.second.first, q.second - pr.second.second) > 0.05 * size) return false;
@@ -366,18 +387,23 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         const double g0 = below ? A.hi : B.hi, g1 = below ? B.lo : A.lo;
         const bool clear = clear_between(g0, g1, eps);
         Affine M;
+        bool carry = false;
         if(!A.along || !B.along || !clear) {
-          ka = (A.level[1] > A.level[0]) == below ? 1 : 0;
-          kb = (B.level[1] > B.level[0]) == below ? 0 : 1;
-          if(!A.flat[ka] || !B.flat[kb] || (!clear && !gap_map(g0, g1, eps, M))) continue;
+          // a wall along the sweep keeps its first loop (the same outline seen along it)
+          ka = A.along ? 0 : (A.level[1] > A.level[0]) == below ? 1 : 0;
+          kb = B.along ? 0 : (B.level[1] > B.level[0]) == below ? 0 : 1;
+          if(!A.flat[ka] || !B.flat[kb]) continue;
+          carry = !clear && gap_map(g0, g1, eps, M);
+          // two walls along the sweep whose gap has no affine map: projected straight, as before
+          if(!clear && !carry && (!A.along || !B.along)) continue;
         }
         if(!done.insert(std::make_pair((std::min)(A.s, B.s), (std::max)(A.s, B.s))).second) continue;
         std::vector<Wall_crossing> found;
         bool grazing = false;
         std::vector<P2> carried;  // the lower wall's outline at the upper wall's height
-        if(!clear)
+        if(carry)
           for(const P2& p : (below ? A.uv[ka] : B.uv[kb])) carried.push_back(M(p));
-        const std::vector<P2>&Au = !clear && below ? carried : A.uv[ka], &Bu = !clear && !below ? carried : B.uv[kb];
+        const std::vector<P2>&Au = carry && below ? carried : A.uv[ka], &Bu = carry && !below ? carried : B.uv[kb];
         const std::vector<Node_index>&Al = A.loop[ka], &Bl = B.loop[kb];
         const std::size_t na = Au.size(), nb = Bu.size();
         // how far along an open outline a crossing is, from either end
