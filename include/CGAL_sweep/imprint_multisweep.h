@@ -37,7 +37,11 @@
 ///     columns are one node of the arrangement (`same_columns`), so the loops meet at a node.
 ///     The same holds for a mapped wall whose two sides across the sweep are one curve each (a side
 ///     of a pocket or a slot over a hole from the other side): its sides are cut at the crossing
-///     points. Other crossings are refused: they would need new curve nodes.
+///     points; and for a tapered or drafted wall, whose crossing points are taken on its loop
+///     nearer the other wall, where the linking surfaces between the two are along the sweep or
+///     move by one affine map (internal::multisweep_wall_crossings()). An outline that passes
+///     close by another's vertex without crossing it gets a column there (internal::Wall_near_point).
+///     Other crossings are refused: they would need new curve nodes.
 ///  4. **Surface matching** (Algorithm 5): a face of the arrangement is inside the material
 ///     between a cap facing up (the volume above it) and the next cap over it facing down; each
 ///     such stretch of layers is one one-to-one sweep, a *piece*. Caps must alternate along every
