@@ -1396,6 +1396,31 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
     }
 }
 
+// Two walls stacked on one loop whose outline crosses another wall's: a countersunk hole from the
+// top (a bore under a cone, both crossing a hole from the bottom at the same points;
+// countersunk_hole_crossing.geo). The bottom hole's wall gets one column at each point for both
+// crossings (internal::periodic_hole_sectors(): extra points that close share a break): seen along
+// z the crossing nodes below the cone's rim stand at two points only.
+BOOST_AUTO_TEST_CASE(walls_stacked_on_one_loop_cross_at_shared_columns)
+{
+  const auto r = run_model("geo/multisweep/countersunk_hole_crossing.msh", Sweep_placement::HARMONIC);
+  const auto& ia = r->surfaces.intervals;
+  BOOST_REQUIRE(ia.feasible);
+  BOOST_REQUIRE_EQUAL(ia.crossing_nodes.size(), 4u);  // bore x hole and cone x hole, twice each
+  const Sweep_mesh& m = r->surfaces.mesh;
+  std::vector<std::pair<double, double>> points;
+  for(const auto& cn : ia.crossing_nodes)
+    for(const auto& x : cn) {
+      const Sweep_mesh::Point_3& p = m.nodes[r->surfaces.curves.curve_nodes[x.first][x.second]];
+      if(p.z() > 2.6 + 1e-9) continue;  // the cone's rim, off the crossing seen along z
+      bool seen = false;
+      for(const auto& q : points) seen = seen || std::hypot(q.first - p.x(), q.second - p.y()) < 1e-3;
+      if(!seen) points.emplace_back(p.x(), p.y());
+    }
+  BOOST_TEST(points.size() == 2u);
+  check_multisweep_row(*r, Expected_multisweep{"geo/multisweep/countersunk_hole_crossing.msh", 5, 4, {3, 5, 10, 11}, 0.19, 3521});
+}
+
 // Outlines that pass close by a vertex without crossing (internal::Wall_near_point): a hole from the
 // bottom whose faceted circle passes 0.0085 outside a pocket's corner (hole_grazing_pocket_corner.geo:
 // the exact circle cuts the corner 0.01 and 0.004 from it, the facets miss it), and one that passes

@@ -756,8 +756,9 @@ inline void improve_loop_parities(const Iv_program& P, std::size_t nc, const std
 // spans no sector or several times, or when its turn about the axis does not match its sectors.
 // `extra` are more points whose angles cut the surface (where the wall's imprint crosses another
 // wall's, internal::multisweep_wall_crossings()); `extra_breaks` gets the break of each. An extra
-// point within `tol / 4` of another break (a vertex, another extra point) returns false: the break
-// would not stand at it (farther, it gets a break of its own, however short its sector).
+// point within `tol / 4` of a vertex's break returns false: the break would not stand at it
+// (farther, it gets a break of its own, however short its sector); extra points within `tol / 4`
+// of each other share one break.
 struct Periodic_sector_span
 {
   Index curve;
@@ -893,11 +894,13 @@ inline bool periodic_hole_sectors(const Faceted_brep& brep, Index s, const std::
   for(std::size_t v = 0; v < nx; ++v)
     if(std::abs(wrap(vangle[v] - breaks[break_of[uf.find(v)]].first)) > tol) return false;  // a side that turns about the axis
   if(extra_breaks) {
-    // an extra point within `tol` of another break would move off its place: none is taken then
-    std::map<std::size_t, std::size_t> members;
-    for(std::size_t v = 0; v < nx; ++v) ++members[uf.find(v)];
+    // an extra point within `tol` of a vertex's break would move off its place: none is taken
+    // then; extra points within a quarter of `tol` of each other (one crossing with two walls
+    // stacked on one loop, a countersink's cone on its bore) share one break
+    std::map<std::size_t, std::size_t> vertices_in;
+    for(std::size_t v = 0; v < nv; ++v) ++vertices_in[uf.find(v)];
     for(std::size_t v = nv; v < nx; ++v)
-      if(members[uf.find(v)] > 1) return false;
+      if(vertices_in[uf.find(v)] > 0) return false;
     extra_breaks->clear();
     for(std::size_t v = nv; v < nx; ++v) extra_breaks->push_back(break_of[uf.find(v)]);
   }
