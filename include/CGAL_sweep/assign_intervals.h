@@ -1170,6 +1170,19 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       crossing_points[crossings[x].wall[w]].push_back(crossings[x].point[w]);
       crossing_ids[crossings[x].wall[w]].push_back(x);
     }
+  // cuts wall s by `sectors_at` at its crossing points followed by its near points, then without
+  // the near points where that fails; crossing_breaks[s] keeps the breaks of the crossing points
+  auto cut_wall = [&](Index s, const auto& sectors_at) {
+    for(bool with_near : {true, false}) {
+      if(!with_near && near_points[s].empty()) break;
+      std::vector<Faceted_brep::Point_3> pts = crossing_points[s];
+      if(with_near) pts.insert(pts.end(), near_points[s].begin(), near_points[s].end());
+      const bool ok = sectors_at(pts);
+      crossing_breaks[s].resize((std::min)(crossing_breaks[s].size(), crossing_points[s].size()));
+      if(ok) return true;
+    }
+    return false;
+  };
   std::vector<std::size_t> periodic_var(ns, std::size_t(-1));
   auto loop_distance = [&](Index s) {
     // mean distance across the surface between its two loops: its area over the mean length of
@@ -1235,15 +1248,10 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       if(!crossing_points[s].empty() || !near_points[s].empty()) {
         std::vector<double> fractions;
         std::vector<internal::Periodic_sector_span> spans;
-        // the near points after the crossing points; without them where they do not fit
-        auto cut = [&](bool with_near) {
-          std::vector<Faceted_brep::Point_3> pts = crossing_points[s];
-          if(with_near) pts.insert(pts.end(), near_points[s].begin(), near_points[s].end());
-          const bool ok = !pts.empty() && internal::mapped_wall_sectors(brep, det, s, pts, 0.0625 * r.size, fractions, spans, crossing_breaks[s]);
-          crossing_breaks[s].resize((std::min)(crossing_breaks[s].size(), crossing_points[s].size()));
-          return ok;
+        auto cut = [&](const std::vector<Faceted_brep::Point_3>& pts) {
+          return internal::mapped_wall_sectors(brep, det, s, pts, 0.0625 * r.size, fractions, spans, crossing_breaks[s]);
         };
-        if(opt.hole_columns && multisweep_linking[s] && (cut(true) || (!near_points[s].empty() && cut(false))) &&
+        if(opt.hole_columns && multisweep_linking[s] && cut_wall(s, cut) &&
            std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
           std::vector<double> goals;
           for(double f : fractions) goals.push_back((std::max)(1.0, f * r.curve_lengths[spans[0].curve] / r.size));
@@ -1339,17 +1347,11 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(const auto& u : S.loops[l].uses) rim += r.curve_lengths[u.curve] / 2;
       std::vector<double> widths;
       std::vector<internal::Periodic_sector_span> spans;
-      // the near points after the crossing points; without them where they do not fit
-      auto sectors = [&](bool with_near) {
-        std::vector<Faceted_brep::Point_3> pts = crossing_points[s];
-        if(with_near) pts.insert(pts.end(), near_points[s].begin(), near_points[s].end());
-        const bool ok = internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths,
-                                                        spans, pts, &crossing_breaks[s]);
-        crossing_breaks[s].resize((std::min)(crossing_breaks[s].size(), crossing_points[s].size()));
-        return ok;
+      auto sectors = [&](const std::vector<Faceted_brep::Point_3>& pts) {
+        return internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans, pts,
+                                               &crossing_breaks[s]);
       };
-      if(opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) &&
-         (sectors(true) || (!near_points[s].empty() && sectors(false))) &&
+      if(opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) && cut_wall(s, sectors) &&
          widths.size() > 1 &&
          std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
         std::vector<double> goals;

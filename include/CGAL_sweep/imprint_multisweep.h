@@ -1107,7 +1107,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
           else if(in_above) { F = frame(2 * sa); p = phi; }
           else { column_uv[c] = plo; assigned[c] = 1; --left; progress = true; continue; }
           if(!F) continue;
-          column_uv[c] = F->is_identity() ? p : (*F)(p);
+          column_uv[c] = (*F)(p);  // the identity gives p
           assigned[c] = 1; --left; progress = true; continue;
         }
         if(klo <= ref && ref <= khi) { column_uv[c] = project(columns[c][ref - klo]); assigned[c] = 1; --left; progress = true; continue; }
@@ -1118,7 +1118,7 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
         else if(down && in_below) F = frame(2 * (sb - 1) + 1);
         else { column_uv[c] = down ? phi : plo; assigned[c] = 1; --left; progress = true; continue; }
         if(!F) continue;
-        column_uv[c] = F->is_identity() ? p : (*F)(p);
+        column_uv[c] = (*F)(p);  // the identity gives p
         assigned[c] = 1;
         --left;
         progress = true;

@@ -7,8 +7,9 @@
 /// Algorithm 4, intersection processing): two linking surfaces of one many-to-one or many-to-many
 /// volume on disjoint levels (a blind hole from the top and one from the bottom; a pocket from the
 /// top and a hole from the bottom; either of them tapered or drafted, or both in a drafted block)
-/// whose outlines, seen along the sweep, cross. A wall is a periodic surface (its outline a closed loop) or a mapped one with its
-/// two flat sides one curve each (its outline that curve: a side of a pocket or a slot). Each
+/// whose outlines, seen along the sweep, cross. A wall is a periodic surface (its outline a closed
+/// loop) or a mapped one with its two flat sides one curve each (its outline that curve: a side of
+/// a pocket or a slot). Each
 /// crossing point must be a node of both loops in the arrangement, so it is found on the B-rep's
 /// polylines before the interval assignment, which puts a lattice column of each wall there
 /// (internal::periodic_hole_sectors(), internal::mapped_wall_sectors()).
@@ -97,8 +98,9 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 /// are not, but move together by one affine map of the plane (a block drafted on every side), the
 /// lower wall's near loop is carried up by that map (the slab maps reproduce affine motions) and
 /// compared with the upper one's; other motions give no crossing. Such a pair needs both near
-/// loops flat across the sweep (within `0.1 size`) and gives no crossing otherwise. A pair gives none where its outlines meet at less than 10 degrees (outlines that
-/// run together), where two closed outlines meet an odd number of times (a tangency), or where a
+/// loops flat across the sweep (within `0.1 size`) and gives no crossing otherwise. A pair gives
+/// none where its outlines meet at less than 10 degrees (outlines that run together), where two
+/// closed outlines meet an odd number of times (a tangency), or where a
 /// crossing is within `size / 16` of an end of an open outline (it would be a vertex of the wall,
 /// not a column inside it). With `near`, a pair whose outlines do not cross gives a
 /// Wall_near_point on one outline wherever a vertex of the other (an end of an open outline; a
@@ -133,13 +135,29 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       const V3 p = brep.points[q] - CGAL::ORIGIN;
       return P2(p * e1, p * e2);
     };
+    // the squared distance from v to polyline uv (closed: around), with the segment and its
+    // parameter at the nearest point
+    auto nearest_on = [](const std::vector<P2>& uv, bool closed, const P2& v, std::size_t& seg, double& at) {
+      double best = 1e300;
+      for(std::size_t k = 0; k + (closed ? 0 : 1) < uv.size(); ++k) {
+        const P2 &a = uv[k], &b = uv[(k + 1) % uv.size()];
+        const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
+        double u = l2 > 0 ? ((v.first - a.first) * dx + (v.second - a.second) * dy) / l2 : 0;
+        u = (std::min)(1.0, (std::max)(0.0, u));
+        const double d2 = CGAL::square(a.first + u * dx - v.first) + CGAL::square(a.second + u * dy - v.second);
+        if(d2 < best) { best = d2; at = u; seg = k; }
+      }
+      return best;
+    };
     // a wall: its two flat loops (or sides) `loop[0]`, `loop[1]` and their heights along the sweep;
     // `along` where the second projects onto the first
     struct Wall { Index s; std::vector<Node_index> loop[2]; std::vector<P2> uv[2]; double level[2], lo, hi; bool closed, along, flat[2]; };
     std::vector<Wall> walls;
-    // the heights of every linking surface's loops: a tapered wall's crossings are taken only
-    // across heights where every linking surface is a wall along the sweep
+    // per linking surface (in the order of sw.linking, unknown ids skipped): its surface index, the
+    // heights of its loops, its wall (if it is one) and whether it stands along the sweep
+    std::vector<Index> linking_index;
     std::vector<std::pair<double, double>> spans;
+    std::vector<std::size_t> wall_of;
     std::vector<char> straight;
     auto height = [&](Node_index q) { return (brep.points[q] - CGAL::ORIGIN) * up; };
     for(int id : sw.linking) {
@@ -152,20 +170,10 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
             lo = (std::min)(lo, height(q));
             hi = (std::max)(hi, height(q));
           }
+      linking_index.push_back(s);
       spans.emplace_back(lo, hi);
-      // a surface that is no wall is along the sweep where every triangle stands within a degree
-      // of it (a wall with a window, a side split by a vertex); a wall is tested below
-      {
-        bool upright = !brep.surfaces[s].triangles.empty();
-        const double ul = std::sqrt(up.squared_length());
-        for(Index t : brep.surfaces[s].triangles) {
-          const auto& tr = brep.triangles[t];
-          const V3 n = CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
-          const double nl = std::sqrt(n.squared_length());
-          if(nl > 0 && std::abs(n * up) > std::sin(CGAL_PI / 180) * nl * ul) { upright = false; break; }
-        }
-        straight.push_back(upright ? 1 : 0);
-      }
+      wall_of.push_back(std::size_t(-1));
+      straight.push_back(0);
       Wall w;
       w.s = s;
       std::vector<Node_index> other;
@@ -220,22 +228,31 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       const double tol2 = CGAL::square(0.1 * size);
       bool along = true;
       for(Node_index q : other) {
-        const P2 p = project(q);
-        double best = 1e300;
-        for(std::size_t i = 0; i + (w.closed ? 0 : 1) < w.uv[0].size(); ++i) {
-          const P2 &a = w.uv[0][i], &b = w.uv[0][(i + 1) % w.uv[0].size()];
-          const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
-          double u = l2 > 0 ? ((p.first - a.first) * dx + (p.second - a.second) * dy) / l2 : 0;
-          u = (std::min)(1.0, (std::max)(0.0, u));
-          best = (std::min)(best, CGAL::square(a.first + u * dx - p.first) + CGAL::square(a.second + u * dy - p.second));
-        }
-        if(best > tol2) { along = false; break; }
+        std::size_t seg = 0;
+        double at = 0;
+        if(nearest_on(w.uv[0], w.closed, project(q), seg, at) > tol2) { along = false; break; }
       }
       w.along = along;
       straight.back() = along;
       w.lo = spans.back().first;
       w.hi = spans.back().second;
+      wall_of.back() = walls.size();
       walls.push_back(w);
+    }
+    // a linking surface that is no wall stands along the sweep where every triangle is within a
+    // degree of it (a wall with a window, a side split by a vertex)
+    for(std::size_t k = 0; k < linking_index.size(); ++k) {
+      if(wall_of[k] != std::size_t(-1)) continue;
+      const auto& S = brep.surfaces[linking_index[k]];
+      bool upright = !S.triangles.empty();
+      const double ul = std::sqrt(up.squared_length());
+      for(Index t : S.triangles) {
+        const auto& tr = brep.triangles[t];
+        const V3 n = CGAL::cross_product(brep.points[tr[1]] - brep.points[tr[0]], brep.points[tr[2]] - brep.points[tr[0]]);
+        const double nl = std::sqrt(n.squared_length());
+        if(nl > 0 && std::abs(n * up) > std::sin(CGAL_PI / 180) * nl * ul) { upright = false; break; }
+      }
+      straight[k] = upright ? 1 : 0;
     }
     // every linking surface along the sweep over the open heights (lo, hi)
     auto clear_between = [&](double lo, double hi, double eps) {
@@ -253,15 +270,6 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
     // angles about their centroids). False where a surface over those heights is no wall with two
     // flat loops spanning them, or where the fit misses a point by more than `0.05 size`.
     struct Affine { double a[2][3]; P2 operator()(const P2& p) const { return P2(a[0][0] * p.first + a[0][1] * p.second + a[0][2], a[1][0] * p.first + a[1][1] * p.second + a[1][2]); } };
-    std::vector<std::size_t> wall_of(spans.size(), std::size_t(-1));
-    std::vector<Index> linking_index;
-    for(int id : sw.linking) {
-      const Index s = brep.surface_index(id);
-      if(s == invalid_index) continue;
-      for(std::size_t w = 0; w < walls.size(); ++w)
-        if(walls[w].s == s) wall_of[linking_index.size()] = w;
-      linking_index.push_back(s);
-    }
     auto gap_map = [&](double g0, double g1, double eps, Affine& M) {
       std::vector<std::pair<P2, P2>> pairs;
       // the point of polyline `uv` at arc-length fraction t (closed: around)
@@ -376,12 +384,10 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         const double eps = 1e-6 * (std::max)(A.hi - A.lo, B.hi - B.lo);
         if(!(A.hi <= B.lo + eps || B.hi <= A.lo + eps)) continue;  // overlapping levels: walls that meet in space
         // the outlines compared: the first loops of walls along the sweep; of a tapered (drafted)
-        // wall, its loop nearer the other wall, where the other's imprint reaches it straight
-        // along the sweep (the slab maps of the imprinting are the identity between the two only
-        // where every linking surface between them is along it); the crossing point is then on
-        // that loop, and the column through it is the wall's column there
-        // where a linking surface between them is not along the sweep, the lower wall's outline
-        // is carried up to the upper wall's by the affine map of the heights between (gap_map())
+        // wall, its loop nearer the other wall, which the other's imprint reaches straight along
+        // the sweep where every linking surface between them is along it (the slab maps are the
+        // identity there), else carried up by the affine map of the heights between (gap_map());
+        // the crossing point is then on that loop, and the column through it is the wall's there
         int ka = 0, kb = 0;
         const bool below = A.hi <= B.lo + eps;  // A under B
         const double g0 = below ? A.hi : B.hi, g1 = below ? B.lo : A.lo;
@@ -468,17 +474,9 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
               const double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
               if(!(lu > 0 && lv > 0) || (ux * vx + uy * vy) / (lu * lv) > std::cos(30 * CGAL_PI / 180)) continue;
             }
-            const P2& v = Wu[i];
-            double best = 1e300, at = 0;
+            double at = 0;
             std::size_t seg = 0;
-            for(std::size_t k = 0; k + (O.closed ? 0 : 1) < no; ++k) {
-              const P2 &a = Ou[k], &b = Ou[(k + 1) % no];
-              const double dx = b.first - a.first, dy = b.second - a.second, l2 = dx * dx + dy * dy;
-              double u = l2 > 0 ? ((v.first - a.first) * dx + (v.second - a.second) * dy) / l2 : 0;
-              u = (std::min)(1.0, (std::max)(0.0, u));
-              const double d2 = CGAL::square(a.first + u * dx - v.first) + CGAL::square(a.second + u * dy - v.second);
-              if(d2 < best) { best = d2; at = u; seg = k; }
-            }
+            const double best = nearest_on(Ou, O.closed, Wu[i], seg, at);
             if(!(std::sqrt(best) < 0.25 * size) || near_end(O, Ou, seg, at)) continue;
             const Faceted_brep::Point_3 &y0 = brep.points[Ol[seg]], &y1 = brep.points[Ol[(seg + 1) % no]];
             const Faceted_brep::Point_3 x = y0 + at * (y1 - y0);
