@@ -1450,6 +1450,44 @@ BOOST_AUTO_TEST_CASE(outlines_passing_close_by_a_corner_get_a_column_there)
     }
 }
 
+// Walls whose outlines run side by side across a gap far below the mesh size (0.39), seen along
+// the sweep: a slot's side 0.02 beside a pocket's over 0.7 (pocket_corner_by_slot.geo), over the
+// whole side 0.05 apart (slot_beside_pocket_rib.geo), two pockets from the top 0.03 apart (a thin
+// rib, walls on overlapping levels), a slot 0.04 from the block's side (a thin outer wall), and
+// the first turned by 30 degrees. The facing stretches get equal counts and the gap one row of
+// quads between facing nodes, so no node of the mesh lies inside the gap: before, the gap was
+// paved with slivers (min 0.036 to 0.085; 0.050 for the first).
+BOOST_AUTO_TEST_CASE(narrow_gaps_between_walls_get_one_row_of_quads)
+{
+  struct Case { const char* file; std::size_t pieces; std::vector<int> imprinted; double x0, x1, y0, y1; bool turned; std::size_t hexahedra; double min_quality; };
+  for(const Case& c : {Case{"geo/multisweep/pocket_corner_by_slot.msh", 3, {3, 5}, 3.0, 3.02, 1.8, 2.5, false, 2480, 0.65},
+                       Case{"geo/multisweep/slot_beside_pocket_rib.msh", 3, {3, 5}, 3.0, 3.05, 1.0, 2.6, false, 2992, 0.65},
+                       Case{"geo/multisweep/two_pockets_thin_rib.msh", 3, {5}, 2.97, 3.0, 1.5, 2.5, false, 3239, 0.2},
+                       Case{"geo/multisweep/slot_by_outer_wall.msh", 4, {3, 5, 15, 16}, 5.96, 6.0, 1.0, 3.0, false, 2682, 0.6},
+                       Case{"geo/multisweep/rotated_slot_by_pocket.msh", 3, {3, 5}, 3.0, 3.03, 1.9, 2.5, true, 1230, 0.6}})
+    BOOST_TEST_CONTEXT(c.file)
+    {
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC);
+      BOOST_REQUIRE(r->surfaces.intervals.feasible);
+      check_multisweep_row(*r, Expected_multisweep{c.file, 4, c.pieces, c.imprinted, c.min_quality, c.hexahedra});
+      // every node of the mesh (caps, walls, inside) outside the gap, seen along z (in the frame
+      // of the block before its turn about (3, 2)); the nodes on the two sides face each other
+      const double a = c.turned ? -CGAL_PI / 6 : 0;
+      std::size_t in_gap = 0;
+      std::set<long> side[2];  // the heights across the gap (y) of the nodes on each side, in 1e-4
+      for(const auto& p : r->surfaces.mesh.nodes) {
+        const double x = 3 + std::cos(a) * (p.x() - 3) - std::sin(a) * (p.y() - 2), y = 2 + std::sin(a) * (p.x() - 3) + std::cos(a) * (p.y() - 2);
+        if(!(y > c.y0 - 1e-6 && y < c.y1 + 1e-6)) continue;
+        if(x > c.x0 + 1e-6 && x < c.x1 - 1e-6 && y > c.y0 + 1e-6 && y < c.y1 - 1e-6) ++in_gap;
+        for(int k = 0; k < 2; ++k)
+          if(std::abs(x - (k ? c.x1 : c.x0)) < 1e-6) side[k].insert(std::lround(y * 1e4));
+      }
+      BOOST_TEST(in_gap == 0u);
+      BOOST_TEST(side[0].size() >= 2u);
+      BOOST_TEST(side[0] == side[1]);
+    }
+}
+
 // Multisweeps at sizes other than the default, where the imprinting once failed: keyway_holes and
 // slot_over_two_holes at 0.7 (a face of the arrangement, a triangle with three more nodes on one
 // side, gave the split a collinear coarse polygon and the mesher read past its triangulation: a

@@ -1428,6 +1428,121 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(std::size_t v : eb) R.terms.emplace_back(v, 1.0);
       }
   }
+  // Mapped walls of a multisweep whose outlines run side by side across a gap narrower than a
+  // quarter of an interval, seen along the sweep (a slot's side beside a pocket's, from the other
+  // side; a thin rib between two pockets): the stretches that face each other, whole flat sides
+  // or the sectors between their cuts (the near points above put a column across the gap from
+  // each end of the other stretch), get equal counts, so that their nodes face each other across
+  // the gap and the all-quad mesher fills it with one row of quads (internal::pave_chart(): a
+  // narrow strip) instead of paving a sliver. A group of its own per pair, dropped first where
+  // its component has no solution with it.
+  std::vector<std::size_t> facing_groups;
+  for(const Volume_detection& vd : det.volumes) {
+    const Sweep_scheme& sw = vd.sweep;
+    if(!opt.hole_columns || !sw.has_sweep() || sw.variety == Sweep_variety::ONE_TO_ONE || sw.targets.empty()) continue;
+    const Index vi = brep.volume_index(sw.volume), ts = brep.surface_index(sw.targets[0]);
+    if(vi == invalid_index || ts == invalid_index) continue;
+    int o = 1;
+    for(const auto& vs : brep.volumes[vi].surfaces)
+      if(vs.surface == ts) o = vs.orientation;
+    const Vector_3 up = internal::mean_normal(brep, ts) * double(o);
+    if(!(up.squared_length() > 0)) continue;
+    const Vector_3 u = up / std::sqrt(up.squared_length());
+    const Vector_3 t0 = std::abs(u.x()) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0);
+    const Vector_3 e1 = CGAL::cross_product(u, t0) / std::sqrt(CGAL::cross_product(u, t0).squared_length());
+    const Vector_3 e2 = CGAL::cross_product(u, e1);
+    // a stretch: its count variables and its polyline seen along the sweep
+    struct Stretch
+    {
+      Index wall;
+      std::vector<std::size_t> vars;
+      std::vector<std::array<double, 2>> line;
+      double length;
+    };
+    std::vector<Stretch> stretches;
+    auto flat = [&](const std::vector<Node_index>& nn) {
+      double lo = std::numeric_limits<double>::max(), hi = -lo;
+      for(Node_index q : nn) {
+        const double h = (brep.points[q] - CGAL::ORIGIN) * u;
+        lo = (std::min)(lo, h);
+        hi = (std::max)(hi, h);
+      }
+      return hi - lo <= 0.1 * r.size;
+    };
+    for(int id : sw.linking) {
+      const Index s = brep.surface_index(id);
+      if(s == invalid_index || paved_scheme(s) != Surface_scheme::MAP) continue;
+      for(int p : {0, 1}) {
+        std::vector<Node_index> first, second;
+        if(!internal::mapped_wall_sides(brep, det, s, p, first, second) || !flat(first) || !flat(second)) continue;
+        const auto& d = det.surfaces[s].directions[0];
+        const Index c = brep.surfaces[s].loops[0].uses[std::size_t(std::find(d.begin(), d.end(), p) - d.begin())].curve;
+        const std::vector<Node_index>& nn = brep.curves[c].nodes;
+        std::vector<double> acc(1, 0.0);
+        for(std::size_t k = 0; k + 1 < nn.size(); ++k) acc.push_back(acc.back() + std::sqrt(CGAL::squared_distance(brep.points[nn[k]], brep.points[nn[k + 1]])));
+        if(!(acc.back() > 0)) continue;
+        auto at = [&](double f) {  // the point at arc-length fraction f, seen along the sweep
+          const double x = f * acc.back();
+          std::size_t k = 0;
+          while(k + 2 < acc.size() && acc[k + 1] < x) ++k;
+          const double w = acc[k + 1] > acc[k] ? (std::min)(1.0, (std::max)(0.0, (x - acc[k]) / (acc[k + 1] - acc[k]))) : 0.0;
+          const Vector_3 v = (brep.points[nn[k]] - CGAL::ORIGIN) * (1 - w) + (brep.points[nn[k + 1]] - CGAL::ORIGIN) * w;
+          return std::array<double, 2>{{v * e1, v * e2}};
+        };
+        auto add = [&](double f0, double f1, std::vector<std::size_t> vars) {
+          Stretch st{s, std::move(vars), {}, (f1 - f0) * acc.back()};
+          st.line.push_back(at(f0));
+          for(std::size_t k = 1; k + 1 < nn.size(); ++k)
+            if(acc[k] > f0 * acc.back() && acc[k] < f1 * acc.back()) st.line.push_back(at(acc[k] / acc.back()));
+          st.line.push_back(at(f1));
+          stretches.push_back(std::move(st));
+        };
+        const internal::Periodic_sector_span* sp = nullptr;
+        if(column_group[s] != std::size_t(-1))
+          for(const auto& q : sector_spans[s])
+            if(q.curve == c) sp = &q;
+        if(sp)
+          for(std::size_t k = 0; k < sp->sectors.size(); ++k)
+            add(k ? sp->ends[k - 1] : 0.0, sp->ends[k], std::vector<std::size_t>(1, sector_vars[s][sp->sectors[k]]));
+        else
+          add(0.0, 1.0, std::vector<std::size_t>(1, std::size_t(c)));
+        break;
+      }
+    }
+    const double gap = 0.25 * r.size;
+    // the distance from point x to polyline L
+    auto dist = [](const std::array<double, 2>& x, const std::vector<std::array<double, 2>>& L) {
+      double best = std::numeric_limits<double>::max();
+      for(std::size_t k = 0; k + 1 < L.size(); ++k) {
+        const double ax = L[k + 1][0] - L[k][0], ay = L[k + 1][1] - L[k][1], l2 = ax * ax + ay * ay;
+        const double w = l2 > 0 ? (std::min)(1.0, (std::max)(0.0, ((x[0] - L[k][0]) * ax + (x[1] - L[k][1]) * ay) / l2)) : 0.0;
+        best = (std::min)(best, std::hypot(x[0] - L[k][0] - w * ax, x[1] - L[k][1] - w * ay));
+      }
+      return best;
+    };
+    auto far_from = [&](const Stretch& A, const Stretch& B) {
+      double f = 0;
+      for(const auto& x : A.line) f = (std::max)(f, dist(x, B.line));
+      return f;
+    };
+    auto apart = [](const std::array<double, 2>& a, const std::array<double, 2>& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); };
+    for(std::size_t a = 0; a < stretches.size(); ++a)
+      for(std::size_t b = a + 1; b < stretches.size(); ++b) {
+        const Stretch &A = stretches[a], &B = stretches[b];
+        if(A.wall == B.wall || !(A.length > gap) || !(B.length > gap)) continue;
+        const std::array<double, 2> &a0 = A.line.front(), &a1 = A.line.back(), &b0 = B.line.front(), &b1 = B.line.back();
+        const double same = (std::max)(apart(a0, b0), apart(a1, b1)), opposite = (std::max)(apart(a0, b1), apart(a1, b0));
+        if(!((std::min)(same, opposite) < gap)) continue;
+        const double fa = far_from(A, B), fb = far_from(B, A);
+        // side by side over the whole stretch, and not one outline (coincident loops are merged)
+        if(!(fa < gap && fb < gap) || !((std::max)(fa, fb) > 1e-3 * r.size)) continue;
+        const std::size_t g = P.add_group(P_t::SURFACE, brep.surfaces[A.wall].id);
+        facing_groups.push_back(g);
+        P_t::Row& R = P.add_row(0, 0, g);
+        for(std::size_t v : A.vars) R.terms.emplace_back(v, 1.0);
+        for(std::size_t v : B.vars) R.terms.emplace_back(v, -1.0);
+      }
+  }
   // the outlines made of mapped walls with crossing points (a pocket's loop, of several walls):
   // every arc of a multisweep cap's loop between two successive crossing points even, as the arcs
   // of a periodic wall between its crossing breaks above (the arrangement's faces between the
@@ -1874,12 +1989,13 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         if(!added) break;
       }
       if(solved || timed_out) break;
-      // first the caps' lower bounds, then the sector columns, then the caps' order
+      // first the equal counts of facing stretches, then the caps' lower bounds, then the sector
+      // columns, then the caps' order
       bool dropped = false;
-      for(int stage = 0; stage < 3 && !dropped; ++stage)
+      for(int stage = -1; stage < 3 && !dropped; ++stage)
         for(std::size_t rr : comp_rows[k]) {
           const std::size_t g = P.rows[rr].group;
-          const std::vector<std::size_t>& droppable = stage == 1 ? column_group : order_groups;
+          const std::vector<std::size_t>& droppable = stage < 0 ? facing_groups : stage == 1 ? column_group : order_groups;
           if(!off[g] && (stage == 0 ? cap_group[g] != 0 : std::find(droppable.begin(), droppable.end(), g) != droppable.end())) {
             off[g] = 1;
             if(stage == 0) cap_group[g] = 2;

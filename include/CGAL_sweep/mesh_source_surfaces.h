@@ -61,6 +61,7 @@
 #include <limits>
 #include <list>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -1365,12 +1366,142 @@ inline bool pave_chart_general(Chart_quad_mesh& cq, const std::vector<std::vecto
   return false;
 }
 
+// The narrow strips of a planar domain: boundary nodes that face each other in pairs across a
+// gap under a quarter of their boundary spacing (each the other's nearest boundary node, not a
+// neighbour along its loop, the segment between them inside the domain), two successive pairs
+// along both sides making a quad of scaled Jacobian above 0.3: a slot's side beside a pocket's
+// seen along a multisweep, a thin rib. The meshers' triangles cannot be that thin (their
+// coarse polygon skips every other node), so they fill such a gap with slivers; one row of quads
+// between the facing nodes is the mesh a person would make. `strip` gets those quads
+// (counter-clockwise in the chart), `rest` the loops of the domain without them, in the
+// orientation of `loops` (the outer one first), or none where the strips are the whole domain.
+// False where there is no strip, or where the rest is not one domain of even loops (a strip
+// across a neck of the domain).
+inline bool narrow_strips(const Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
+                          std::vector<std::array<std::size_t, 4>>& strip, std::vector<std::vector<std::size_t>>& rest)
+{
+  const std::size_t NONE = std::size_t(-1), N = cq.uv.size();
+  strip.clear();
+  rest.clear();
+  // the loops with the domain on their left
+  std::vector<std::size_t> nxt(N, NONE), prv(N, NONE), nodes;
+  for(const auto& L0 : loops) {
+    std::vector<std::size_t> L = L0;
+    if(orientation < 0) std::reverse(L.begin(), L.end());
+    if(L.size() < 3) return false;
+    for(std::size_t k = 0; k < L.size(); ++k) {
+      if(nxt[L[k]] != NONE) return false;  // a node on two loops
+      nxt[L[k]] = L[(k + 1) % L.size()];
+      prv[L[(k + 1) % L.size()]] = L[k];
+      nodes.push_back(L[k]);
+    }
+  }
+  auto d = [&](std::size_t a, std::size_t b) { return std::sqrt(CGAL::squared_distance(cq.uv[a], cq.uv[b])); };
+  std::vector<double> h(N, 0);
+  for(std::size_t a : nodes) h[a] = (std::min)(d(a, nxt[a]), d(a, prv[a]));
+  // each node's nearest boundary node within a quarter of the spacing of both (nodes by x)
+  std::vector<std::size_t> by_x = nodes;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return cq.uv[a].x() < cq.uv[b].x(); });
+  std::vector<std::size_t> mate(N, NONE);
+  for(std::size_t i = 0; i < by_x.size(); ++i) {
+    const std::size_t a = by_x[i];
+    double best = 0.25 * h[a];
+    for(int dir : {-1, 1})
+      for(std::size_t j = i; dir < 0 ? j-- > 0 : ++j < by_x.size();) {
+        const std::size_t b = by_x[j];
+        if(std::abs(cq.uv[b].x() - cq.uv[a].x()) >= best) break;
+        if(b == nxt[a] || b == prv[a]) continue;
+        const double e = d(a, b);
+        if(e < best && e < 0.25 * h[b]) { best = e; mate[a] = b; }
+      }
+  }
+  // the domain's boundary edges, for the test that a pair's segment is inside it
+  auto proper_cross = [](const SPoint_2& p, const SPoint_2& q, const SPoint_2& r, const SPoint_2& t) {
+    auto o = [](const SPoint_2& a, const SPoint_2& b, const SPoint_2& c) {
+      return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    };
+    return ((o(p, q, r) > 0) != (o(p, q, t) > 0)) && ((o(r, t, p) > 0) != (o(r, t, q) > 0));
+  };
+  auto inside = [&](const SPoint_2& p) {
+    bool in = false;
+    for(std::size_t a : nodes) {
+      const SPoint_2 &u = cq.uv[a], &v = cq.uv[nxt[a]];
+      if((u.y() > p.y()) != (v.y() > p.y()) && p.x() < (v.x() - u.x()) * (p.y() - u.y()) / (v.y() - u.y()) + u.x()) in = !in;
+    }
+    return in;
+  };
+  std::vector<char> paired(N, 0);
+  for(std::size_t a : nodes) {
+    const std::size_t b = mate[a];
+    if(b == NONE || mate[b] != a || a > b) continue;
+    const SPoint_2 m((cq.uv[a].x() + cq.uv[b].x()) / 2, (cq.uv[a].y() + cq.uv[b].y()) / 2);
+    if(!inside(m)) continue;
+    bool crosses = false;
+    for(std::size_t u : nodes) {
+      const std::size_t v = nxt[u];
+      if(u == a || u == b || v == a || v == b) continue;
+      if(proper_cross(cq.uv[a], cq.uv[b], cq.uv[u], cq.uv[v])) { crosses = true; break; }
+    }
+    if(!crosses) paired[a] = paired[b] = 1;
+  }
+  // quads between two successive pairs: (a, next a, previous b, b)
+  std::set<std::array<std::size_t, 4>> seen;
+  for(std::size_t a : nodes) {
+    if(!paired[a]) continue;
+    const std::size_t b = mate[a], a2 = nxt[a], b2 = prv[b];
+    if(!paired[a2] || mate[a2] != b2 || a2 == b || b2 == a || a2 == b2) continue;
+    const SPoint_2 x[4] = {cq.uv[a], cq.uv[a2], cq.uv[b2], cq.uv[b]};
+    if(!(quad_sj_2(x) > 0.3)) continue;
+    std::array<std::size_t, 4> key = {{a, a2, b2, b}};
+    std::sort(key.begin(), key.end());
+    if(seen.insert(key).second) strip.push_back({{a, a2, b2, b}});
+  }
+  if(strip.empty()) return false;
+  // the rest's boundary: the domain's edges less those of the strip, and the strip's edges
+  // reversed where they are not the domain's (edges shared by two quads of a strip cancel)
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for(std::size_t a : nodes) edges.insert({a, nxt[a]});
+  for(const auto& q : strip)
+    for(int k = 0; k < 4; ++k) {
+      const std::size_t u = q[std::size_t(k)], v = q[std::size_t((k + 1) % 4)];
+      if(!edges.erase({u, v})) edges.insert({v, u});
+    }
+  std::map<std::size_t, std::size_t> out;
+  for(const auto& e : edges)
+    if(!out.insert({e.first, e.second}).second) { strip.clear(); return false; }  // a node on two loops of the rest
+  std::set<std::size_t> done;
+  std::size_t outer = NONE;
+  for(const auto& e : out) {
+    if(done.count(e.first)) continue;
+    std::vector<std::size_t> L;
+    for(std::size_t v = e.first; !done.count(v); ) {
+      done.insert(v);
+      L.push_back(v);
+      auto it = out.find(v);
+      if(it == out.end()) { strip.clear(); rest.clear(); return false; }
+      v = it->second;
+    }
+    double area = 0;
+    for(std::size_t k = 0; k < L.size(); ++k) {
+      const SPoint_2 &p = cq.uv[L[k]], &q = cq.uv[L[(k + 1) % L.size()]];
+      area += p.x() * q.y() - p.y() * q.x();
+    }
+    if(L.size() < 4 || L.size() % 2 || (area > 0 && outer != NONE)) { strip.clear(); rest.clear(); return false; }
+    if(area > 0) outer = rest.size();
+    if(orientation < 0) std::reverse(L.begin(), L.end());
+    rest.push_back(L);
+  }
+  if(!rest.empty() && outer == NONE) { strip.clear(); rest.clear(); return false; }
+  if(outer != NONE) std::swap(rest[0], rest[outer]);
+  return true;
+}
+
 /// All-quad mesh of a planar domain: pave_chart_general(); a domain of one loop of at most 10
 /// nodes takes the best cut of its polygon into quads (best_small_quadrangulation()) instead
 /// where that one's worst quad is better. Same arguments (`adapted` as pave_chart_general() sets
 /// it); `cq` keeps its boundary nodes either way.
 inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::size_t>>& loops, double orientation,
-                       const Paving_options& opt, std::string& reason, bool* adapted = nullptr)
+                       const Paving_options& opt, std::string& reason, bool* adapted = nullptr, bool strips = true)
 {
   // a degenerate boundary has no all-quad mesh (and the meshers' triangulations would be built on
   // coincident or folded constraints): two consecutive nodes at one point, a loop that turns back
@@ -1400,6 +1531,51 @@ inline bool pave_chart(Chart_quad_mesh& cq, const std::vector<std::vector<std::s
       reason = "loop " + std::to_string(l) + " of the chart encloses no area";
       return false;
     }
+  }
+  // narrow strips (narrow_strips()): the rest paved alone, kept where its worst quad is better
+  std::vector<std::array<std::size_t, 4>> strip;
+  std::vector<std::vector<std::size_t>> rest;
+  if(strips && narrow_strips(cq, loops, orientation, strip, rest)) {
+    const Chart_quad_mesh boundary = cq;
+    const bool whole = pave_chart(cq, loops, orientation, opt, reason, adapted, false);
+    // the rest on a chart of its own nodes (the meshers take every node of a chart as a node of
+    // its boundary), its new nodes then appended
+    const std::size_t NONE = std::size_t(-1);
+    Chart_quad_mesh sub;
+    std::vector<std::size_t> to_cq, local(boundary.uv.size(), NONE);
+    std::vector<std::vector<std::size_t>> sub_loops;
+    for(const auto& L : rest) {
+      sub_loops.emplace_back();
+      for(std::size_t v : L) {
+        if(local[v] == NONE) {
+          local[v] = sub.uv.size();
+          sub.uv.push_back(boundary.uv[v]);
+          sub.fixed.push_back(boundary.fixed[v]);
+          to_cq.push_back(v);
+        }
+        sub_loops.back().push_back(local[v]);
+      }
+    }
+    std::string why;
+    bool cut_adapted = false;
+    if(rest.empty() || pave_chart(sub, sub_loops, orientation, opt, why, &cut_adapted, false)) {
+      Chart_quad_mesh cut = boundary;
+      for(std::size_t k = to_cq.size(); k < sub.uv.size(); ++k) {
+        to_cq.push_back(cut.uv.size());
+        cut.uv.push_back(sub.uv[k]);
+        cut.fixed.push_back(sub.fixed[k]);
+      }
+      for(const auto& q : sub.quads) cut.quads.push_back({{to_cq[q[0]], to_cq[q[1]], to_cq[q[2]], to_cq[q[3]]}});
+      cut.quads.insert(cut.quads.end(), strip.begin(), strip.end());
+      const double q = min_chart_quality(cut);
+      if(q > 0 && (!whole || q > min_chart_quality(cq))) {
+        cq = cut;
+        reason.clear();
+        if(adapted) *adapted = cut_adapted;
+        return true;
+      }
+    }
+    return whole;
   }
   if(loops.size() != 1 || loops[0].size() < 6 || loops[0].size() > 10 || loops[0].size() % 2)
     return pave_chart_general(cq, loops, orientation, opt, reason, adapted);

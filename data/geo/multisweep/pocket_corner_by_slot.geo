@@ -2,9 +2,9 @@
 // from the bottom ([3.02, 5.0] x [1.8, 2.6], depth 1): seen along z the slot's side x = 3.02 passes
 // 0.02 from the pocket's side x = 3.0 and the slot's corner (3.02, 1.8) 0.02 from it, without
 // crossing. Sweep z, many_to_many: mapped walls only; a column of the pocket's side is put
-// nearest the slot's corner, one of the slot's side nearest the pocket's corner (3.0, 2.5). Valid
-// but poor (min about 0.05): the strip 0.02 wide between the two sides is paved, not meshed as one
-// row of quads between facing nodes.
+// nearest the slot's corner, one of the slot's side nearest the pocket's corner (3.0, 2.5); the
+// stretches between get equal counts and the strip 0.02 wide between the two sides one row of
+// quads between facing nodes (min about 0.7; 0.05 while the strip was paved).
 // Regenerate: gmsh pocket_corner_by_slot.geo -2 -format msh41 -save_all -clscale 1 -o pocket_corner_by_slot.msh
 SetFactory("OpenCASCADE");
 Mesh.MeshSizeMax = 0.3;

@@ -382,7 +382,10 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       for(std::size_t j = i + 1; j < walls.size(); ++j) {
         const Wall &A = walls[i], &B = walls[j];
         const double eps = 1e-6 * (std::max)(A.hi - A.lo, B.hi - B.lo);
-        if(!(A.hi <= B.lo + eps || B.hi <= A.lo + eps)) continue;  // overlapping levels: walls that meet in space
+        // overlapping levels: walls that cannot cross without meeting in space; two along the sweep
+        // may still pass close by (a thin rib between two pockets): their near points only
+        const bool overlapping = !(A.hi <= B.lo + eps || B.hi <= A.lo + eps);
+        if(overlapping && (!near || !A.along || !B.along)) continue;
         // the outlines compared: the first loops of walls along the sweep; of a tapered (drafted)
         // wall, its loop nearer the other wall, which the other's imprint reaches straight along
         // the sweep where every linking surface between them is along it (the slab maps are the
@@ -391,10 +394,10 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         int ka = 0, kb = 0;
         const bool below = A.hi <= B.lo + eps;  // A under B
         const double g0 = below ? A.hi : B.hi, g1 = below ? B.lo : A.lo;
-        const bool clear = clear_between(g0, g1, eps);
+        const bool clear = overlapping || clear_between(g0, g1, eps);
         Affine M;
         bool carry = false;
-        if(!A.along || !B.along || !clear) {
+        if(!overlapping && (!A.along || !B.along || !clear)) {
           // a wall along the sweep keeps its first loop (the same outline seen along it)
           ka = A.along ? 0 : (A.level[1] > A.level[0]) == below ? 1 : 0;
           kb = B.along ? 0 : (B.level[1] > B.level[0]) == below ? 0 : 1;
@@ -424,7 +427,7 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
           }
           return (std::min)(before, total - before) < 0.0625 * size;
         };
-        for(std::size_t a = 0; a + (A.closed ? 0 : 1) < na; ++a) {
+        for(std::size_t a = 0; !overlapping && a + (A.closed ? 0 : 1) < na; ++a) {
           const P2 &p0 = Au[a], &p1 = Au[(a + 1) % na];
           for(std::size_t b = 0; b + (B.closed ? 0 : 1) < nb; ++b) {
             const P2 &q0 = Bu[b], &q1 = Bu[(b + 1) % nb];
