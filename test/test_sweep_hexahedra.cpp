@@ -859,7 +859,9 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/multisweep/boss_counterbore_slot.msh", 9, 3, {5}, 0.33, 939},
       // the hub's rims above and below the disc: one loop of the arrangement (their polygons,
       // placed 0.03 apart by the slabs' maps, crossed at 3 points)
-      {"geo/multisweep/pulley_hub_keyway.msh", 6, 2, {}, 0.55, 997},
+      // 0.337 since the walls' layers are at the caps' heights (0.592 before): the hub's face has
+      // another split there, a quad with three nodes on the hub's circle (160 degrees)
+      {"geo/multisweep/pulley_hub_keyway.msh", 6, 2, {}, 0.3, 997},
   };
 
   std::string last;
@@ -1456,13 +1458,15 @@ BOOST_AUTO_TEST_CASE(outlines_passing_close_by_a_corner_get_a_column_there)
 // rib, walls on overlapping levels), a slot 0.04 from the block's side (a thin outer wall), and
 // the first turned by 30 degrees. The facing stretches get equal counts and the gap one row of
 // quads between facing nodes, so no node of the mesh lies inside the gap: before, the gap was
-// paved with slivers (min 0.036 to 0.085; 0.050 for the first).
+// paved with slivers (min 0.036 to 0.085; 0.050 for the first). Where the two walls span the same
+// heights, their layers are at the caps' heights on both (two_pockets_thin_rib had 0.227 while
+// each wall spaced its layers evenly: the strip's hexahedra were sheared).
 BOOST_AUTO_TEST_CASE(narrow_gaps_between_walls_get_one_row_of_quads)
 {
   struct Case { const char* file; std::size_t pieces; std::vector<int> imprinted; double x0, x1, y0, y1; bool turned; std::size_t hexahedra; double min_quality; };
   for(const Case& c : {Case{"geo/multisweep/pocket_corner_by_slot.msh", 3, {3, 5}, 3.0, 3.02, 1.8, 2.5, false, 2480, 0.65},
                        Case{"geo/multisweep/slot_beside_pocket_rib.msh", 3, {3, 5}, 3.0, 3.05, 1.0, 2.6, false, 2992, 0.65},
-                       Case{"geo/multisweep/two_pockets_thin_rib.msh", 3, {5}, 2.97, 3.0, 1.5, 2.5, false, 3239, 0.2},
+                       Case{"geo/multisweep/two_pockets_thin_rib.msh", 3, {5}, 2.97, 3.0, 1.5, 2.5, false, 8263, 0.6},
                        Case{"geo/multisweep/slot_by_outer_wall.msh", 4, {3, 5, 15, 16}, 5.96, 6.0, 1.0, 3.0, false, 2682, 0.6},
                        Case{"geo/multisweep/rotated_slot_by_pocket.msh", 3, {3, 5}, 3.0, 3.03, 1.9, 2.5, true, 1230, 0.6}})
     BOOST_TEST_CONTEXT(c.file)
@@ -1474,17 +1478,28 @@ BOOST_AUTO_TEST_CASE(narrow_gaps_between_walls_get_one_row_of_quads)
       // of the block before its turn about (3, 2)); the nodes on the two sides face each other
       const double a = c.turned ? -CGAL_PI / 6 : 0;
       std::size_t in_gap = 0;
-      std::set<long> side[2];  // the heights across the gap (y) of the nodes on each side, in 1e-4
+      std::set<long> side[2], height[2];  // the places along the gap (y) and the heights (z) of the nodes on each side, in 1e-4
       for(const auto& p : r->surfaces.mesh.nodes) {
         const double x = 3 + std::cos(a) * (p.x() - 3) - std::sin(a) * (p.y() - 2), y = 2 + std::sin(a) * (p.x() - 3) + std::cos(a) * (p.y() - 2);
         if(!(y > c.y0 - 1e-6 && y < c.y1 + 1e-6)) continue;
         if(x > c.x0 + 1e-6 && x < c.x1 - 1e-6 && y > c.y0 + 1e-6 && y < c.y1 - 1e-6) ++in_gap;
         for(int k = 0; k < 2; ++k)
-          if(std::abs(x - (k ? c.x1 : c.x0)) < 1e-6) side[k].insert(std::lround(y * 1e4));
+          if(std::abs(x - (k ? c.x1 : c.x0)) < 1e-6) {
+            side[k].insert(std::lround(y * 1e4));
+            height[k].insert(std::lround(p.z() * 1e4));
+          }
       }
       BOOST_TEST(in_gap == 0u);
       BOOST_TEST(side[0].size() >= 2u);
       BOOST_TEST(side[0] == side[1]);
+      // where both walls span the same heights, their layers are at the same heights (the caps'
+      // levels: a slot's ceiling at 1.5 on the block's side too)
+      const long lo = (std::max)(*height[0].begin(), *height[1].begin()), hi = (std::min)(*height[0].rbegin(), *height[1].rbegin());
+      std::set<long> common[2];
+      for(int k = 0; k < 2; ++k)
+        for(long z : height[k])
+          if(z >= lo && z <= hi) common[k].insert(z);
+      if(hi > lo) BOOST_TEST(common[0] == common[1]);
     }
 }
 
@@ -1503,7 +1518,7 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
       {0.7, {"geo/multisweep/slot_over_two_holes.msh", 5, 6, {3, 5, 13, 14, 15}, 0.35, 602}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 4, 4, {47}, 0.025, 1404}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 6, 4, {65}, 0.025, 1404}},
-      {0.87, {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.5, 348}},
+      {0.87, {"geo/stairs/stair5_mirrored.msh", 9, 6, {5}, 0.45, 348}},  // 0.491 (0.52 before the walls' layers were put at the caps' heights)
       // at 0.275 the walls of the hole and of its counterbore (goals 3.6 and 1.8, rounded 4 and
       // 2) must add up to the plate's sides' count (goal 5.5): the counterbore's wall, between two
       // caps facing down, was left out of the levels and its floor put on two layers

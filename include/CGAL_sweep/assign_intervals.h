@@ -59,6 +59,9 @@
 ///    another along the sweep is at least one level further; dropped after the sector columns
 ///    where its component has no solution with it);
 ///  - hard counts (user): n_c = N.
+/// After the solve, the straight curves along the sweep of a multisweep's walls are cut at the
+/// heights of the caps' levels they pass (Interval_assignment::curve_pieces), one piece per pair
+/// of successive levels with their difference as its count.
 /// Objective: the weighted relative deviation sum_c |n_c - g_c| / g_c from the goals
 /// g_c = length_c / size, linearised with one continuous variable per absolute value.
 ///
@@ -151,7 +154,9 @@ struct Interval_assignment
   /// pieces in the curve's node order, each (arc-length fraction of the curve at the piece's end,
   /// intervals in the piece), the counts summing to curve_intervals: the curves along the sectors
   /// of a periodic surface with holes (Interval_options::hole_columns), and the flat sides of a
-  /// mapped wall cut at crossing points, are meshed sector by sector.
+  /// mapped wall cut at crossing points, are meshed sector by sector; the straight curves along
+  /// the sweep of a multisweep's walls level by level, a node at the height of every cap level
+  /// they pass (so that each cap's layer is at the cap's height on every wall).
   std::vector<std::vector<std::pair<double, int>>> curve_pieces;
   /// The points where the outlines of two walls of a multisweep cross, seen along the sweep
   /// (internal::multisweep_wall_crossings(): periodic or mapped linking surfaces along the sweep on
@@ -1655,6 +1660,15 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         }
       }
     }
+  // the levels of each multisweep's caps, for the heights of the layers on its walls (below)
+  struct Level_profile
+  {
+    Vector_3 up;
+    std::map<Index, std::size_t> level;  // vertex -> var
+    std::vector<std::pair<std::size_t, std::array<double, 2>>> caps;  // level var, extent along up
+    std::vector<Index> linking;
+  };
+  std::vector<Level_profile> profiles;
   // sweep constraints: levels
   if(opt.sweep_constraints)
     for(const Volume_detection& vd : det.volumes) {
@@ -1740,6 +1754,14 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
               row.terms.emplace_back(a.var, 1.0);
               row.terms.emplace_back(b.var, -1.0);
             }
+      }
+      if(up.squared_length() > 0) {
+        profiles.emplace_back();
+        Level_profile& pr = profiles.back();
+        pr.up = up / std::sqrt(up.squared_length());
+        for(const Cap_span& c : spans) pr.caps.push_back({c.var, {{c.low, c.high}}});
+        for(int id : sw.linking)
+          if(brep.surface_index(id) != invalid_index) pr.linking.push_back(brep.surface_index(id));
       }
       for(int id : sw.linking) {
         Index s = brep.surface_index(id);
@@ -1842,6 +1864,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
           }
         }
       }
+      if(up.squared_length() > 0) profiles.back().level = level;
     }
   r.number_of_variables = P.vars.size();
   r.number_of_constraints = P.rows.size();
@@ -2072,6 +2095,88 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         for(std::size_t t = 0; t < sp.sectors.size(); ++t) pc.emplace_back(sp.ends[t], int(std::lround(value[sector_vars[s][sp.sectors[t]]])));
         if(pc.size() < 2) pc.clear();  // one piece: even spacing
       }
+    }
+    // The curves along the sweep of a multisweep's walls: their nodes at the heights of the caps'
+    // levels that they pass, and evenly between (pieces from level to level), so that the layer
+    // of a cap is at the cap's height on every wall: two walls side by side across a narrow gap
+    // (a slot beside the block's side, a thin rib between pockets of different depths), evenly
+    // spaced each, would put one layer at different heights across the gap and shear its
+    // hexahedra there. A level's height is that of its caps flat across the sweep (their extent
+    // along it within a tenth of the size), dropped where they differ by more; heights must grow
+    // with the levels.
+    for(const Level_profile& pr : profiles) {
+      std::map<long, std::array<double, 3>> at_level;  // level -> lowest, highest, sum of heights, count below
+      std::map<long, std::size_t> caps_at;
+      long base = std::numeric_limits<long>::max();
+      for(const auto& c : pr.caps) base = (std::min)(base, long(std::lround(value[c.first])));
+      for(const auto& c : pr.caps) {
+        if(!(c.second[1] - c.second[0] <= 0.1 * r.size)) continue;
+        const long L = long(std::lround(value[c.first])) - base;
+        const double h = (c.second[0] + c.second[1]) / 2;
+        auto it = at_level.find(L);
+        if(it == at_level.end()) at_level[L] = {{h, h, h}};
+        else { it->second[0] = (std::min)(it->second[0], h); it->second[1] = (std::max)(it->second[1], h); it->second[2] += h; }
+        ++caps_at[L];
+      }
+      std::vector<std::pair<long, double>> prof;
+      for(const auto& e : at_level)
+        if(e.second[1] - e.second[0] <= 0.1 * r.size) prof.emplace_back(e.first, e.second[2] / double(caps_at[e.first]));
+      bool rising = prof.size() > 2;
+      for(std::size_t k = 1; k < prof.size(); ++k) rising = rising && prof[k].second > prof[k - 1].second;
+      if(!rising) continue;
+      std::set<Index> seen;
+      for(Index s : pr.linking)
+        for(const auto& L : brep.surfaces[s].loops)
+          for(const auto& u : L.uses) {
+            const Index c = u.curve;
+            if(!seen.insert(c).second || !r.curve_pieces[c].empty()) continue;
+            const auto& C = brep.curves[c];
+            auto ia = pr.level.find(C.source_vertex), ib = pr.level.find(C.target_vertex);
+            if(ia == pr.level.end() || ib == pr.level.end()) continue;
+            const long La = long(std::lround(value[ia->second])) - base, Lb = long(std::lround(value[ib->second])) - base;
+            const long n = r.curve_intervals[c];
+            if(std::abs(Lb - La) != n || n < 2 || C.nodes.size() < 2) continue;
+            // heights and arc lengths along the curve; its heights must grow from its lower level
+            const double sg = Lb > La ? 1.0 : -1.0;
+            std::vector<double> hh, acc(1, 0.0);
+            for(std::size_t k = 0; k < C.nodes.size(); ++k) {
+              hh.push_back(sg * ((brep.points[C.nodes[k]] - CGAL::ORIGIN) * pr.up));
+              if(k) acc.push_back(acc.back() + std::sqrt(CGAL::squared_distance(brep.points[C.nodes[k - 1]], brep.points[C.nodes[k]])));
+            }
+            bool monotone = acc.back() > 0;
+            for(std::size_t k = 1; k < hh.size() && monotone; ++k) monotone = hh[k] >= hh[k - 1];
+            // along the sweep (within a tenth of the size across it: a drafted or tapered wall's
+            // columns lean, and the imprints its slab maps carry are placed for even layers)
+            bool straight = true;
+            for(std::size_t k = 1; k < C.nodes.size() && straight; ++k) {
+              const Vector_3 d = brep.points[C.nodes[k]] - brep.points[C.nodes[0]];
+              straight = (d - (d * pr.up) * pr.up).squared_length() <= CGAL::square(0.1 * r.size);
+            }
+            if(!monotone || !straight) continue;
+            // the profile's levels strictly between the curve's ends, at the curve's point of that height
+            std::vector<std::pair<double, int>> pieces;
+            const long lo = (std::min)(La, Lb), hi = (std::max)(La, Lb);
+            long last = sg > 0 ? lo : hi;
+            double last_f = 0;
+            std::vector<std::pair<long, double>> along = prof;  // in the curve's node order
+            if(sg < 0) std::reverse(along.begin(), along.end());
+            for(const auto& q : along) {
+              if(q.first <= lo || q.first >= hi) continue;
+              const double h = sg * q.second;  // along the curve's node order
+              if(!(h > hh.front() && h < hh.back())) continue;
+              std::size_t k = 1;
+              while(k + 1 < hh.size() && hh[k] < h) ++k;
+              const double w = hh[k] > hh[k - 1] ? (h - hh[k - 1]) / (hh[k] - hh[k - 1]) : 0.0;
+              const double f = (acc[k - 1] + w * (acc[k] - acc[k - 1])) / acc.back();
+              if(!(f > last_f)) continue;
+              pieces.emplace_back(f, int(std::abs(q.first - last)));
+              last = q.first;
+              last_f = f;
+            }
+            if(pieces.empty()) continue;
+            pieces.emplace_back(1.0, int(std::abs((sg > 0 ? hi : lo) - last)));
+            r.curve_pieces[c] = pieces;
+          }
     }
     r.crossing_nodes.assign(crossings.size(), std::vector<std::pair<Index, std::size_t>>());
     for(Index s = 0; s < ns; ++s) {
