@@ -2146,12 +2146,15 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             bool monotone = acc.back() > 0;
             for(std::size_t k = 1; k < hh.size() && monotone; ++k) monotone = hh[k] >= hh[k - 1];
             // along the sweep (within a tenth of the size across it: a drafted or tapered wall's
-            // columns lean, and the imprints its slab maps carry are placed for even layers)
+            // columns lean, and the imprints its slab maps carry are placed for even layers),
             bool straight = true;
             for(std::size_t k = 1; k < C.nodes.size() && straight; ++k) {
               const Vector_3 d = brep.points[C.nodes[k]] - brep.points[C.nodes[0]];
               straight = (d - (d * pr.up) * pr.up).squared_length() <= CGAL::square(0.1 * r.size);
             }
+            // nor curves of a periodic surface (a window's side in a cylinder's wall: its mesher
+            // puts the rows of its lattice evenly)
+            for(Index t : C.surfaces) straight = straight && det.surfaces[t].scheme != Surface_scheme::PERIODIC;
             if(!monotone || !straight) continue;
             // the profile's levels strictly between the curve's ends, at the curve's point of that height
             std::vector<std::pair<double, int>> pieces;
