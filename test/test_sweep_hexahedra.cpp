@@ -910,7 +910,7 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
 BOOST_AUTO_TEST_CASE(multisweeps_with_a_windowed_wall_and_a_graded_face_are_valid)
 {
   const std::vector<Expected_multisweep> models = {
-      {"geo/multisweep/cylinder_window.msh", 1, 3, {9, 11}, 0.7},
+      {"geo/multisweep/cylinder_window.msh", 1, 3, {9, 11}, 0.68},  // 0.698 (0.704 while small drifts of the slab maps had harmonic cages)
       {"geo/multisweep/cylinder_two_windows.msh", 1, 5, {15, 17}, 0.6},
       {"geo/multisweep/cylinder_t_window.msh", 1, 7, {8, 9, 13}, 0.5},
       {"cad/hexme/msh/i01o_m1.msh", 1, 3, {3}, 0.25},
@@ -1514,7 +1514,7 @@ BOOST_AUTO_TEST_CASE(narrow_gaps_between_walls_get_one_row_of_quads)
 BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
 {
   const std::vector<std::pair<double, Expected_multisweep>> rows = {
-      {0.7, {"geo/multisweep/keyway_holes.msh", 5, 6, {2, 3, 10, 11, 12}, 0.35, 360}},
+      {0.7, {"geo/multisweep/keyway_holes.msh", 5, 6, {2, 3, 10, 11, 12}, 0.35, 364}},
       {0.7, {"geo/multisweep/slot_over_two_holes.msh", 5, 6, {3, 5, 13, 14, 15}, 0.35, 602}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 4, 4, {47}, 0.025, 1404}},
       {1.5, {"cad/gmsh/msh/tutorials/t20.msh", 6, 4, {65}, 0.025, 1404}},

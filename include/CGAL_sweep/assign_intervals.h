@@ -2105,13 +2105,13 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     // along it within a tenth of the size), dropped where they differ by more; heights must grow
     // with the levels.
     for(const Level_profile& pr : profiles) {
-      std::map<long, std::array<double, 3>> at_level;  // level -> lowest, highest, sum of heights, count below
+      std::map<long, std::array<double, 3>> at_level;  // level -> lowest, highest and summed heights of its caps
       std::map<long, std::size_t> caps_at;
-      long base = std::numeric_limits<long>::max();
-      for(const auto& c : pr.caps) base = (std::min)(base, long(std::lround(value[c.first])));
+      double base = std::numeric_limits<double>::max();  // levels from the lowest (a free offset)
+      for(const auto& c : pr.caps) base = (std::min)(base, value[c.first]);
       for(const auto& c : pr.caps) {
         if(!(c.second[1] - c.second[0] <= 0.1 * r.size)) continue;
-        const long L = long(std::lround(value[c.first])) - base;
+        const long L = long(std::lround(value[c.first] - base));
         const double h = (c.second[0] + c.second[1]) / 2;
         auto it = at_level.find(L);
         if(it == at_level.end()) at_level[L] = {{h, h, h}};
@@ -2133,7 +2133,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
             const auto& C = brep.curves[c];
             auto ia = pr.level.find(C.source_vertex), ib = pr.level.find(C.target_vertex);
             if(ia == pr.level.end() || ib == pr.level.end()) continue;
-            const long La = long(std::lround(value[ia->second])) - base, Lb = long(std::lround(value[ib->second])) - base;
+            const long La = long(std::lround(value[ia->second] - base)), Lb = long(std::lround(value[ib->second] - base));
             const long n = r.curve_intervals[c];
             if(std::abs(Lb - La) != n || n < 2 || C.nodes.size() < 2) continue;
             // heights and arc lengths along the curve; its heights must grow from its lower level

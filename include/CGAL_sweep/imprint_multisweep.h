@@ -486,7 +486,10 @@ inline bool smooth_cap_part(const Imprinted_volume& iv, const Slab_component& co
 /// §3.3, eqs. 6-7) inside it, mean value coordinates of all its loops (Hormann & Floater 2006,
 /// eq. 11) outside it, where no cage holds the point (a cap facing down over the slab, a hole).
 /// Both interpolate the loops and reproduce affine maps. Where no column moves across the sweep
-/// (linking surfaces parallel to it) the map is the identity.
+/// (linking surfaces parallel to it) the map is the identity; where they move by less than a
+/// tenth of the loops' shortest edge (the facets of a cylinder's wall along the sweep), mean value
+/// coordinates inside too, without a cage (the cage's Delaunay refinement and factorisation were
+/// half of the imprinting's time on such parts).
 class Layer_frame_map
 {
 public:
@@ -519,6 +522,13 @@ public:
         std::reverse(loops_[l].begin(), loops_[l].end());
         std::reverse(shift_[l].begin(), shift_[l].end());
       }
+    // a drift under a tenth of the loops' shortest edge (the facets of a cylinder's wall): mean
+    // value coordinates everywhere, no cage; both interpolate the loops, and the displacement
+    // there is too small for their difference to matter
+    double shortest = std::numeric_limits<double>::max();
+    for(const auto& L : loops_)
+      for(std::size_t i = 0; i < L.size(); ++i) shortest = (std::min)(shortest, std::sqrt(CGAL::squared_distance(L[i], L[(i + 1) % L.size()])));
+    if(drift_ <= 0.1 * shortest) return;
     for(std::size_t o = 0; o < n; ++o) {
       if(depth[o] % 2) continue;
       std::vector<std::size_t> ids(1, o);
