@@ -1441,16 +1441,24 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
   // the gap and the all-quad mesher fills it with one row of quads (internal::pave_chart(): a
   // narrow strip) instead of paving a sliver. A group of its own per pair, dropped first where
   // its component has no solution with it.
+  // the direction a multisweep's layers climb in: out of its first target (its mean outward
+  // normal); zero for a one-to-one sweep
+  auto multisweep_up = [&](const Sweep_scheme& sw) {
+    if(sw.variety == Sweep_variety::ONE_TO_ONE || sw.targets.empty()) return Vector_3(0, 0, 0);
+    const Index ts = brep.surface_index(sw.targets[0]);
+    const Index vi = brep.volume_index(sw.volume);
+    int o = 1;
+    if(vi != invalid_index)
+      for(const auto& vs : brep.volumes[vi].surfaces)
+        if(vs.surface == ts) o = vs.orientation;
+    return internal::mean_normal(brep, ts) * double(o);
+  };
   std::vector<std::size_t> facing_groups;
   for(const Volume_detection& vd : det.volumes) {
     const Sweep_scheme& sw = vd.sweep;
     if(!opt.hole_columns || !sw.has_sweep() || sw.variety == Sweep_variety::ONE_TO_ONE || sw.targets.empty()) continue;
-    const Index vi = brep.volume_index(sw.volume), ts = brep.surface_index(sw.targets[0]);
-    if(vi == invalid_index || ts == invalid_index) continue;
-    int o = 1;
-    for(const auto& vs : brep.volumes[vi].surfaces)
-      if(vs.surface == ts) o = vs.orientation;
-    const Vector_3 up = internal::mean_normal(brep, ts) * double(o);
+    if(brep.volume_index(sw.volume) == invalid_index || brep.surface_index(sw.targets[0]) == invalid_index) continue;
+    const Vector_3 up = multisweep_up(sw);
     if(!(up.squared_length() > 0)) continue;
     const Vector_3 u = up / std::sqrt(up.squared_length());
     const Vector_3 t0 = std::abs(u.x()) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0);
@@ -1689,16 +1697,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
       // the linking surfaces whose source-side end is the higher one (the wall of a notch, from its
       // floor, a target, up to its ceiling, a source): there the climb is turned round. One-to-one
       // sweeps climb from the source.
-      Vector_3 up(0, 0, 0);
-      if(sw.variety != Sweep_variety::ONE_TO_ONE && !sw.targets.empty()) {
-        const Index ts = brep.surface_index(sw.targets[0]);
-        const Index vi = brep.volume_index(sw.volume);
-        int o = 1;
-        if(vi != invalid_index)
-          for(const auto& vs : brep.volumes[vi].surfaces)
-            if(vs.surface == ts) o = vs.orientation;
-        up = internal::mean_normal(brep, ts) * double(o);
-      }
+      const Vector_3 up = multisweep_up(sw);
       auto height = [&](const std::vector<Index>& cs) {
         double h = 0;
         std::size_t k = 0;
@@ -2105,8 +2104,7 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     // along it within a tenth of the size), dropped where they differ by more; heights must grow
     // with the levels.
     for(const Level_profile& pr : profiles) {
-      std::map<long, std::array<double, 3>> at_level;  // level -> lowest, highest and summed heights of its caps
-      std::map<long, std::size_t> caps_at;
+      std::map<long, std::array<double, 4>> at_level;  // level -> lowest, highest and summed heights of its caps, their number
       double base = std::numeric_limits<double>::max();  // levels from the lowest (a free offset)
       for(const auto& c : pr.caps) base = (std::min)(base, value[c.first]);
       for(const auto& c : pr.caps) {
@@ -2114,13 +2112,17 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         const long L = long(std::lround(value[c.first] - base));
         const double h = (c.second[0] + c.second[1]) / 2;
         auto it = at_level.find(L);
-        if(it == at_level.end()) at_level[L] = {{h, h, h}};
-        else { it->second[0] = (std::min)(it->second[0], h); it->second[1] = (std::max)(it->second[1], h); it->second[2] += h; }
-        ++caps_at[L];
+        if(it == at_level.end()) at_level[L] = {{h, h, h, 1}};
+        else {
+          it->second[0] = (std::min)(it->second[0], h);
+          it->second[1] = (std::max)(it->second[1], h);
+          it->second[2] += h;
+          it->second[3] += 1;
+        }
       }
       std::vector<std::pair<long, double>> prof;
       for(const auto& e : at_level)
-        if(e.second[1] - e.second[0] <= 0.1 * r.size) prof.emplace_back(e.first, e.second[2] / double(caps_at[e.first]));
+        if(e.second[1] - e.second[0] <= 0.1 * r.size) prof.emplace_back(e.first, e.second[2] / e.second[3]);
       bool rising = prof.size() > 2;
       for(std::size_t k = 1; k < prof.size(); ++k) rising = rising && prof[k].second > prof[k - 1].second;
       if(!rising) continue;
