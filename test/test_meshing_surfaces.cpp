@@ -1164,6 +1164,82 @@ BOOST_AUTO_TEST_CASE(the_worst_spot_of_a_paved_mesh_is_lifted_jointly)
   BOOST_CHECK_GT(chart_area(m), 0.);
 }
 
+// A large face (a 4 x 2 plate with a hole of radius 0.5, 360 + 96 boundary nodes: about 20 000
+// free nodes) is smoothed in bands of nodes that share no quad (Chart_node_order), on several
+// threads: the bands partition the nodes, no quad spans two bands, and the mesh is the same, node
+// for node, on one thread and on two.
+BOOST_AUTO_TEST_CASE(large_faces_are_smoothed_in_bands_whatever_the_threads)
+{
+  namespace I = SW::internal;
+  I::Chart_quad_mesh boundary;
+  std::vector<std::vector<std::size_t>> loops(2);
+  auto add = [&](std::size_t l, double x, double y) {
+    loops[l].push_back(boundary.uv.size());
+    boundary.uv.emplace_back(x, y);
+    boundary.fixed.push_back(1);
+  };
+  for(int i = 0; i < 120; ++i) add(0, 4. * i / 120, 0.);
+  for(int i = 0; i < 60; ++i) add(0, 4., 2. * i / 60);
+  for(int i = 0; i < 120; ++i) add(0, 4. - 4. * i / 120, 2.);
+  for(int i = 0; i < 60; ++i) add(0, 0., 2. - 2. * i / 60);
+  for(int i = 0; i < 96; ++i) add(1, 1. + 0.5 * std::cos(-2 * CGAL_PI * i / 96), 1. + 0.5 * std::sin(-2 * CGAL_PI * i / 96));
+  SW::Paving_options one, two;
+  one.number_of_threads = 1;
+  two.number_of_threads = 2;
+  I::Chart_quad_mesh a = boundary, b = boundary;
+  std::string why;
+  BOOST_REQUIRE_MESSAGE(I::pave_chart(a, loops, 1., one, why), why);
+  BOOST_REQUIRE_MESSAGE(I::pave_chart(b, loops, 1., two, why), why);
+  BOOST_REQUIRE_EQUAL(a.uv.size(), b.uv.size());
+  BOOST_REQUIRE_EQUAL(a.quads.size(), b.quads.size());
+  std::size_t same = 0;
+  for(std::size_t k = 0; k < a.uv.size(); ++k) same += a.uv[k] == b.uv[k];
+  BOOST_CHECK_EQUAL(same, a.uv.size());
+  for(std::size_t q = 0; q < a.quads.size(); ++q) BOOST_CHECK(a.quads[q] == b.quads[q]);
+  std::size_t free_nodes = 0;
+  for(char f : a.fixed) free_nodes += !f;
+  BOOST_CHECK_GT(free_nodes, 18000u);
+  BOOST_CHECK_LT(free_nodes, 21000u);
+  BOOST_CHECK_GT(I::min_chart_quality(a), 0.65);
+  BOOST_CHECK_CLOSE(chart_area(a), 8. - 96 * 0.5 * 0.25 * std::sin(2 * CGAL_PI / 96), 1e-6);  // the plate less the polygonal hole
+  // the bands of the final mesh: 2 to 8, every node in one band or the seams, no quad across two
+  const I::Chart_adjacency adj(a);
+  const I::Chart_node_order order(a, adj);
+  BOOST_CHECK_EQUAL(order.bands.size(), 6u);  // an even number, a band per 3000 free nodes
+  std::vector<int> band(a.uv.size(), -2);
+  std::size_t visited = order.seams.size();
+  for(std::size_t v : order.seams) band[v] = -1;
+  for(std::size_t k = 0; k < order.bands.size(); ++k) {
+    visited += order.bands[k].size();
+    BOOST_CHECK_GT(order.bands[k].size(), free_nodes / order.bands.size() / 2);
+    for(std::size_t v : order.bands[k]) band[v] = int(k);
+  }
+  BOOST_CHECK_EQUAL(visited, a.uv.size());
+  BOOST_CHECK_LT(order.seams.size(), a.uv.size() / 10);
+  std::size_t across = 0;
+  for(const auto& q : a.quads) {
+    int seen = -1;
+    for(std::size_t v : q)
+      if(band[v] >= 0) {
+        across += seen >= 0 && seen != band[v];
+        seen = band[v];
+      }
+  }
+  BOOST_CHECK_EQUAL(across, 0u);
+  // a small face is one band, its nodes in order (the smoothing as on one thread)
+  I::Chart_quad_mesh small;
+  const std::vector<std::vector<std::size_t>> square_loop(1, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11});
+  const double square[12][2] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}, {3, 3}, {2, 3}, {1, 3}, {0, 3}, {0, 2}, {0, 1}};
+  for(const auto& p : square) small.uv.emplace_back(p[0], p[1]);
+  small.fixed.assign(12, 1);
+  BOOST_REQUIRE_MESSAGE(I::pave_chart(small, square_loop, 1., two, why), why);
+  const I::Chart_adjacency small_adj(small);
+  const I::Chart_node_order small_order(small, small_adj);
+  BOOST_CHECK_EQUAL(small_order.bands.size(), 1u);
+  BOOST_CHECK(small_order.seams.empty());
+  BOOST_CHECK_EQUAL(small_order.bands[0].size(), small.uv.size());
+}
+
 // A curved face that projects onto no plane one-to-one (a sheet bent round three quarters of a
 // turn, data/geo/meshing/curved_sheet.geo) gets its all-quad mesh in its mean value disk chart:
 // all quads, none folded, the boundary nodes the curve nodes, every node on the face, the face's

@@ -25,7 +25,10 @@
 /// (Knupp 2001) and a pattern search on the worst quads, then, at the mesh's worst spots, a joint
 /// descent of a soft minimum of the corner scaled Jacobians (where the pattern search stops
 /// because lifting the worst quad needs two nodes to move together); the nodes are then mapped
-/// onto the triangulation (barycentric in the chart).
+/// onto the triangulation (barycentric in the chart). A domain of 3000 free nodes or more is
+/// smoothed in bands across its chart whose nodes share no quad, on several threads
+/// (`Paving_options::number_of_threads`; Freitag, Jones & Plassmann 1999), the nodes of the quads
+/// across two bands after them: the mesh does not depend on the number of threads.
 /// A sharp corner (below 120 degrees) that falls on a skipped node (the loop's parity cannot put
 /// every corner on the coarse polygon) is cut by its coarse edge: its two quads would share its
 /// angle (at most sin(t / 2)) and the coarse vertex next to it would keep a quad of nearly 180
@@ -44,6 +47,7 @@
 
 #include <CGAL_sweep/Harmonic_cage_2.h>
 #include <CGAL_sweep/internal/mean_value_map.h>
+#include <CGAL_sweep/internal/parallel.h>
 #include <CGAL_sweep/internal/surface_geometry.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -57,6 +61,7 @@
 #include <boost/graph/max_cardinality_matching.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <list>
@@ -146,21 +151,43 @@ struct Chart_adjacency
     }
     return w;
   }
-  // true when a quad of v has its corner opposite v (the one corner of it that does not move
-  // with v) at or below `bound`, as quad_sj_2() computes it: every position of v then leaves
-  // star_quality(v) at or below `bound`
-  bool opposite_corner_bounds(std::size_t v, double bound) const
+  // corner k of quad Q, as quad_sj_2() computes it
+  double corner_quality(const std::array<std::size_t, 4>& Q, int k) const
   {
+    const SPoint_2 &p = m.uv[Q[std::size_t(k)]], &a = m.uv[Q[std::size_t((k + 1) % 4)]], &b = m.uv[Q[std::size_t((k + 3) % 4)]];
+    const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
+    const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+    return l > 0 ? (ax * by - ay * bx) / l : 0.;
+  }
+  int corner_of(const std::array<std::size_t, 4>& Q, std::size_t v) const
+  {
+    int kv = 0;
+    while(Q[std::size_t(kv)] != v) ++kv;
+    return kv;
+  }
+  // The worst corner opposite v in the quads of v (1 where there is none): the one corner of each
+  // quad that does not move with v. star_quality(v) is the least of it and moving_quality(v),
+  // so a move of v never lifts star_quality(v) above it.
+  double opposite_corner_quality(std::size_t v) const
+  {
+    double w = 1;
+    for(std::size_t q : vq[v]) w = (std::min)(w, corner_quality(m.quads[q], (corner_of(m.quads[q], v) + 2) % 4));
+    return w;
+  }
+  // The worst of the other corners of the quads of v (three per quad), returning as soon as one
+  // is at or below `bound`, like star_quality(); the smoothers that move v alone compute only
+  // these (a quarter of the corners fewer).
+  double moving_quality(std::size_t v, double bound = -2) const
+  {
+    double w = 1;
     for(std::size_t q : vq[v]) {
-      const auto& Q = m.quads[q];
-      int kv = 0;
-      while(Q[std::size_t(kv)] != v) ++kv;
-      const SPoint_2 &p = m.uv[Q[std::size_t((kv + 2) % 4)]], &a = m.uv[Q[std::size_t((kv + 3) % 4)]], &b = m.uv[Q[std::size_t((kv + 1) % 4)]];
-      const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
-      const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
-      if((l > 0 ? (ax * by - ay * bx) / l : 0.) <= bound) return true;
+      const int kv = corner_of(m.quads[q], v);
+      for(int k : {kv, (kv + 1) % 4, (kv + 3) % 4}) {
+        w = (std::min)(w, corner_quality(m.quads[q], k));
+        if(w <= bound) return w;
+      }
     }
-    return false;
+    return w;
   }
   // Calls f(role, ux, uy, wx, wy) for every corner of the quads of v whose term moves with v, u =
   // a - p and w = b - p being the edge vectors from the corner p to its next (a) and previous (b)
@@ -186,55 +213,120 @@ struct Chart_adjacency
   }
 };
 
+// The order in which the smoothers below visit the nodes of a chart mesh. A mesh of fewer than
+// 3000 free nodes is one band: its nodes in increasing order. A larger one is cut across the
+// longer side of its chart into an even number of bands (2 to 8) of as many free nodes each; a
+// node all of whose quads lie in its band is visited with its band, the nodes of the quads
+// across two bands (the seams) after all bands, in increasing order. Nodes of two bands share no
+// quad, so the bands are smoothed at once on several threads (the independent sets of Freitag,
+// Jones & Plassmann 1999, "A parallel algorithm for mesh smoothing", SIAM J. Sci. Comput. 20(6),
+// §3), one thread per band at a time, each band in increasing order. The bands depend on the mesh
+// alone, so the smoothed mesh does not depend on the number of threads.
+struct Chart_node_order
+{
+  std::vector<std::vector<std::size_t>> bands;
+  std::vector<std::size_t> seams;
+
+  Chart_node_order(const Chart_quad_mesh& m, const Chart_adjacency& adj)
+  {
+    const std::size_t n = m.uv.size();
+    std::size_t free_nodes = 0;
+    double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    double hi[2] = {-lo[0], -lo[1]};
+    for(std::size_t v = 0; v < n; ++v) {
+      if(m.fixed[v]) continue;
+      ++free_nodes;
+      lo[0] = (std::min)(lo[0], m.uv[v].x()); hi[0] = (std::max)(hi[0], m.uv[v].x());
+      lo[1] = (std::min)(lo[1], m.uv[v].y()); hi[1] = (std::max)(hi[1], m.uv[v].y());
+    }
+    const std::size_t k = free_nodes < 3000 ? 1 : (std::max<std::size_t>)(2, (std::min<std::size_t>)(8, (free_nodes / 3000) & ~std::size_t(1)));
+    bands.resize(k);
+    if(k == 1) {
+      for(std::size_t v = 0; v < n; ++v) bands[0].push_back(v);
+      return;
+    }
+    const int axis = hi[1] - lo[1] > hi[0] - lo[0] ? 1 : 0;
+    auto coord = [&](std::size_t v) { return axis ? m.uv[v].y() : m.uv[v].x(); };
+    std::vector<double> t;
+    for(std::size_t v = 0; v < n; ++v)
+      if(!m.fixed[v]) t.push_back(coord(v));
+    std::sort(t.begin(), t.end());
+    std::vector<double> cuts;
+    for(std::size_t b = 1; b < k; ++b) cuts.push_back(t[b * t.size() / k]);
+    std::vector<std::size_t> band(n);
+    for(std::size_t v = 0; v < n; ++v) band[v] = std::size_t(std::upper_bound(cuts.begin(), cuts.end(), coord(v)) - cuts.begin());
+    for(std::size_t v = 0; v < n; ++v) {
+      bool seam = false;
+      for(std::size_t q : adj.vq[v])
+        for(std::size_t u : m.quads[q]) seam = seam || band[u] != band[v];
+      (seam ? seams : bands[band[v]]).push_back(v);
+    }
+  }
+  // f(v) for every node: the bands on `threads` threads, then the seams
+  template <class F>
+  void visit(unsigned threads, const F& f) const
+  {
+    if(bands.size() == 1) for(std::size_t v : bands[0]) f(v);
+    else parallel_for(bands.size(), threads, [&](std::size_t b) { for(std::size_t v : bands[b]) f(v); });
+    for(std::size_t v : seams) f(v);
+  }
+};
+
 // Guarded Laplacian smoothing of the free nodes: a node moves to the mean of its edge
-// neighbours (or halfway) only when the worst scaled Jacobian of its quads does not drop.
-inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
+// neighbours (or halfway) only when the worst scaled Jacobian of its quads does not drop. The
+// nodes are visited in the order of Chart_node_order (on `threads` threads for large meshes).
+inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations, unsigned threads = 1)
 {
   const std::size_t n = m.uv.size();
   const Chart_adjacency adj(m);
+  const Chart_node_order order(m, adj);
   const auto& vq = adj.vq;
   const auto& nb = adj.nb;
   // Each pass below is deterministic in a node's position and in the nodes of its quads: a node
   // that a pass left where it was is skipped by the next passes of the same kind until it or one
   // of the nodes of its quads moves (`settled`), which gives the same result at a fraction of
-  // the work.
+  // the work. (A node of a band unsettles only nodes of its band and its seams.)
   std::vector<char> settled(n, 0);
   auto unsettle = [&](std::size_t v) {
     for(std::size_t q : vq[v])
       for(std::size_t u : m.quads[q]) settled[u] = 0;
   };
   for(int it = 0; it < iterations; ++it) {
-    for(std::size_t v = 0; v < n; ++v) {
-      if(m.fixed[v] || nb[v].empty() || settled[v]) continue;
+    order.visit(threads, [&](std::size_t v) {
+      if(m.fixed[v] || nb[v].empty() || settled[v]) return;
       double sx = 0, sy = 0;
       for(std::size_t u : nb[v]) { sx += m.uv[u].x(); sy += m.uv[u].y(); }
       const SPoint_2 old = m.uv[v], target(sx / nb[v].size(), sy / nb[v].size());
+      // (the corners opposite v are at or above q0 and do not move: the moving ones decide)
       const double q0 = adj.star_quality(v);
       m.uv[v] = target;
-      if(adj.star_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
+      if(adj.moving_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); return; }
       m.uv[v] = SPoint_2((old.x() + target.x()) / 2, (old.y() + target.y()) / 2);
-      if(adj.star_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); continue; }
+      if(adj.moving_quality(v, std::nextafter(q0, -3.)) >= q0) { unsettle(v); return; }
       m.uv[v] = old;
       settled[v] = 1;
-    }
+    });
   }
   // then the quads below 0.9: each of their free corners moves down the gradient of the sum of
   // the condition numbers of the corner Jacobians of its quads, (|a|^2 + |b|^2) / (2 det[a b])
   // for the edge vectors a, b of a corner (Knupp 2001, "Algebraic mesh quality metrics", §5): a
   // barrier (no move inverts a corner) that is 1 for a square corner and grows with skew and with
   // stretch, so that the angles a node's quads share open evenly and no edge collapses
-  auto energy = [&](std::size_t v) {
+  // Only the terms of the corners that move with v are summed (the corner opposite v in each of
+  // its quads does not: the line search compares sums of the others); infinite where a corner
+  // is inverted or nearly flat (det < 1e-6 |a| |b|), the opposite ones too with `all_corners`.
+  auto energy = [&](std::size_t v, bool all_corners) {
     double e = 0;
-    SPoint_2 x[4];
     for(std::size_t q : vq[v]) {
-      for(int k = 0; k < 4; ++k) x[k] = m.uv[m.quads[q][k]];
+      const auto& Q = m.quads[q];
+      const int ko = (adj.corner_of(Q, v) + 2) % 4;
       for(int k = 0; k < 4; ++k) {
-        const SPoint_2 &p = x[k], &a = x[(k + 1) % 4], &b = x[(k + 3) % 4];
+        if(k == ko && !all_corners) continue;
+        const SPoint_2 &p = m.uv[Q[std::size_t(k)]], &a = m.uv[Q[std::size_t((k + 1) % 4)]], &b = m.uv[Q[std::size_t((k + 3) % 4)]];
         const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
         const double la = ax * ax + ay * ay, lb = bx * bx + by * by, det = ax * by - ay * bx;
-        const double l = std::sqrt(la * lb);
-        if(!(l > 0) || det < 1e-6 * l) return std::numeric_limits<double>::infinity();
-        e += (la + lb) / (2 * det);
+        if(!(la * lb > 0) || det < 0 || det * det < 1e-12 * la * lb) return std::numeric_limits<double>::infinity();
+        if(k != ko) e += (la + lb) / (2 * det);
       }
     }
     return e;
@@ -255,7 +347,7 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
   };
   std::fill(settled.begin(), settled.end(), 0);
   for(int it = 0; it < iterations; ++it) {
-    bool moved = false;
+    std::atomic<bool> moved(false);
     std::vector<char> cand(n, 0);
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
@@ -263,25 +355,25 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
       if(quad_sj_2(x, 0.9) < 0.9)
         for(std::size_t v : q) cand[v] = !m.fixed[v];
     }
-    for(std::size_t v = 0; v < n; ++v) {
-      if(!cand[v] || settled[v]) continue;
+    order.visit(threads, [&](std::size_t v) {
+      if(!cand[v] || settled[v]) return;
       settled[v] = 1;
       double len = 0;
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
       const SPoint_2 c = m.uv[v];
-      const double e0 = energy(v);
-      if(!std::isfinite(e0)) continue;
+      const double e0 = energy(v, true);
+      if(!std::isfinite(e0)) return;
       double g[2];
       gradient(v, g);
       const double gl = std::sqrt(g[0] * g[0] + g[1] * g[1]);
-      if(!(gl > 0)) continue;
+      if(!(gl > 0)) return;
       for(double t = 0.25 * len; t > 0.004 * len; t /= 2) {
         m.uv[v] = SPoint_2(c.x() - t * g[0] / gl, c.y() - t * g[1] / gl);
-        if(energy(v) < e0 - 1e-12) { moved = true; unsettle(v); break; }
+        if(energy(v, false) < e0 - 1e-12) { moved.store(true, std::memory_order_relaxed); unsettle(v); break; }
         m.uv[v] = c;
       }
-    }
+    });
     if(!moved) break;
   }
   // then the worst quads: a pattern search on each free corner of a quad below 0.8 maximises the
@@ -289,27 +381,27 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
   // squeezed quad next to a short boundary edge)
   std::fill(settled.begin(), settled.end(), 0);
   for(int round = 0; round < 2 * iterations; ++round) {
-    std::vector<std::size_t> cand;
+    std::vector<char> cand(n, 0);
+    bool any = false;
     SPoint_2 x[4];
     for(const auto& q : m.quads) {
       for(int k = 0; k < 4; ++k) x[k] = m.uv[q[k]];
       if(quad_sj_2(x, 0.8) < 0.8)
         for(std::size_t v : q)
-          if(!m.fixed[v]) cand.push_back(v);
+          if(!m.fixed[v]) cand[v] = 1, any = true;
     }
-    if(cand.empty()) break;
-    std::sort(cand.begin(), cand.end());
-    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-    bool moved = false;
-    for(std::size_t v : cand) {
-      if(settled[v]) continue;
+    if(!any) break;
+    std::atomic<bool> moved(false);
+    order.visit(threads, [&](std::size_t v) {
+      if(!cand[v] || settled[v]) return;
       settled[v] = 1;
       double len = 0;
       for(std::size_t u : nb[v]) len += std::sqrt(CGAL::squared_distance(m.uv[u], m.uv[v]));
       len /= double(nb[v].size());
       double best = adj.star_quality(v);
       // a quad of v whose corner opposite v is at or below the bound: no move of v lifts it
-      if(adj.opposite_corner_bounds(v, best + 1e-6)) continue;
+      const double still = adj.opposite_corner_quality(v);
+      if(still <= best + 1e-6) return;
       for(double d = 0.25 * len; d > 0.01 * len; d /= 2) {
         bool improved = true;
         while(improved) {
@@ -318,13 +410,13 @@ inline void smooth_chart_mesh(Chart_quad_mesh& m, int iterations)
           static const double dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071, 0.7071}, {-0.7071, 0.7071}, {0.7071, -0.7071}, {-0.7071, -0.7071}};
           for(const auto& dd : dir) {
             m.uv[v] = SPoint_2(c.x() + d * dd[0], c.y() + d * dd[1]);
-            double q = adj.star_quality(v, best + 1e-6);
-            if(q > best + 1e-6) { best = q; improved = true; moved = true; unsettle(v); break; }
+            const double q = (std::min)(still, adj.moving_quality(v, best + 1e-6));
+            if(q > best + 1e-6) { best = q; improved = true; moved.store(true, std::memory_order_relaxed); unsettle(v); break; }
             m.uv[v] = c;
           }
         }
       }
-    }
+    });
     if(!moved) break;
   }
 }
@@ -833,7 +925,7 @@ inline bool pave_chart_by_matching(Chart_quad_mesh& cq, const std::vector<std::v
   if(!join_leftover_triangles(cq, elem)) { reason = "the triangles left over by the matching could not be joined"; return false; }
   cq.quads.clear();
   for(const auto& e : elem) cq.quads.push_back({{e[0], e[1], e[2], e[3]}});
-  smooth_chart_mesh(cq, opt.smoothing_iterations);
+  smooth_chart_mesh(cq, opt.smoothing_iterations, threads_or_all_cores(opt.number_of_threads));
   if(!(min_chart_quality(cq) > 0)) { reason = "a quad of the matched triangles folds"; return false; }
   return true;
 }
@@ -1185,7 +1277,7 @@ inline bool pave_chart_by_split(Chart_quad_mesh& cq, const std::vector<std::vect
   if(corner_quads_made) *corner_quads_made = !corner_quads.empty();
   node_angle.resize(cq.uv.size(), 2 * CGAL_PI);
   relieve_crowded_nodes(cq, node_angle);
-  smooth_chart_mesh(cq, opt.smoothing_iterations);
+  smooth_chart_mesh(cq, opt.smoothing_iterations, threads_or_all_cores(opt.number_of_threads));
   // every fine boundary node must be used (else the refinement lost a boundary edge)
   {
     std::vector<char> used(cq.uv.size(), 0);
