@@ -7,6 +7,7 @@
 #include <CGAL_sweep/Mean_value_cage_2.h>
 #include <CGAL_sweep/project_loops_to_plane.h>
 #include <CGAL_sweep/propagate_inner_loops.h>
+#include <CGAL_sweep/internal/sweep/layer_maps.h>
 
 #include <CGAL/Barycentric_coordinates_2/Delaunay_domain_2.h>
 #include <CGAL/Barycentric_coordinates_2/Harmonic_coordinates_2.h>
@@ -169,6 +170,54 @@ BOOST_AUTO_TEST_CASE(affine_cage_motion_is_reproduced)
   BOOST_TEST(e_fast < 1e-9);
   BOOST_TEST(e_bound < 1e-9);
   BOOST_TEST(e_mv < 1e-9);
+}
+
+// The layer maps of the sweeps (internal/sweep/layer_maps.h) on a disc (a boss's top: 24 nodes on
+// a circle of radius 1, 60 inner nodes): a layer moved by a rigid motion and a tilt is reproduced
+// by both the harmonic and the mean value map; a layer whose nodes wobble by a twentieth of an edge
+// (the facets of a cylinder; the inner nodes are within 0.75 of the centre) moves them by less
+// than a tenth of the wobble, the two maps within a twentieth of it of each other.
+BOOST_AUTO_TEST_CASE(harmonic_and_mean_value_layer_maps_agree_on_a_disc)
+{
+  typedef K::Point_3 P3;
+  typedef std::vector<std::vector<P3>> Loops_3;
+  const int n = 24;
+  Loops_3 ref(1);
+  for(int i = 0; i < n; ++i) ref[0].emplace_back(std::cos(2 * CGAL_PI * i / n), std::sin(2 * CGAL_PI * i / n), 0.);
+  std::vector<P3> inner;
+  for(int r = 1; r <= 5; ++r)
+    for(int j = 0; j < 12; ++j) inner.emplace_back(0.15 * r * std::cos(2 * CGAL_PI * (j + 0.5 * r) / 12), 0.15 * r * std::sin(2 * CGAL_PI * (j + 0.5 * r) / 12), 0.);
+  CGAL::Sweep::internal::Harmonic_layer_map<K> hm(ref, inner);
+  CGAL::Sweep::internal::Mean_value_layer_map<K> mv(ref, inner);
+  // rigid: rotated by 30 degrees about z, lifted by 2 and tilted (z = 2 + 0.1 x)
+  auto rigid = [](const P3& p) {
+    const double c = std::cos(CGAL_PI / 6), s = std::sin(CGAL_PI / 6);
+    const double x = c * p.x() - s * p.y(), y = s * p.x() + c * p.y();
+    return P3(x, y, 2 + 0.1 * x);
+  };
+  const double edge = 2 * std::sin(CGAL_PI / n), wobble = edge / 20;
+  std::vector<Loops_3> layers(2, Loops_3(1));
+  for(int i = 0; i < n; ++i) {
+    layers[0][0].push_back(rigid(ref[0][std::size_t(i)]));
+    const double w = 1 + (i % 2 ? wobble : -wobble);
+    layers[1][0].emplace_back(w * ref[0][std::size_t(i)].x(), w * ref[0][std::size_t(i)].y(), 1.);
+  }
+  std::vector<std::vector<P3>> a, b;
+  hm.map(layers, a);
+  mv.map(layers, b);
+  BOOST_REQUIRE_EQUAL(a.size(), 2u);
+  BOOST_REQUIRE_EQUAL(b.size(), 2u);
+  double rigid_error = 0, moved = 0, apart = 0;
+  for(std::size_t j = 0; j < inner.size(); ++j) {
+    const P3 q = rigid(inner[j]);
+    rigid_error = (std::max)(rigid_error, std::sqrt((std::max)(CGAL::squared_distance(a[0][j], q), CGAL::squared_distance(b[0][j], q))));
+    const P3 flat(inner[j].x(), inner[j].y(), 1.);
+    moved = (std::max)(moved, std::sqrt((std::max)(CGAL::squared_distance(a[1][j], flat), CGAL::squared_distance(b[1][j], flat))));
+    apart = (std::max)(apart, std::sqrt(CGAL::squared_distance(a[1][j], b[1][j])));
+  }
+  BOOST_TEST(rigid_error < 1e-9);
+  BOOST_TEST(moved < 0.1 * wobble);
+  BOOST_TEST(apart < 0.05 * wobble);
 }
 
 BOOST_AUTO_TEST_CASE(interpolation_at_cage_vertices_and_edges)

@@ -263,7 +263,8 @@ inline std::vector<Slab_component> transition_components(const Imprinted_volume&
 
 /// Positions of the movable nodes of a slab component on node layers `ks` (each in the slab):
 /// harmonic coordinates on the component's cage in the arrangement's plane, morphed with the
-/// loops of each layer (Cai & Tautges 2014, eqs. 3-7). \throws Sweep_failure, Input_error.
+/// loops of each layer (Cai & Tautges 2014, eqs. 3-7); mean value coordinates for a small
+/// component of one convex loop that the layers move little (below). \throws Sweep_failure, Input_error.
 inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_volume& iv, const Slab_component& c,
                                                                  const Sweep_mesh& mesh, const std::vector<std::size_t>& ks)
 {
@@ -296,7 +297,7 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
   typedef Faceted_brep::Vector_3 Vector_3;
   const Vector_3 up = iv.up / std::sqrt(iv.up.squared_length()), e1 = iv.e1 / std::sqrt(iv.e1.squared_length()),
                  e2 = iv.e2 / std::sqrt(iv.e2.squared_length());
-  double drift = 0, edges = 0;
+  double drift = 0, edges = 0, shortest = std::numeric_limits<double>::max();
   std::size_t nedges = 0;
   for(std::size_t i = 0; i < ks.size(); ++i)
     for(std::size_t l = 0; l < c.loops.size(); ++l)
@@ -305,13 +306,41 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
         const SPoint_2& a = iv.uv[c.loops[l][j]];
         drift = (std::max)(drift, std::sqrt(CGAL::square(p * e1 - a.x()) + CGAL::square(p * e2 - a.y())));
         if(i == 0) {
-          edges += std::sqrt(CGAL::squared_distance(a, iv.uv[c.loops[l][(j + 1) % c.loops[l].size()]]));
+          const double e = std::sqrt(CGAL::squared_distance(a, iv.uv[c.loops[l][(j + 1) % c.loops[l].size()]]));
+          edges += e;
+          shortest = (std::min)(shortest, e);
           ++nedges;
         }
       }
   const double edge = nedges ? edges / double(nedges) : 0;
   const int steps = drift > 0.5 * edge ? int((std::min)(16., std::ceil(drift / (0.5 * edge)))) : 1;
   if(steps == 1) {
+    // A small convex part moved by less than a tenth of its loop's shortest edge (a round boss's
+    // top, a rectangular pocket's floor, on walls along the sweep): mean value coordinates, as the
+    // slab maps do for such moves (Layer_frame_map), without the cage's refinement and
+    // factorisation, which cost more than the closed form below 2e5 pairs of a node and a loop
+    // vertex. Only one convex loop: its mean value coordinates are positive (Floater 2003); on
+    // other loops they are not, and the nodes they place near a reflex corner or a hole are worse.
+    auto convex = [&]() {
+      if(c.loops.size() != 1) return false;
+      const auto& L = c.loops[0];
+      int sign = 0;
+      for(std::size_t j = 0; j < L.size(); ++j) {
+        const SPoint_2 &p = iv.uv[L[(j + L.size() - 1) % L.size()]], &q = iv.uv[L[j]], &r = iv.uv[L[(j + 1) % L.size()]];
+        const double ax = q.x() - p.x(), ay = q.y() - p.y(), bx = r.x() - q.x(), by = r.y() - q.y();
+        const double turn = ax * by - ay * bx, scale = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+        if(std::abs(turn) <= 1e-9 * scale) continue;
+        const int t = turn > 0 ? 1 : -1;
+        if(sign && t != sign) return false;
+        sign = t;
+      }
+      return true;
+    };
+    if(drift <= 0.1 * shortest && double(inner.size()) * double(nedges) <= 2e5 && convex()) {
+      Mean_value_layer_map<SK> map(ref, inner);
+      map.map(layers, out);
+      return out;
+    }
     Harmonic_layer_map<SK> map(ref, inner);
     map.map(layers, out);
     return out;

@@ -10,14 +10,19 @@
 ///  - `Harmonic_layer_map`: harmonic coordinates on the multiply-connected cage of the reference
 ///    loops (Cai & Tautges 2014, §3.3, eqs. 6-7), bound once, one Laplace solve per layer for the
 ///    in-plane coordinates and the change of height;
+///  - `Mean_value_layer_map`: mean value coordinates of the reference loops (Hormann & Floater
+///    2006, eq. 11), in closed form: no domain mesh to refine and factor, a pass over the loops'
+///    vertices per point; for small moves of small layers (they can be negative on non-convex
+///    loops, and nothing bounds a large move's fold);
 ///  - `Affine_layer_map`: the least-squares affine map between the two sets of loops (the "matrix
 ///    method" of Shepherd et al. 2000, §3.1.1, after Knupp 1998; least-squares form of Roca,
 ///    Sarrate & Huerta 2005), in the projected planes: a 2x3 matrix for (u, v) and an affine change
 ///    of height.
-/// Both reproduce rigid motions (translations, rotations, the layers of revolved and twisted sweeps)
+/// All reproduce rigid motions (translations, rotations, the layers of revolved and twisted sweeps)
 /// and affine maps of planar layers exactly.
 
 #include <CGAL_sweep/Harmonic_cage_2.h>
+#include <CGAL_sweep/Mean_value_cage_2.h>
 #include <CGAL_sweep/project_loops_to_plane.h>
 
 #include <Eigen/Dense>
@@ -149,6 +154,41 @@ public:
 private:
   std::unique_ptr<Harmonic_cage_2<Kernel> > cage_;
   typename Harmonic_cage_2<Kernel>::Located_points located_;
+};
+
+/// Mean value morph of the interior nodes (Hormann & Floater 2006, eq. 11), same interface as
+/// Harmonic_layer_map.
+template <class Kernel>
+class Mean_value_layer_map : public Layer_map_base<Kernel>
+{
+  typedef Layer_map_base<Kernel> Base;
+
+public:
+  typedef typename Base::Point_3 Point_3;
+  typedef typename Base::Loops_3 Loops_3;
+
+  /// \throws Input_error when the projected reference loops are not a valid cage or an interior
+  /// point projects outside it.
+  Mean_value_layer_map(const Loops_3& loops, const std::vector<Point_3>& interior) : Base(loops, interior)
+  {
+    if(this->points_.empty()) return;
+    const Mean_value_cage_2<Kernel> cage(this->loops_);
+    phi_ = cage.bind(this->points_).phi;
+  }
+
+  void map(const std::vector<Loops_3>& layers, std::vector<std::vector<Point_3> >& out)
+  {
+    out.assign(layers.size(), std::vector<Point_3>());
+    if(this->points_.empty()) return;
+    for(std::size_t k = 0; k < layers.size(); ++k) {
+      Loop_plane_3<Kernel> plane;
+      const Eigen::MatrixXd X = phi_ * this->cage_values(layers[k], plane);
+      this->lift(plane, X, out[k]);
+    }
+  }
+
+private:
+  Eigen::MatrixXd phi_;
 };
 
 /// Least-squares affine map between the reference loops and a layer's loops, in their planes.
