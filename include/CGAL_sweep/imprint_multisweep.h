@@ -95,6 +95,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <type_traits>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -261,12 +262,24 @@ inline std::vector<Slab_component> transition_components(const Imprinted_volume&
                          "on layer " + std::to_string(t), int(t));
 }
 
+/// The maps of slab components that morph_slab_component() has bound, by the components' loops
+/// and movable nodes: one sweep meets the same component on several slabs and cap layers (a
+/// cross-section that a cap beside it does not change) and binds it once. A map's nodes depend on
+/// its input alone, so they are those of a map bound for each call.
+struct Slab_map_cache
+{
+  typedef std::pair<std::vector<std::vector<std::uint32_t>>, std::vector<std::uint32_t>> Key;
+  std::map<Key, std::unique_ptr<Harmonic_layer_map<SK>>> harmonic;
+  std::map<Key, std::unique_ptr<Mean_value_layer_map<SK>>> mean_value;
+};
+
 /// Positions of the movable nodes of a slab component on node layers `ks` (each in the slab):
 /// harmonic coordinates on the component's cage in the arrangement's plane, morphed with the
 /// loops of each layer (Cai & Tautges 2014, eqs. 3-7); mean value coordinates for a small
 /// component of one convex loop that the layers move little (below). \throws Sweep_failure, Input_error.
 inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_volume& iv, const Slab_component& c,
-                                                                 const Sweep_mesh& mesh, const std::vector<std::size_t>& ks)
+                                                                 const Sweep_mesh& mesh, const std::vector<std::size_t>& ks,
+                                                                 Slab_map_cache* cache = nullptr)
 {
   typedef std::vector<std::vector<SPoint_3>> Loops_3;
   auto lift = [&](std::uint32_t a) { return SPoint_3(iv.uv[a].x(), iv.uv[a].y(), 0.); };
@@ -336,13 +349,21 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
       }
       return true;
     };
-    if(drift <= 0.1 * shortest && double(inner.size()) * double(nedges) <= 2e5 && convex()) {
-      Mean_value_layer_map<SK> map(ref, inner);
-      map.map(layers, out);
-      return out;
-    }
-    Harmonic_layer_map<SK> map(ref, inner);
-    map.map(layers, out);
+    auto bound = [&](auto& table) {
+      typedef typename std::decay<decltype(table)>::type::mapped_type::element_type Map;
+      if(!cache) {
+        Map map(ref, inner);
+        map.map(layers, out);
+        return;
+      }
+      auto& slot = table[Slab_map_cache::Key(c.loops, c.movable)];
+      if(!slot) slot.reset(new Map(ref, inner));
+      slot->map(layers, out);
+    };
+    Slab_map_cache none;
+    Slab_map_cache& maps = cache ? *cache : none;
+    if(drift <= 0.1 * shortest && double(inner.size()) * double(nedges) <= 2e5 && convex()) bound(maps.mean_value);
+    else bound(maps.harmonic);
     return out;
   }
   // Large moves: the positions are propagated (Cai & Tautges 2014, Algorithm 2) through steps of

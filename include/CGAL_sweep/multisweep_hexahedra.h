@@ -129,9 +129,10 @@ inline Volume_hexahedra sweep_imprinted_volume(const Imprinted_volume& iv, Sweep
   const Mesh_node_index base = Mesh_node_index(mesh.nodes.size());
   std::vector<SPoint_3> extra;
   try {
+    Slab_map_cache maps;
     auto place = [&](const Slab_component& c, const std::vector<std::size_t>& ks) {
       if(c.movable.empty() || ks.empty()) return;
-      const std::vector<std::vector<SPoint_3>> pos = morph_slab_component(iv, c, mesh, ks);
+      const std::vector<std::vector<SPoint_3>> pos = morph_slab_component(iv, c, mesh, ks, &maps);
       for(std::size_t i = 0; i < ks.size(); ++i)
         for(std::size_t j = 0; j < c.movable.size(); ++j) {
           const U a = c.movable[j];
