@@ -91,7 +91,8 @@ struct Paving_options
   bool adaptive_split = true;
   /// Threads for paving several domains at once (0: all cores): the paved source of a one-to-one
   /// volume while its linking surfaces are meshed (mesh_surfaces()), the faces of a multisweep's
-  /// arrangement (imprint_multisweep.h). The meshes do not depend on it.
+  /// arrangement (imprint_multisweep.h); and for smoothing the bands of one domain of 3000 free
+  /// nodes or more (Chart_node_order). The meshes do not depend on it.
   unsigned number_of_threads = 0;
 };
 
