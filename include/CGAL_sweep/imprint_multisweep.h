@@ -349,19 +349,14 @@ inline std::vector<std::vector<SPoint_3>> morph_slab_component(const Imprinted_v
       }
       return true;
     };
+    // without a cache, the map is bound in one of this call's own
+    Slab_map_cache own;
+    Slab_map_cache& maps = cache ? *cache : own;
     auto bound = [&](auto& table) {
-      typedef typename std::decay<decltype(table)>::type::mapped_type::element_type Map;
-      if(!cache) {
-        Map map(ref, inner);
-        map.map(layers, out);
-        return;
-      }
       auto& slot = table[Slab_map_cache::Key(c.loops, c.movable)];
-      if(!slot) slot.reset(new Map(ref, inner));
+      if(!slot) slot.reset(new typename std::decay<decltype(*slot)>::type(ref, inner));
       slot->map(layers, out);
     };
-    Slab_map_cache none;
-    Slab_map_cache& maps = cache ? *cache : none;
     if(drift <= 0.1 * shortest && double(inner.size()) * double(nedges) <= 2e5 && convex()) bound(maps.mean_value);
     else bound(maps.harmonic);
     return out;

@@ -106,16 +106,22 @@ struct Chart_quad_mesh
   std::vector<std::array<std::size_t, 4>> quads;
 };
 
+// Scaled Jacobian of the corner p of a planar quad whose next corner is a and previous one b
+// (0 where an edge has no length).
+inline double corner_sj_2(const SPoint_2& p, const SPoint_2& a, const SPoint_2& b)
+{
+  const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
+  const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+  return l > 0 ? (ax * by - ay * bx) / l : 0.;
+}
+
 // Scaled Jacobian of a planar quad (the least of its four corners). With `bound`, it returns as
 // soon as a corner is at or below `bound` (the caller only asks whether the quad is above it).
 inline double quad_sj_2(const SPoint_2* x, double bound = -2)
 {
   double m = 1;
   for(int i = 0; i < 4; ++i) {
-    const SPoint_2 &p = x[i], &a = x[(i + 1) % 4], &b = x[(i + 3) % 4];
-    const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
-    const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
-    m = (std::min)(m, l > 0 ? (ax * by - ay * bx) / l : 0.);
+    m = (std::min)(m, corner_sj_2(x[i], x[(i + 1) % 4], x[(i + 3) % 4]));
     if(m <= bound) return m;
   }
   return m;
@@ -155,10 +161,7 @@ struct Chart_adjacency
   // corner k of quad Q, as quad_sj_2() computes it
   double corner_quality(const std::array<std::size_t, 4>& Q, int k) const
   {
-    const SPoint_2 &p = m.uv[Q[std::size_t(k)]], &a = m.uv[Q[std::size_t((k + 1) % 4)]], &b = m.uv[Q[std::size_t((k + 3) % 4)]];
-    const double ax = a.x() - p.x(), ay = a.y() - p.y(), bx = b.x() - p.x(), by = b.y() - p.y();
-    const double l = std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
-    return l > 0 ? (ax * by - ay * bx) / l : 0.;
+    return corner_sj_2(m.uv[Q[std::size_t(k)]], m.uv[Q[std::size_t((k + 1) % 4)]], m.uv[Q[std::size_t((k + 3) % 4)]]);
   }
   int corner_of(const std::array<std::size_t, 4>& Q, std::size_t v) const
   {
