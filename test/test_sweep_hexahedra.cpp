@@ -1356,8 +1356,12 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_wall_outlines_cross_are_meshed)
 // In a block drafted on every side (tapered_holes_drafted_block.geo: the cone and the hole;
 // drafted_block_holes_crossing.geo: two straight holes) the cross-section shrinks between the
 // walls, and the two facing nodes stand apart by that shrinking (the lower one carried up by an
-// affine map); with a straight through hole beside them (steep_drafted_block_through_hole.geo) no
-// affine map fits, and two straight holes are projected straight along the sweep as before.
+// affine map). With a straight through hole beside them no affine map fits (the block's sides move
+// inward, the through hole's wall does not): the lower node is carried up by the harmonic map of
+// the cross-sections, for two straight holes (steep_drafted_block_through_hole.geo) as for a cone
+// and a hole (drafted_block_crossing_through_hole.geo, refused while only affine maps carried the
+// outline; drafted_block_cone_under_hole_two_through_holes.geo, the cone from the bottom, two
+// through holes; steep_drafted_block_cone_through_hole.geo, the block's sides moving 0.2 inward).
 BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
 {
   struct Case { const char* file; int volume; std::vector<int> imprinted; std::size_t hexahedra; double min_quality; bool tapered, carried; };
@@ -1369,7 +1373,10 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
                        Case{"geo/multisweep/tapered_holes_both_sides.msh", 4, {3, 5, 9, 10}, 4164, 0.32, true, false},
                        Case{"geo/multisweep/tapered_holes_drafted_block.msh", 4, {2, 4, 9, 10}, 2803, 0.2, true, true},
                        Case{"geo/multisweep/drafted_block_holes_crossing.msh", 4, {2, 4, 9, 10}, 2772, 0.6, false, true},
-                       Case{"geo/multisweep/steep_drafted_block_through_hole.msh", 4, {2, 4, 10, 11}, 2579, 0.27, false, false}})
+                       Case{"geo/multisweep/steep_drafted_block_through_hole.msh", 4, {2, 4, 10, 11}, 2412, 0.3, false, true},
+                       Case{"geo/multisweep/drafted_block_crossing_through_hole.msh", 4, {2, 4, 10, 11}, 3163, 0.2, true, true},
+                       Case{"geo/multisweep/drafted_block_cone_under_hole_two_through_holes.msh", 4, {2, 4, 11, 12}, 3347, 0.2, true, true},
+                       Case{"geo/multisweep/steep_drafted_block_cone_through_hole.msh", 4, {2, 4, 10, 11}, 2537, 0.2, true, true}})
     BOOST_TEST_CONTEXT(c.file)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC);
@@ -1386,7 +1393,7 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
         const double facing = std::hypot(p[1].x() - p[2].x(), p[1].y() - p[2].y());
         if(c.carried) {
           BOOST_TEST(facing > 1e-3);
-          BOOST_TEST(facing < 0.05);
+          BOOST_TEST(facing < 0.15);
         } else
           BOOST_TEST(facing < 1e-3);
         // the tapered wall's far node is off the crossing seen along z
@@ -1531,23 +1538,22 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
     }
 }
 
-// What imprinting refuses, with the reason: a tapered wall's imprints that cross where the linking
-// surfaces between the two walls are not along the sweep and do not move by one affine map (the
-// holes of tapered_holes_drafted_block with a straight through hole beside them: the block's sides
-// move inward and the through hole's wall does not, so the slab maps move the imprints in a way
-// not known before meshing).
+// What imprinting refuses, with the reason: imprints that cross away from the columns put at
+// their crossing points. countersunk_hole_crossing at 0.6 times its default size (0.39): a column
+// of the bore (under the countersink's cone, r 0.6) that the interval assignment gives as a
+// crossing column stands 0.23 from the crossing seen along z, and the bore's loop and the bottom
+// hole's imprint cross between nodes.
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
-  const std::vector<std::pair<std::string, std::string> > cases = {
-      {"geo/multisweep/drafted_block_crossing_through_hole.msh", "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"},
-  };
-  for(const auto& c : cases)
-    BOOST_TEST_CONTEXT(c.first)
+  struct Case { const char* file; double size; const char* reason; };
+  for(const Case& c : {Case{"geo/multisweep/countersunk_hole_crossing.msh", 0.234,
+                            "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"}})
+    BOOST_TEST_CONTEXT(c.file << " at size " << c.size)
     {
-      const auto r = run_model(c.first, Sweep_placement::HARMONIC);
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC, 1, c.size);
       BOOST_TEST(r->surfaces.imprinted.empty());
       BOOST_REQUIRE(r->surfaces.skipped.size() == 1u);
-      BOOST_TEST(r->surfaces.skipped[0].reason.find(c.second) != std::string::npos, r->surfaces.skipped[0].reason);
+      BOOST_TEST(r->surfaces.skipped[0].reason.find(c.reason) != std::string::npos, r->surfaces.skipped[0].reason);
       BOOST_TEST(r->surfaces.mesh.volumes.empty());
       BOOST_TEST(r->hex.volumes[0].status == Hex_status::MULTISWEEP);
     }

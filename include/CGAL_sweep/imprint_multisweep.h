@@ -38,8 +38,9 @@
 ///     The same holds for a mapped wall whose two sides across the sweep are one curve each (a side
 ///     of a pocket or a slot over a hole from the other side): its sides are cut at the crossing
 ///     points; and for a tapered or drafted wall, whose crossing points are taken on its loop
-///     nearer the other wall, where the linking surfaces between the two are along the sweep or
-///     move by one affine map (internal::multisweep_wall_crossings()). An outline that passes
+///     nearer the other wall, where the linking surfaces between the two are along the sweep, or
+///     carried there by the affine or else the harmonic map of the cross-sections between the two
+///     (internal::multisweep_wall_crossings()). An outline that passes
 ///     close by another's vertex without crossing it gets a column there (internal::Wall_near_point).
 ///     Other crossings are refused: they would need new curve nodes.
 ///  4. **Surface matching** (Algorithm 5): a face of the arrangement is inside the material
@@ -1306,9 +1307,11 @@ inline Imprinted_volume imprint_volume(const Faceted_brep& brep, Index vi, const
     if(drift > 0.25 * shortest)
       why += "the linking surfaces are not parallel to the sweep (the columns move up to " + std::to_string(drift) +
              " across it): a tapered wall's imprint crosses another wall's only at the columns put where its loop nearer "
-             "that wall crosses the other's outline, with every linking surface between the two along the sweep or all "
-             "of them moving by one affine map (internal::multisweep_wall_crossings()); other crossings of tapered or "
-             "turning layers are not supported";
+             "that wall crosses the other's outline, the other's carried up by the map of the cross-sections between the "
+             "two (internal::multisweep_wall_crossings(): straight, affine or harmonic; no map where a linking surface "
+             "between them ends there or is neither along the sweep nor a wall with two flat loops), and there only "
+             "where the slab maps meet the crossing within a quarter of the arrangement's shortest edge; other "
+             "crossings of tapered or turning layers are not supported";
     else
       why += "imprints cross away from the columns that the interval assignment puts where the outlines of two walls "
              "along the sweep cross (internal::multisweep_wall_crossings(): periodic linking surfaces, or mapped ones whose "

@@ -15,11 +15,16 @@
 /// (internal::periodic_hole_sectors(), internal::mapped_wall_sectors()).
 
 #include <CGAL_sweep/Faceted_brep.h>
+#include <CGAL_sweep/Harmonic_cage_2.h>
 #include <CGAL_sweep/detect_sweep.h>
 #include <CGAL_sweep/internal/surface_measures.h>
 
+#include <CGAL/Polygon_2_algorithms.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -97,8 +102,14 @@ inline bool mapped_wall_sides(const Faceted_brep& brep, const Detection_result& 
 /// walls is along it (the slab maps of the imprinting are then the identity there). Where they
 /// are not, but move together by one affine map of the plane (a block drafted on every side), the
 /// lower wall's near loop is carried up by that map (the slab maps reproduce affine motions) and
-/// compared with the upper one's; other motions give no crossing. Such a pair needs both near
-/// loops flat across the sweep (within `0.1 size`) and gives no crossing otherwise. A pair gives
+/// compared with the upper one's. Where no affine map fits (the drafted block's sides move inward
+/// and a straight through hole beside the walls does not), it is carried up by the harmonic map of
+/// the cross-sections between the two heights, which is what the slab maps are up to their
+/// discretisation; where that map cannot be built either (a surface over the heights that ends
+/// between them, or that is neither along the sweep nor a wall with two flat loops), two walls
+/// along the sweep are compared as projected straight along it and a tapered one gives no
+/// crossing. Such a pair needs both near loops flat across the sweep (within `0.1 size`) and gives
+/// no crossing otherwise. A pair gives
 /// none where its outlines meet at less than 10 degrees (outlines that run together), where two
 /// closed outlines meet an odd number of times (a tangency), or where a
 /// crossing is within `size / 16` of an end of an open outline (it would be a vertex of the wall,
@@ -260,6 +271,42 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         if(!straight[k] && spans[k].first < hi - eps && spans[k].second > lo + eps) return false;
       return true;
     };
+    // the point of polyline `uv` at arc-length fraction t (closed: around)
+    auto at_fraction = [](const std::vector<P2>& uv, bool closed, double t) {
+      const std::size_t n = uv.size(), m = closed ? n : n - 1;
+      double total = 0;
+      for(std::size_t i = 0; i < m; ++i) total += std::hypot(uv[(i + 1) % n].first - uv[i].first, uv[(i + 1) % n].second - uv[i].second);
+      double goal = t * total;
+      for(std::size_t i = 0; i < m; ++i) {
+        const P2 &a = uv[i], &b = uv[(i + 1) % n];
+        const double l = std::hypot(b.first - a.first, b.second - a.second);
+        if(goal <= l || i + 1 == m) {
+          const double u = l > 0 ? (std::min)(1.0, goal / l) : 0.0;
+          return P2(a.first + u * (b.first - a.first), a.second + u * (b.second - a.second));
+        }
+        goal -= l;
+      }
+      return uv.front();
+    };
+    // the point of closed polyline `uv` in direction th from c
+    auto at_angle = [](const std::vector<P2>& uv, const P2& c, double th, P2& out) {
+      const double dx = std::cos(th), dy = std::sin(th);
+      double best = -1;
+      for(std::size_t i = 0; i < uv.size(); ++i) {
+        const P2 &a = uv[i], &b = uv[(i + 1) % uv.size()];
+        const double ex = b.first - a.first, ey = b.second - a.second, den = dx * ey - dy * ex;
+        if(!(std::abs(den) > 0)) continue;
+        const double wx = a.first - c.first, wy = a.second - c.second;
+        const double r = (wx * ey - wy * ex) / den, u = (wx * dy - wy * dx) / den;
+        if(u >= 0 && u <= 1 && r > best) { best = r; out = P2(c.first + r * dx, c.second + r * dy); }
+      }
+      return best > 0;
+    };
+    auto centroid = [](const std::vector<P2>& uv) {
+      double x = 0, y = 0;
+      for(const P2& p : uv) { x += p.first; y += p.second; }
+      return P2(x / double(uv.size()), y / double(uv.size()));
+    };
     // The affine map of the plane that takes the cross-section at height g0 to the one at g1 where
     // the linking surfaces over those heights move so (a block drafted on every side): the slab
     // maps of the imprinting reproduce affine motions of their loops (harmonic and mean value
@@ -272,42 +319,6 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
     struct Affine { double a[2][3]; P2 operator()(const P2& p) const { return P2(a[0][0] * p.first + a[0][1] * p.second + a[0][2], a[1][0] * p.first + a[1][1] * p.second + a[1][2]); } };
     auto gap_map = [&](double g0, double g1, double eps, Affine& M) {
       std::vector<std::pair<P2, P2>> pairs;
-      // the point of polyline `uv` at arc-length fraction t (closed: around)
-      auto at_fraction = [](const std::vector<P2>& uv, bool closed, double t) {
-        const std::size_t n = uv.size(), m = closed ? n : n - 1;
-        double total = 0;
-        for(std::size_t i = 0; i < m; ++i) total += std::hypot(uv[(i + 1) % n].first - uv[i].first, uv[(i + 1) % n].second - uv[i].second);
-        double goal = t * total;
-        for(std::size_t i = 0; i < m; ++i) {
-          const P2 &a = uv[i], &b = uv[(i + 1) % n];
-          const double l = std::hypot(b.first - a.first, b.second - a.second);
-          if(goal <= l || i + 1 == m) {
-            const double u = l > 0 ? (std::min)(1.0, goal / l) : 0.0;
-            return P2(a.first + u * (b.first - a.first), a.second + u * (b.second - a.second));
-          }
-          goal -= l;
-        }
-        return uv.front();
-      };
-      // the point of closed polyline `uv` in direction th from c
-      auto at_angle = [](const std::vector<P2>& uv, const P2& c, double th, P2& out) {
-        const double dx = std::cos(th), dy = std::sin(th);
-        double best = -1;
-        for(std::size_t i = 0; i < uv.size(); ++i) {
-          const P2 &a = uv[i], &b = uv[(i + 1) % uv.size()];
-          const double ex = b.first - a.first, ey = b.second - a.second, den = dx * ey - dy * ex;
-          if(!(std::abs(den) > 0)) continue;
-          const double wx = a.first - c.first, wy = a.second - c.second;
-          const double r = (wx * ey - wy * ex) / den, u = (wx * dy - wy * dx) / den;
-          if(u >= 0 && u <= 1 && r > best) { best = r; out = P2(c.first + r * dx, c.second + r * dy); }
-        }
-        return best > 0;
-      };
-      auto centroid = [](const std::vector<P2>& uv) {
-        double x = 0, y = 0;
-        for(const P2& p : uv) { x += p.first; y += p.second; }
-        return P2(x / double(uv.size()), y / double(uv.size()));
-      };
       for(std::size_t k = 0; k < spans.size(); ++k) {
         if(!(spans[k].first < g1 - eps && spans[k].second > g0 + eps)) continue;
         if(wall_of[k] == std::size_t(-1)) {
@@ -375,6 +386,156 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       }
       return true;
     };
+    // Where no affine map fits (a drafted block's sides move inward and a straight through hole
+    // beside the walls stays put), the harmonic map of the cross-sections: the slab maps of the
+    // imprinting are harmonic maps of the layers' loops (Cai & Tautges 2014, §3, eqs. 6-7), so an
+    // imprint crosses the heights between two walls by the harmonic map that takes the
+    // cross-section at g0 to the one at g1, the boundary moved as above (a wall along the sweep
+    // stays put, a tapered wall's points move along its columns). The cross-section's loops are the
+    // linking surfaces sliced at mid-height; each point of the slice is carried to g0 and to g1,
+    // and the harmonic cage on the g0 loops (Harmonic_cage_2) morphs `in` (points at g0) onto the
+    // g1 loops. It differs from the imprinting's own maps by their discretisation only: the
+    // imprinting unites the columns of a crossing within a quarter of its shortest edge
+    // (mesh_surfaces.h, internal::same_arrangement_columns()). False where a surface over the
+    // heights does not span them, is no wall with two flat loops there and does not stand along the
+    // sweep, or where the slice does not close into loops holding `in`.
+    auto gap_cage = [&](double g0, double g1, double eps, const std::vector<P2>& in, std::vector<P2>& out) {
+      const double gm = 0.5 * (g0 + g1);
+      // per slicing surface: how a point of its slice at gm moves to heights g0 and g1
+      struct Slicer { Index s; std::size_t wall; };
+      std::vector<Slicer> slicers;
+      for(std::size_t k = 0; k < spans.size(); ++k) {
+        if(!(spans[k].first < g1 - eps && spans[k].second > g0 + eps)) continue;
+        if(!(spans[k].first <= g0 + eps && spans[k].second >= g1 - eps)) return false;  // a level between
+        std::size_t w = wall_of[k];
+        if(w == std::size_t(-1) || walls[w].along) {
+          if(w == std::size_t(-1) && !straight[k]) return false;
+          w = std::size_t(-1);
+        } else {
+          const Wall& W = walls[w];
+          if(!W.flat[0] || !W.flat[1] || !(std::abs(W.level[1] - W.level[0]) > 0) ||
+             (std::min)(W.level[0], W.level[1]) > g0 + eps || (std::max)(W.level[0], W.level[1]) < g1 - eps)
+            return false;
+        }
+        slicers.push_back(Slicer{linking_index[k], w});
+      }
+      // a point p of wall W's slice at gm, carried along W's column to heights h0 and h1
+      auto carry_on_wall = [&](const Wall& W, const P2& p, P2& q0, P2& q1) {
+        auto lerp = [&](const P2& a, const P2& b, double h) {
+          const double f = (h - W.level[0]) / (W.level[1] - W.level[0]);
+          return P2(a.first + f * (b.first - a.first), a.second + f * (b.second - a.second));
+        };
+        if(W.closed) {
+          const P2 c0 = centroid(W.uv[0]), c1 = centroid(W.uv[1]), c = lerp(c0, c1, gm);
+          const double th = std::atan2(p.second - c.second, p.first - c.first);
+          P2 a, b;
+          if(!at_angle(W.uv[0], c0, th, a) || !at_angle(W.uv[1], c1, th, b)) return false;
+          q0 = lerp(a, b, g0);
+          q1 = lerp(a, b, g1);
+          return true;
+        }
+        // the fraction along the wall's sides nearest p at gm (the sides run opposite ways)
+        const int n = 256;
+        double best = 1e300, t = 0;
+        for(int i = 0; i <= n; ++i) {
+          const double ti = double(i) / n;
+          const P2 m = lerp(at_fraction(W.uv[0], false, ti), at_fraction(W.uv[1], false, 1.0 - ti), gm);
+          const double d2 = CGAL::square(m.first - p.first) + CGAL::square(m.second - p.second);
+          if(d2 < best) { best = d2; t = ti; }
+        }
+        const P2 a = at_fraction(W.uv[0], false, t), b = at_fraction(W.uv[1], false, 1.0 - t);
+        q0 = lerp(a, b, g0);
+        q1 = lerp(a, b, g1);
+        return true;
+      };
+      // the slice: a point on every triangle edge crossing gm, a segment per triangle
+      std::map<std::pair<Node_index, Node_index>, std::size_t> point_of_edge;
+      std::vector<P2> pt;
+      std::vector<std::size_t> pt_slicer;
+      std::vector<std::vector<std::size_t>> seg_of_point;
+      std::vector<std::array<std::size_t, 2>> segs;
+      for(std::size_t si = 0; si < slicers.size(); ++si)
+        for(Index t : brep.surfaces[slicers[si].s].triangles) {
+          const auto& tr = brep.triangles[t];
+          std::size_t ends[2], ne = 0;
+          for(int e = 0; e < 3; ++e) {
+            const Node_index a = tr[e], b = tr[(e + 1) % 3];
+            const double ha = height(a), hb = height(b);
+            if((ha >= gm) == (hb >= gm)) continue;
+            const auto key = std::make_pair((std::min)(a, b), (std::max)(a, b));
+            auto it = point_of_edge.find(key);
+            if(it == point_of_edge.end()) {
+              const double f = (gm - ha) / (hb - ha);
+              const P2 pa = project(a), pb = project(b);
+              it = point_of_edge.emplace(key, pt.size()).first;
+              pt.emplace_back(pa.first + f * (pb.first - pa.first), pa.second + f * (pb.second - pa.second));
+              pt_slicer.push_back(si);
+              seg_of_point.emplace_back();
+            }
+            if(ne < 2) ends[ne] = it->second;
+            ++ne;
+          }
+          if(ne != 2) continue;
+          seg_of_point[ends[0]].push_back(segs.size());
+          seg_of_point[ends[1]].push_back(segs.size());
+          segs.push_back({ends[0], ends[1]});
+        }
+      for(const auto& sp : seg_of_point)
+        if(sp.size() != 2) return false;  // the slice does not close
+      typedef Faceted_brep::Kernel CK;
+      typedef Harmonic_cage_2<CK>::Loops Cage_loops;
+      Cage_loops at0, at1;
+      std::vector<char> used(segs.size(), 0);
+      for(std::size_t s0 = 0; s0 < segs.size(); ++s0) {
+        if(used[s0]) continue;
+        std::vector<std::size_t> loop;
+        std::size_t s = s0, p = segs[s0][0];
+        while(!used[s]) {
+          used[s] = 1;
+          loop.push_back(p);
+          p = segs[s][0] == p ? segs[s][1] : segs[s][0];
+          s = seg_of_point[p][0] == s ? seg_of_point[p][1] : seg_of_point[p][0];
+        }
+        at0.emplace_back();
+        at1.emplace_back();
+        for(std::size_t q : loop) {
+          P2 q0 = pt[q], q1 = pt[q];
+          const std::size_t w = slicers[pt_slicer[q]].wall;
+          if(w != std::size_t(-1) && !carry_on_wall(walls[w], pt[q], q0, q1)) return false;
+          // points closer than 1e-6 size are one cage vertex
+          if(!at0.back().empty() && std::hypot(at0.back().back().x() - q0.first, at0.back().back().y() - q0.second) < 1e-6 * size)
+            continue;
+          at0.back().emplace_back(q0.first, q0.second);
+          at1.back().emplace_back(q1.first, q1.second);
+        }
+        while(at0.back().size() > 1 && CGAL::squared_distance(at0.back().front(), at0.back().back()) < CGAL::square(1e-6 * size)) {
+          at0.back().pop_back();
+          at1.back().pop_back();
+        }
+        if(at0.back().size() < 3) return false;
+      }
+      if(at0.empty()) return false;
+      // the outer loop first: the largest area
+      std::size_t outer = 0;
+      double largest = -1;
+      for(std::size_t l = 0; l < at0.size(); ++l) {
+        const double a = std::abs(CGAL::polygon_area_2(at0[l].begin(), at0[l].end(), CK()));
+        if(a > largest) { largest = a; outer = l; }
+      }
+      std::swap(at0[0], at0[outer]);
+      std::swap(at1[0], at1[outer]);
+      try {
+        Harmonic_cage_2<CK> cage(at0);
+        std::vector<CK::Point_2> q;
+        for(const P2& p : in) q.emplace_back(p.first, p.second);
+        const std::vector<CK::Point_2> moved = cage.morph(at1, q);
+        out.clear();
+        for(const auto& m : moved) out.emplace_back(m.x(), m.y());
+      } catch(const std::exception&) {
+        return false;  // loops that cross, or a point of `in` outside the cross-section
+      }
+      return true;
+    };
     std::set<Node_index> vertex_node;
     if(near)
       for(const auto& v : brep.vertices) vertex_node.insert(v.node);
@@ -396,23 +557,28 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         const double g0 = below ? A.hi : B.hi, g1 = below ? B.lo : A.lo;
         const bool clear = overlapping || clear_between(g0, g1, eps);
         Affine M;
-        bool carry = false;
+        bool carry = false, caged = false;
+        std::vector<P2> carried;  // the lower wall's outline at the upper wall's height
         if(!overlapping && (!A.along || !B.along || !clear)) {
           // a wall along the sweep keeps its first loop (the same outline seen along it)
           ka = A.along ? 0 : (A.level[1] > A.level[0]) == below ? 1 : 0;
           kb = B.along ? 0 : (B.level[1] > B.level[0]) == below ? 0 : 1;
           if(!A.flat[ka] || !B.flat[kb]) continue;
           carry = !clear && gap_map(g0, g1, eps, M);
-          // two walls along the sweep whose gap has no affine map: projected straight, as before
-          if(!clear && !carry && (!A.along || !B.along)) continue;
+          // over a gap with no affine map: carried by the harmonic map of the gap; where that
+          // fails, two walls along the sweep are projected straight along it, and a tapered one
+          // gives no crossing
+          if(!clear && !carry) {
+            caged = gap_cage(g0, g1, eps, below ? A.uv[ka] : B.uv[kb], carried);
+            if(!caged && (!A.along || !B.along)) continue;
+          }
         }
         if(!done.insert(std::make_pair((std::min)(A.s, B.s), (std::max)(A.s, B.s))).second) continue;
         std::vector<Wall_crossing> found;
         bool grazing = false;
-        std::vector<P2> carried;  // the lower wall's outline at the upper wall's height
         if(carry)
           for(const P2& p : (below ? A.uv[ka] : B.uv[kb])) carried.push_back(M(p));
-        const std::vector<P2>&Au = carry && below ? carried : A.uv[ka], &Bu = carry && !below ? carried : B.uv[kb];
+        const std::vector<P2>&Au = (carry || caged) && below ? carried : A.uv[ka], &Bu = (carry || caged) && !below ? carried : B.uv[kb];
         const std::vector<Node_index>&Al = A.loop[ka], &Bl = B.loop[kb];
         const std::size_t na = Au.size(), nb = Bu.size();
         // how far along an open outline a crossing is, from either end
