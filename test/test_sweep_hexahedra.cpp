@@ -1407,27 +1407,43 @@ BOOST_AUTO_TEST_CASE(multisweeps_whose_tapered_wall_outlines_cross_are_meshed)
 
 // Two walls stacked on one loop whose outline crosses another wall's: a countersunk hole from the
 // top (a bore under a cone, both crossing a hole from the bottom at the same points;
-// countersunk_hole_crossing.geo). The bottom hole's wall gets one column at each point for both
-// crossings (internal::periodic_hole_sectors(): extra points that close share a break): seen along
-// z the crossing nodes below the cone's rim stand at two points only.
+// countersunk_hole_crossing.geo) or from the bottom (the cone under the bore, a hole from the top;
+// countersunk_from_below_crossing_hole.geo). The other hole's wall gets one column at each point
+// for both crossings (internal::periodic_hole_sectors(): extra points that close share a break),
+// and the bore, whose loop at the cone is a curve that the cone's sectors already cut, takes the
+// cone's sectors: every crossing has a node on both of the other hole's loops, on both of the
+// bore's and on the cone's far loop (before, the bore's other loop was spaced evenly and its
+// columns twisted off the crossing: countersunk_hole_crossing was refused at 0.6 and 1.6 times its
+// size). Seen along z the crossing nodes off the cone's far loop stand at two points only. The
+// cone and the bore are no pair of crossing outlines: at the loop they share, their facets would
+// cross at every node (countersunk_from_below_crossing_hole was refused so).
 BOOST_AUTO_TEST_CASE(walls_stacked_on_one_loop_cross_at_shared_columns)
 {
-  const auto r = run_model("geo/multisweep/countersunk_hole_crossing.msh", Sweep_placement::HARMONIC);
-  const auto& ia = r->surfaces.intervals;
-  BOOST_REQUIRE(ia.feasible);
-  BOOST_REQUIRE_EQUAL(ia.crossing_nodes.size(), 4u);  // bore x hole and cone x hole, twice each
-  const Sweep_mesh& m = r->surfaces.mesh;
-  std::vector<std::pair<double, double>> points;
-  for(const auto& cn : ia.crossing_nodes)
-    for(const auto& x : cn) {
-      const Sweep_mesh::Point_3& p = m.nodes[r->surfaces.curves.curve_nodes[x.first][x.second]];
-      if(p.z() > 2.6 + 1e-9) continue;  // the cone's rim, off the crossing seen along z
-      bool seen = false;
-      for(const auto& q : points) seen = seen || std::hypot(q.first - p.x(), q.second - p.y()) < 1e-3;
-      if(!seen) points.emplace_back(p.x(), p.y());
+  struct Case { const char* file; double size; int volume; double far_z; bool far_above; std::vector<int> imprinted; std::size_t hexahedra; };
+  for(const Case& c : {Case{"geo/multisweep/countersunk_hole_crossing.msh", 0, 5, 2.6, true, {3, 5, 10, 11}, 3521},
+                       Case{"geo/multisweep/countersunk_hole_crossing.msh", 0.234, 5, 2.6, true, {3, 5, 10, 11}, 15720},
+                       Case{"geo/multisweep/countersunk_from_below_crossing_hole.msh", 0, 5, 0.5, false, {3, 5, 9, 11}, 3599}})
+    BOOST_TEST_CONTEXT(c.file << " at size " << c.size)
+    {
+      const auto r = run_model(c.file, Sweep_placement::HARMONIC, 1, c.size);
+      const auto& ia = r->surfaces.intervals;
+      BOOST_REQUIRE(ia.feasible);
+      BOOST_REQUIRE_EQUAL(ia.crossing_nodes.size(), 4u);  // bore x hole and cone x hole, twice each
+      const Sweep_mesh& m = r->surfaces.mesh;
+      std::vector<std::pair<double, double>> points;
+      for(const auto& cn : ia.crossing_nodes) {
+        BOOST_TEST(cn.size() == 5u);  // the hole's two loops, the bore's two, the cone's far one
+        for(const auto& x : cn) {
+          const Sweep_mesh::Point_3& p = m.nodes[r->surfaces.curves.curve_nodes[x.first][x.second]];
+          if(c.far_above ? p.z() > c.far_z + 1e-9 : p.z() < c.far_z - 1e-9) continue;  // off the crossing seen along z
+          bool seen = false;
+          for(const auto& q : points) seen = seen || std::hypot(q.first - p.x(), q.second - p.y()) < 1e-3;
+          if(!seen) points.emplace_back(p.x(), p.y());
+        }
+      }
+      BOOST_TEST(points.size() == 2u);
+      check_multisweep_row(*r, Expected_multisweep{c.file, c.volume, 4, c.imprinted, 0.2, c.hexahedra});
     }
-  BOOST_TEST(points.size() == 2u);
-  check_multisweep_row(*r, Expected_multisweep{"geo/multisweep/countersunk_hole_crossing.msh", 5, 4, {3, 5, 10, 11}, 0.19, 3521});
 }
 
 // Outlines that pass close by a vertex without crossing (internal::Wall_near_point): a hole from the
@@ -1538,16 +1554,15 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
     }
 }
 
-// What imprinting refuses, with the reason: imprints that cross away from the columns put at
-// their crossing points. countersunk_hole_crossing at 0.6 times its default size (0.39): a column
-// of the bore (under the countersink's cone, r 0.6) that the interval assignment gives as a
-// crossing column stands 0.23 from the crossing seen along z, and the bore's loop and the bottom
-// hole's imprint cross between nodes.
+// What imprinting refuses, with the reason: imprints that cross where no column is put. A
+// 45-degree countersink is a cap (countersink_cap_crossing_hole.geo): the bottom hole's outline
+// crosses the bore's (a wall: columns there) and also the countersink's outer rim, an edge
+// between two caps, which would need new curve nodes.
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   struct Case { const char* file; double size; const char* reason; };
-  for(const Case& c : {Case{"geo/multisweep/countersunk_hole_crossing.msh", 0.234,
-                            "cross each other (2 crossing points): the linking surfaces are not parallel to the sweep"}})
+  for(const Case& c : {Case{"geo/multisweep/countersink_cap_crossing_hole.msh", 0,
+                            "cross each other (2 crossing points): imprints cross away from the columns"}})
     BOOST_TEST_CONTEXT(c.file << " at size " << c.size)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC, 1, c.size);

@@ -1226,6 +1226,57 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
     }
     sector_spans[s] = spans;
   };
+  // wall s takes the sectors of the wall o whose sectors span a curve of `spans` (s's own cut, see
+  // below): every span of s on a curve that o spans must end where o's does (within 1e-3 of the
+  // curve), which maps each sector of s to one of o's; s's other curves get o's counts through
+  // that map, and its crossing points o's breaks. False, changing nothing, where they differ.
+  auto adopt_sectors = [&](Index s, const std::vector<internal::Periodic_sector_span>& spans) {
+    Index o = invalid_index;
+    for(const auto& sp : spans)
+      if(spanned_curve[sp.curve])
+        for(Index w = 0; w < ns && o == invalid_index; ++w)
+          for(const auto& q : sector_spans[w])
+            if(q.curve == sp.curve) o = w;
+    if(o == invalid_index || o == s || column_group[o] == std::size_t(-1)) return false;
+    std::map<std::size_t, std::size_t> sector_to, break_to;
+    for(const auto& sp : spans) {
+      if(!spanned_curve[sp.curve]) continue;
+      const internal::Periodic_sector_span* q = nullptr;
+      for(const auto& x : sector_spans[o])
+        if(x.curve == sp.curve) q = &x;
+      if(!q || q->sectors.size() != sp.sectors.size() || q->breaks.size() != sp.breaks.size()) return false;
+      for(std::size_t t = 0; t < sp.sectors.size(); ++t) {
+        if(!(std::abs(q->ends[t] - sp.ends[t]) <= 1e-3)) return false;
+        auto a = sector_to.emplace(sp.sectors[t], q->sectors[t]);
+        if(a.first->second != q->sectors[t]) return false;
+      }
+      for(std::size_t t = 0; t < sp.breaks.size(); ++t) {
+        auto a = break_to.emplace(sp.breaks[t], q->breaks[t]);
+        if(a.first->second != q->breaks[t]) return false;
+      }
+    }
+    for(const auto& sp : spans)
+      for(std::size_t sec : sp.sectors)
+        if(!sector_to.count(sec)) return false;
+    for(std::size_t b : crossing_breaks[s])
+      if(!break_to.count(b)) return false;
+    for(internal::Periodic_sector_span sp : spans) {
+      if(spanned_curve[sp.curve]) continue;
+      for(std::size_t& sec : sp.sectors) sec = sector_to[sec];
+      for(std::size_t& b : sp.breaks) b = break_to.count(b) ? break_to[b] : std::size_t(-1);
+      spanned_curve[sp.curve] = 1;
+      P_t::Row& R = P.add_row(0, 0, column_group[o]);
+      R.terms.emplace_back(sp.curve, 1.0);
+      for(std::size_t sec : sp.sectors) R.terms.emplace_back(sector_vars[o][sec], -1.0);
+      sector_spans[o].push_back(sp);
+    }
+    for(std::size_t k = 0; k < crossing_breaks[s].size(); ++k) {
+      crossing_ids[o].push_back(crossing_ids[s][k]);
+      crossing_breaks[o].push_back(break_to[crossing_breaks[s][k]]);
+    }
+    crossing_breaks[s].clear();
+    return true;
+  };
   // surface constraints
   std::vector<std::size_t> surface_group(ns, 0), simple_group(ns, std::size_t(-1));
   for(Index s = 0; s < ns; ++s) {
@@ -1356,9 +1407,16 @@ inline Interval_assignment assign_intervals(const Faceted_brep& brep, const Dete
         return internal::periodic_hole_sectors(brep, s, sc.directions, f0, f1, 0.25 * 2 * CGAL_PI * r.size / rim, widths, spans, pts,
                                                &crossing_breaks[s]);
       };
-      if(opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) && cut_wall(s, sectors) &&
-         widths.size() > 1 &&
-         std::none_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
+      const bool cut = opt.hole_columns && rim > 0 && (S.loops.size() > 2 || multisweep_linking[s]) && cut_wall(s, sectors) &&
+                       widths.size() > 1;
+      if(cut && std::any_of(spans.begin(), spans.end(), [&](const internal::Periodic_sector_span& sp) { return spanned_curve[sp.curve]; })) {
+        // a wall stacked on a loop of another wall with sectors (a counterbore's bore under a
+        // countersink's cone: the rim is one curve of both): where the two walls cut that curve
+        // alike, this wall takes the other's sectors, its other loop spanned by the same counts,
+        // so that its columns stand at the same angles (else its own loop's nodes are spaced
+        // evenly and its columns twist away from the crossing points on the shared one)
+        if(!adopt_sectors(s, spans)) crossing_breaks[s].clear();
+      } else if(cut) {
         std::vector<double> goals;
         for(double w : widths) goals.push_back((std::max)(1.0, w / (2 * CGAL_PI) * rim / r.size));
         add_sectors(s, goals, spans);

@@ -546,6 +546,14 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         // overlapping levels: walls that cannot cross without meeting in space; two along the sweep
         // may still pass close by (a thin rib between two pockets): their near points only
         const bool overlapping = !(A.hi <= B.lo + eps || B.hi <= A.lo + eps);
+        // walls stacked on one loop (a countersink's cone on its bore) meet there in space: one
+        // outline seen along the sweep, whose facets would cross at their nodes
+        bool stacked = false;
+        for(const auto& LA : brep.surfaces[A.s].loops)
+          for(const auto& ua : LA.uses)
+            for(const auto& LB : brep.surfaces[B.s].loops)
+              for(const auto& ub : LB.uses) stacked = stacked || ua.curve == ub.curve;
+        if(stacked) continue;
         if(overlapping && (!near || !A.along || !B.along)) continue;
         // the outlines compared: the first loops of walls along the sweep; of a tapered (drafted)
         // wall, its loop nearer the other wall, which the other's imprint reaches straight along
