@@ -1554,15 +1554,16 @@ BOOST_AUTO_TEST_CASE(multisweeps_are_meshed_at_other_sizes)
     }
 }
 
-// What imprinting refuses, with the reason: imprints that cross where no column is put. A
-// 45-degree countersink is a cap (countersink_cap_crossing_hole.geo): the bottom hole's outline
-// crosses the bore's (a wall: columns there) and also the countersink's outer rim, an edge
-// between two caps, which would need new curve nodes.
+// What imprinting refuses, with the reason: imprints that cross where no column stands.
+// hole_near_pocket_corner at 1.6 times its default size (0.39; meshed there, with a short sector
+// at the corner): the hole's circle cuts off the pocket's corner (3.2, 1.3), crossing one side 0.027
+// from it, within a sixteenth of an interval (0.039 at size 0.625), where no column is put (it
+// would stand at the wall's vertex), so the loops cross between nodes.
 BOOST_AUTO_TEST_CASE(multisweep_volumes_that_cannot_be_imprinted_say_why)
 {
   struct Case { const char* file; double size; const char* reason; };
-  for(const Case& c : {Case{"geo/multisweep/countersink_cap_crossing_hole.msh", 0,
-                            "cross each other (2 crossing points): imprints cross away from the columns"}})
+  for(const Case& c : {Case{"geo/multisweep/hole_near_pocket_corner.msh", 0.625,
+                            "cross each other (1 crossing points): imprints cross away from the columns"}})
     BOOST_TEST_CONTEXT(c.file << " at size " << c.size)
     {
       const auto r = run_model(c.file, Sweep_placement::HARMONIC, 1, c.size);

@@ -583,7 +583,7 @@ public:
       Loops cl;
       for(std::size_t l : ids) cl.push_back(loops_[l]);
       Cage c;
-      c.cage.reset(new Harmonic_cage_2<SK>(cl));
+      c.cage.reset(new Harmonic_cage_2<SK>(cl, slab_cage_options(cl)));
       c.values.resize(Eigen::Index(c.cage->number_of_cage_vertices()), 2);
       for(std::size_t j = 0; j < ids.size(); ++j)
         for(std::size_t i = 0; i < loops_[ids[j]].size(); ++i) {

@@ -27,6 +27,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <memory>
@@ -46,6 +47,29 @@ std::size_t outer_loop_index(const std::vector<std::vector<typename Kernel::Poin
     if(a > area) { area = a; best = l; }
   }
   return best;
+}
+
+/// Cage options for the slab maps of a multisweep's imprinting (the positions of its columns in the
+/// arrangement, Layer_frame_map in imprint_multisweep.h): the domain's triangles no
+/// finer than half the cage's mean edge. The boundary data is linear along the cage edges, and the
+/// default bound (a fiftieth of the outer loop's diagonal, whatever the loops) put some 2500
+/// vertices, 8 ms of Delaunay refinement and factorisation, into the cage of a boss top of 16
+/// nodes. `loops[0]` is the outer loop.
+template <class Point_2>
+Cage_options slab_cage_options(const std::vector<std::vector<Point_2> >& loops)
+{
+  Cage_options options;
+  double perimeter = 0;
+  std::size_t edges = 0;
+  for(const auto& L : loops) {
+    for(std::size_t i = 0; i < L.size(); ++i) perimeter += std::sqrt(CGAL::to_double(CGAL::squared_distance(L[i], L[(i + 1) % L.size()])));
+    edges += L.size();
+  }
+  if(loops.empty() || loops[0].empty() || edges == 0) return options;
+  CGAL::Bbox_2 box;
+  for(const auto& p : loops[0]) box += p.bbox();
+  options.max_edge_length = (std::max)(std::hypot(box.xmax() - box.xmin(), box.ymax() - box.ymin()) / 50., 0.5 * perimeter / double(edges));
+  return options;
 }
 
 /// Common part: the reference layer's loops in the plane of its outer loop, with heights, and the
