@@ -812,6 +812,11 @@ BOOST_AUTO_TEST_CASE(every_multisweep_volume_of_the_models_is_swept_validly)
       {"geo/multisweep/boss_on_plate.msh", 3, 2, {5}, 0.6},
       {"geo/multisweep/stepped_pocket.msh", 7, 5, {5}, 0.22},
       {"geo/multisweep/two_bosses_through_hole.msh", 7, 4, {2, 3}, 0.38},
+      // a block drafted on every side with one straight hole from the bottom (many-to-one): the
+      // hole's imprint carried up through the shrinking cross-section to the top (0.659 measured)
+      {"geo/multisweep/drafted_block_hole.msh", 4, 2, {4}, 0.6, 2778},
+      // a hole from the bottom whose circle passes the boss's foot 0.0025 outside it (0.327 measured)
+      {"geo/multisweep/boss_grazing_hole.msh", 5, 3, {3, 5}, 0.3, 4326},
       {"geo/assembly/cylinder_stack.msh", 1, 2, {12}, 0.38},
       {"geo/assembly/cylinder_stack.msh", 2, 2, {6}, 0.5},
       {"geo/assembly/mixed.msh", 1, 2, {14}, 0.6},

@@ -25,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <utility>
 #include <vector>
@@ -399,7 +400,27 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
     // (mesh_surfaces.h, internal::same_arrangement_columns()). False where a surface over the
     // heights does not span them, is no wall with two flat loops there and does not stand along the
     // sweep, or where the slice does not close into loops holding `in`.
+    typedef Faceted_brep::Kernel CK;
+    struct Gap_cage { std::unique_ptr<Harmonic_cage_2<CK>> cage; Harmonic_cage_2<CK>::Loops at1; };
+    std::map<std::array<double, 3>, Gap_cage> gap_cages;  // by (g0, g1, eps): each gap's cage once, for all pairs across it
     auto gap_cage = [&](double g0, double g1, double eps, const std::vector<P2>& in, std::vector<P2>& out) {
+      auto morph = [&](Gap_cage& G) {
+        if(!G.cage) return false;
+        try {
+          std::vector<CK::Point_2> q;
+          for(const P2& p : in) q.emplace_back(p.first, p.second);
+          const std::vector<CK::Point_2> moved = G.cage->morph(G.at1, q);
+          out.clear();
+          for(const auto& m : moved) out.emplace_back(m.x(), m.y());
+        } catch(const std::exception&) {
+          return false;  // a point of `in` outside the cross-section
+        }
+        return true;
+      };
+      const std::array<double, 3> key = {{g0, g1, eps}};
+      auto known = gap_cages.find(key);
+      if(known != gap_cages.end()) return morph(known->second);
+      Gap_cage& G = gap_cages[key];  // no cage until one is built below
       const double gm = 0.5 * (g0 + g1);
       // per slicing surface: how a point of its slice at gm moves to heights g0 and g1
       struct Slicer { Index s; std::size_t wall; };
@@ -482,7 +503,6 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
         }
       for(const auto& sp : seg_of_point)
         if(sp.size() != 2) return false;  // the slice does not close
-      typedef Faceted_brep::Kernel CK;
       typedef Harmonic_cage_2<CK>::Loops Cage_loops;
       Cage_loops at0, at1;
       std::vector<char> used(segs.size(), 0);
@@ -525,16 +545,13 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       std::swap(at0[0], at0[outer]);
       std::swap(at1[0], at1[outer]);
       try {
-        Harmonic_cage_2<CK> cage(at0);
-        std::vector<CK::Point_2> q;
-        for(const P2& p : in) q.emplace_back(p.first, p.second);
-        const std::vector<CK::Point_2> moved = cage.morph(at1, q);
-        out.clear();
-        for(const auto& m : moved) out.emplace_back(m.x(), m.y());
+        G.cage.reset(new Harmonic_cage_2<CK>(at0));
+        G.at1 = at1;
       } catch(const std::exception&) {
-        return false;  // loops that cross, or a point of `in` outside the cross-section
+        G.cage.reset();
+        return false;  // loops that cross or touch
       }
-      return true;
+      return morph(G);
     };
     std::set<Node_index> vertex_node;
     if(near)
