@@ -308,6 +308,20 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       for(const P2& p : uv) { x += p.first; y += p.second; }
       return P2(x / double(uv.size()), y / double(uv.size()));
     };
+    // A tapered wall's column at parameter `at` (a periodic wall: the angle about its flat loops'
+    // centroids; a mapped one: the arc-length fraction along its first flat side, the second side
+    // running the opposite way in the loop): its ends `a` and `b` on the two flat loops or sides.
+    auto column_ends = [&](const Wall& W, double at, P2& a, P2& b) {
+      if(W.closed) return at_angle(W.uv[0], centroid(W.uv[0]), at, a) && at_angle(W.uv[1], centroid(W.uv[1]), at, b);
+      a = at_fraction(W.uv[0], false, at);
+      b = at_fraction(W.uv[1], false, 1.0 - at);
+      return true;
+    };
+    // the point at height h of the column of W with ends a and b
+    auto column_at = [](const Wall& W, const P2& a, const P2& b, double h) {
+      const double f = (h - W.level[0]) / (W.level[1] - W.level[0]);
+      return P2(a.first + f * (b.first - a.first), a.second + f * (b.second - a.second));
+    };
     // The affine map of the plane that takes the cross-section at height g0 to the one at g1 where
     // the linking surfaces over those heights move so (a block drafted on every side): the slab
     // maps of the imprinting reproduce affine motions of their loops (harmonic and mean value
@@ -341,22 +355,10 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
            (std::min)(W.level[0], W.level[1]) > g0 + eps || (std::max)(W.level[0], W.level[1]) < g1 - eps)
           return false;
         const int n = 16;
-        const P2 c0 = centroid(W.uv[0]), c1 = centroid(W.uv[1]);
-        for(int t = 0; t <= n; ++t) {
+        for(int t = 0; t < (W.closed ? n : n + 1); ++t) {
           P2 p0, p1;
-          if(W.closed) {
-            if(t == n) break;
-            const double th = 2 * CGAL_PI * t / n;
-            if(!at_angle(W.uv[0], c0, th, p0) || !at_angle(W.uv[1], c1, th, p1)) return false;
-          } else {
-            p0 = at_fraction(W.uv[0], false, double(t) / n);
-            p1 = at_fraction(W.uv[1], false, 1.0 - double(t) / n);  // the sides run opposite ways in the loop
-          }
-          auto lerp = [&](double h) {
-            const double f = (h - W.level[0]) / (W.level[1] - W.level[0]);
-            return P2(p0.first + f * (p1.first - p0.first), p0.second + f * (p1.second - p0.second));
-          };
-          pairs.emplace_back(lerp(g0), lerp(g1));
+          if(!column_ends(W, W.closed ? 2 * CGAL_PI * t / n : double(t) / n, p0, p1)) return false;
+          pairs.emplace_back(column_at(W, p0, p1, g0), column_at(W, p0, p1, g1));
         }
       }
       if(pairs.size() < 3) return false;
@@ -442,31 +444,27 @@ inline std::vector<Wall_crossing> multisweep_wall_crossings(const Faceted_brep& 
       }
       // a point p of wall W's slice at gm, carried along W's column to heights h0 and h1
       auto carry_on_wall = [&](const Wall& W, const P2& p, P2& q0, P2& q1) {
-        auto lerp = [&](const P2& a, const P2& b, double h) {
-          const double f = (h - W.level[0]) / (W.level[1] - W.level[0]);
-          return P2(a.first + f * (b.first - a.first), a.second + f * (b.second - a.second));
-        };
+        // p's column: its angle about the centroids' axis at gm, or the fraction along the sides
+        // whose column passes nearest p at gm
+        double at = 0;
         if(W.closed) {
-          const P2 c0 = centroid(W.uv[0]), c1 = centroid(W.uv[1]), c = lerp(c0, c1, gm);
-          const double th = std::atan2(p.second - c.second, p.first - c.first);
-          P2 a, b;
-          if(!at_angle(W.uv[0], c0, th, a) || !at_angle(W.uv[1], c1, th, b)) return false;
-          q0 = lerp(a, b, g0);
-          q1 = lerp(a, b, g1);
-          return true;
+          const P2 c = column_at(W, centroid(W.uv[0]), centroid(W.uv[1]), gm);
+          at = std::atan2(p.second - c.second, p.first - c.first);
+        } else {
+          const int n = 256;
+          double best = 1e300;
+          for(int i = 0; i <= n; ++i) {
+            P2 a, b;
+            column_ends(W, double(i) / n, a, b);
+            const P2 m = column_at(W, a, b, gm);
+            const double d2 = CGAL::square(m.first - p.first) + CGAL::square(m.second - p.second);
+            if(d2 < best) { best = d2; at = double(i) / n; }
+          }
         }
-        // the fraction along the wall's sides nearest p at gm (the sides run opposite ways)
-        const int n = 256;
-        double best = 1e300, t = 0;
-        for(int i = 0; i <= n; ++i) {
-          const double ti = double(i) / n;
-          const P2 m = lerp(at_fraction(W.uv[0], false, ti), at_fraction(W.uv[1], false, 1.0 - ti), gm);
-          const double d2 = CGAL::square(m.first - p.first) + CGAL::square(m.second - p.second);
-          if(d2 < best) { best = d2; t = ti; }
-        }
-        const P2 a = at_fraction(W.uv[0], false, t), b = at_fraction(W.uv[1], false, 1.0 - t);
-        q0 = lerp(a, b, g0);
-        q1 = lerp(a, b, g1);
+        P2 a, b;
+        if(!column_ends(W, at, a, b)) return false;
+        q0 = column_at(W, a, b, g0);
+        q1 = column_at(W, a, b, g1);
         return true;
       };
       // the slice: a point on every triangle edge crossing gm, a segment per triangle
